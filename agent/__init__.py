@@ -1,0 +1,1 @@
+"""The online player: rcssserver 19 connection, protocol, world model, physics, skills."""

@@ -1,0 +1,1 @@
+"""The offline stage: simulator rollouts, fitness, the genetic algorithm, plan building."""
