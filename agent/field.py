@@ -89,7 +89,7 @@ def _build_flags() -> dict[str, tuple[float, float]]:
     return f
 
 
-#: Every landmark the server sends (55 flags and the 2 goals), name as in a see message
+#: Every landmark the server sends (53 flags and the 2 goals), name as in a see message
 #: without parentheses -> (x, y) in the field frame, metres. Insertion order is the server's.
 FLAGS: Final[dict[str, tuple[float, float]]] = _build_flags()
 
