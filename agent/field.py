@@ -10,10 +10,13 @@ pitch rectangle (-52.5, -34)..(52.5, 34), the goal mouths +-7.01, the penalty ar
 y = +-20.16 and the outer pitch (-57.5, -39)..(57.5, 39)); the constants are those of
 `src/serverparam.cpp`.
 
-A player of the right side receives its see messages in the server's *mirrored* frame; the
-table here is the left team's (= the server's global) view. `mirrored(p)` gives the point a
-right-side player believes the landmark to be at, when the code mirrors its own world so that
-it attacks towards +x.
+Landmark names are absolute: "(f r t)" is the flag at (52.5, -34) for both teams, and a see
+message gives each landmark relative to the viewer's head (distance, direction), which does not
+depend on the frame. A right-side player that mirrors its world (so that it attacks towards +x)
+must therefore place every landmark at `mirrored(FLAGS[name])`; the server also mirrors the
+`(move x y)` of a right-side player (global = (-x, -y)) and its initial body direction is pi
+in the global frame, but the first before_kick_off step commits the (still zero) body angle, so
+a freshly connected right-side player faces global +x (seen in player_B.txt / trainer.txt).
 """
 
 from __future__ import annotations
