@@ -46,9 +46,7 @@ class PlanLibrary:
         self.metadata = dict(metadata or {})
         self.node_triangulation: Triangulation = plans[0].triangulation
         self.cell_triangulation: Triangulation = triangulation_for(obs)
-        self._accel = np.stack([p.accel for p in plans])        # (k, n)
-        self._body = np.stack([p.body_dir for p in plans])
-        self._ball = np.stack([p.ball_dir for p in plans])
+        self._tables = np.stack([p.node_table() for p in plans])   # (k, n, 5)
 
     def __len__(self) -> int:
         return len(self.plans)
@@ -61,27 +59,38 @@ class PlanLibrary:
         """The shared node positions (n, 2), plan frame."""
         return self.node_triangulation.points
 
+    def blend_tables(self, obstacle_xy, method: str = "idw") -> np.ndarray:
+        """Blended node tables (m, n, 5) for (m, 2) obstacle positions: accel, cos/sin body_dir,
+        cos/sin ball_dir per node, the angles blended as unit vectors and renormalised."""
+        idx, w = self.cell_triangulation.weights(obstacle_xy, method)   # (m, 3)
+        t = np.einsum("mk,mknf->mnf", w, self._tables[idx])
+        return _normalise(t)
+
     def blend_arrays(self, obstacle_xy, method: str = "idw") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Blended node values for (m, 2) obstacle positions: accel, body_dir, ball_dir, (m, n) each."""
-        idx, w = self.cell_triangulation.weights(obstacle_xy, method)   # (m, 3)
-        w3 = w[:, :, None]
-        accel = (w3 * self._accel[idx]).sum(axis=1)
-        b = self._body[idx]
-        body = np.arctan2((w3 * np.sin(b)).sum(axis=1), (w3 * np.cos(b)).sum(axis=1))
-        b = self._ball[idx]
-        ball = np.arctan2((w3 * np.sin(b)).sum(axis=1), (w3 * np.cos(b)).sum(axis=1))
-        return accel, body, ball
+        t = self.blend_tables(obstacle_xy, method)
+        return t[..., 0], np.arctan2(t[..., 2], t[..., 1]), np.arctan2(t[..., 4], t[..., 3])
 
     def blend(self, obstacle_xy, method: str = "idw") -> TrajectoryPlan:
         """The plan for one obstacle field position (2,): blend of its triangle's three plans."""
-        idx, w = self.cell_triangulation.weights(np.asarray(obstacle_xy, float).reshape(1, 2), method)
-        i, wi = idx[0], w[0]
-        if wi[0] == 1.0:
-            return self.plans[int(i[0])]
-        accel = wi @ self._accel[i]
-        body = np.arctan2(wi @ np.sin(self._body[i]), wi @ np.cos(self._body[i]))
-        ball = np.arctan2(wi @ np.sin(self._ball[i]), wi @ np.cos(self._ball[i]))
-        return TrajectoryPlan._trusted(self.node_triangulation, accel, body, ball)
+        ox, oy = np.asarray(obstacle_xy, dtype=float).reshape(2)
+        (i, j, k), (wi, wj, wk) = self.cell_triangulation.weights_one(float(ox), float(oy), method)
+        if wi == 1.0:
+            return self.plans[i]
+        tb = self._tables
+        t = _normalise(wi * tb[i] + wj * tb[j] + wk * tb[k])
+        return TrajectoryPlan._from_table(self.node_triangulation, t)
+
+
+def _normalise(t: np.ndarray) -> np.ndarray:
+    """Scale the (cos, sin) pairs of node tables (..., n, 5) back to unit length, in place.
+
+    A pair that sums to zero (opposite directions of equal weight) stays (0, 0): no preferred
+    direction; it reads as direction 0 and adds nothing when interpolated further."""
+    cs = t[..., 1:].reshape(t.shape[:-1] + (2, 2))
+    cs /= np.maximum(np.sqrt((cs * cs).sum(axis=-1, keepdims=True)), 1e-12)
+    t[..., 1:] = cs.reshape(t.shape[:-1] + (4,))
+    return t
 
 
 __all__ = ["PlanLibrary"]

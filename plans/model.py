@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import PlanError
-from .triangulation import Triangulation, combine, combine_angle, triangulation_for
+from .triangulation import Triangulation, triangulation_for
 
 ACCEL_RANGE = (0.0, 1.0)
 ANGLE_RANGE = (-math.pi / 2, math.pi / 2)   # Table I: bodyDir and ballDir in [-pi/2, pi/2]
@@ -43,7 +43,7 @@ class TrajectoryPlan:
     line, no two nodes at one position; a failure raises PlanError naming node and field.
     """
 
-    __slots__ = ("positions", "accel", "body_dir", "ball_dir", "metadata", "_tri")
+    __slots__ = ("positions", "accel", "body_dir", "ball_dir", "metadata", "_tri", "_table", "_rows")
 
     def __init__(self, positions, accel, body_dir, ball_dir, metadata: dict | None = None) -> None:
         pos = _array("positions", positions, 2)
@@ -64,6 +64,14 @@ class TrajectoryPlan:
         plan._set(tri.points, accel, body_dir, ball_dir, metadata, tri)
         return plan
 
+    @classmethod
+    def _from_table(cls, tri: Triangulation, table: np.ndarray) -> "TrajectoryPlan":
+        """A plan from a node table (n, 5) of unit-vector angles (a library blend): no checks."""
+        plan = cls._trusted(tri, table[:, 0], np.arctan2(table[:, 2], table[:, 1]),
+                            np.arctan2(table[:, 4], table[:, 3]))
+        plan._table = table
+        return plan
+
     def _set(self, pos, accel, body_dir, ball_dir, metadata, tri) -> None:
         self.positions = pos
         self.accel = accel
@@ -71,6 +79,15 @@ class TrajectoryPlan:
         self.ball_dir = ball_dir
         self.metadata = dict(metadata or {})
         self._tri = tri
+        self._table = None
+        self._rows = None
+
+    def node_table(self) -> np.ndarray:
+        """(n, 5) per node: accel, cos/sin body_dir, cos/sin ball_dir (what interpolation sums)."""
+        if self._table is None:
+            self._table = np.stack([self.accel, np.cos(self.body_dir), np.sin(self.body_dir),
+                                    np.cos(self.ball_dir), np.sin(self.ball_dir)], axis=1)
+        return self._table
 
     @property
     def triangulation(self) -> Triangulation:
@@ -98,14 +115,37 @@ class TrajectoryPlan:
         ``method``: ``"idw"`` (eq. 1, default) or ``"barycentric"``. Angles are blended as unit
         vectors. Outside the hull of the nodes the nearest node's values are returned.
         """
-        idx, w = self._tri.weights(points, method)
-        return PlanValues(combine(idx, w, self.accel), combine_angle(idx, w, self.body_dir),
-                          combine_angle(idx, w, self.ball_dir))
+        q = np.asarray(points, dtype=float).reshape(-1, 2)
+        if len(q) == 1:
+            a, b, c = self.query_one(float(q[0, 0]), float(q[0, 1]), method)
+            return PlanValues(np.array([a]), np.array([b]), np.array([c]))
+        idx, w = self._tri.weights(q, method)
+        return values_at(idx, w, self.node_table())
+
+    def query_one(self, x: float, y: float, method: str = "idw") -> tuple[float, float, float]:
+        """`query` at one plan-frame point, as plain floats (accel, body_dir, ball_dir radians)."""
+        (i, j, k), (wi, wj, wk) = self._tri.weights_one(x, y, method)
+        if self._rows is None:
+            self._rows = self.node_table().tolist()
+        ri, rj, rk = self._rows[i], self._rows[j], self._rows[k]
+        s = [wi * ri[f] + wj * rj[f] + wk * rk[f] for f in range(5)]
+        return s[0], math.atan2(s[2], s[1]), math.atan2(s[4], s[3])
 
     def equals(self, other: "TrajectoryPlan") -> bool:
         """Same nodes and exactly the same values."""
         return (np.array_equal(self.positions, other.positions)
                 and all(np.array_equal(getattr(self, f), getattr(other, f)) for f in FIELDS))
+
+
+def values_at(idx: np.ndarray, w: np.ndarray, table: np.ndarray) -> PlanValues:
+    """Interpolated values from vertex indices and weights (m, 3) and a node table (n, 5)
+    (or (m, n, 5), one table per query). Angles are summed as unit vectors."""
+    if table.ndim == 2:
+        v = table[idx]                                                  # (m, 3, 5)
+    else:
+        v = np.take_along_axis(table, idx[:, :, None], axis=1)
+    s = np.einsum("mk,mkf->mf", w, v)
+    return PlanValues(s[:, 0], np.arctan2(s[:, 2], s[:, 1]), np.arctan2(s[:, 4], s[:, 3]))
 
 
 def _array(name: str, value, ndim: int) -> np.ndarray:
@@ -125,13 +165,15 @@ def _validate(pos: np.ndarray, arrays: dict[str, np.ndarray]) -> None:
     if bad.any():
         i = int(np.argmax(bad))
         f = "x" if not np.isfinite(pos[i, 0]) else "y"
-        raise PlanError(f"node {i}: {f} is not a finite number", node=i, field=f)
+        raise PlanError(f"node {i}: {f} is not a finite number", node=i, field=f,
+                        detail="is not a finite number")
     for f, a in arrays.items():
         lo, hi = ACCEL_RANGE if f == "accel" else ANGLE_RANGE
         bad = ~np.isfinite(a)
         if bad.any():
             i = int(np.argmax(bad))
-            raise PlanError(f"node {i}: {f} is not a finite number", node=i, field=f)
+            raise PlanError(f"node {i}: {f} is not a finite number", node=i, field=f,
+                            detail="is not a finite number")
         bad = (a < lo - _TOL) | (a > hi + _TOL)
         if bad.any():
             i = int(np.argmax(bad))
@@ -139,7 +181,7 @@ def _validate(pos: np.ndarray, arrays: dict[str, np.ndarray]) -> None:
                 what = f"{a[i]:g} is outside [0, 1]"
             else:
                 what = f"{math.degrees(a[i]):g} deg is outside [-90, 90] deg"
-            raise PlanError(f"node {i}: {f} = {what}", node=i, field=f)
+            raise PlanError(f"node {i}: {f} = {what}", node=i, field=f, detail=what)
     n = len(pos)
     if n < 3:
         raise PlanError(f"a plan needs at least 3 nodes, got {n}")
@@ -148,8 +190,8 @@ def _validate(pos: np.ndarray, arrays: dict[str, np.ndarray]) -> None:
     if same.any():
         k = int(np.argmax(same))
         i, j = sorted((int(order[k]), int(order[k + 1])))
-        raise PlanError(f"node {j}: position ({pos[j, 0]:g}, {pos[j, 1]:g}) repeats node {i}",
-                        node=j, field="x")
+        what = f"position ({pos[j, 0]:g}, {pos[j, 1]:g}) repeats node {i}'s"
+        raise PlanError(f"node {j}: {what}", node=j, field="x", detail=what)
     c = pos - pos.mean(axis=0)
     s = np.linalg.svd(c, compute_uv=False)
     if s[1] <= 1e-9 * max(s[0], 1.0):

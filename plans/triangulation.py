@@ -14,6 +14,7 @@ Outside the convex hull the nearest point gets weight 1 (as HELIOS's Delaunay fo
 """
 from __future__ import annotations
 
+import math
 from collections import OrderedDict
 
 import numpy as np
@@ -24,6 +25,7 @@ from .errors import PlanError
 METHODS = ("idw", "barycentric")
 _EXACT = 1e-12      # metres: a query closer than this to a vertex takes that vertex's value
 _KDTREE_MIN = 64    # batches at least this big find nearest points with a KD-tree
+_EDGE = 1e-10       # barycentric tolerance: a point this close to an edge counts as inside
 
 
 class Triangulation:
@@ -47,20 +49,142 @@ class Triangulation:
             except QhullError:  # pragma: no cover - guarded by _spans_plane
                 self._delaunay = None
         if self._delaunay is not None:
-            self.simplices = self._delaunay.simplices
-            self._transform = self._delaunay.transform
+            self.simplices = self._delaunay.simplices.astype(np.intp)
+            self._transform = np.ascontiguousarray(self._delaunay.transform)
+            self._build_grid()
         else:
-            self.simplices = np.zeros((0, 3), dtype=np.intc)
+            self.simplices = np.zeros((0, 3), dtype=np.intp)
             self._transform = np.zeros((0, 3, 2))
+
+    def _build_grid(self) -> None:
+        """Bucket the triangles on a uniform grid (about 6 cells per median edge) for fast lookup.
+
+        Each cell lists the triangles whose bounding box overlaps it (padded with -1), the one
+        holding the cell's centre first, so most queries are settled by their first candidate.
+        """
+        pts, tri = self.points, self.simplices
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        edges = np.linalg.norm(pts[tri] - pts[np.roll(tri, 1, axis=1)], axis=-1)
+        h = max(float(np.median(edges)) / 6.0, float((hi - lo).max()) / 1024.0, 1e-9)
+        shape = np.maximum(np.ceil((hi - lo) / h).astype(int), 1)
+        tlo = np.floor((pts[tri].min(axis=1) - lo) / h).astype(int)
+        thi = np.minimum(np.floor((pts[tri].max(axis=1) - lo) / h).astype(int), shape - 1)
+        ii, jj = np.meshgrid(np.arange(shape[0]), np.arange(shape[1]), indexing="ij")
+        centres = lo + (np.stack([ii.ravel(), jj.ravel()], axis=1) + 0.5) * h
+        centre_tri = self._delaunay.find_simplex(centres)
+        buckets: list[list[int]] = [[] for _ in range(int(shape[0] * shape[1]))]
+        for t in range(len(tri)):  # build time only, once per point set
+            for i in range(tlo[t, 0], thi[t, 0] + 1):
+                row = i * shape[1]
+                for j in range(tlo[t, 1], thi[t, 1] + 1):
+                    buckets[row + j].append(t)
+        for c, b in enumerate(buckets):
+            if centre_tri[c] in b:
+                b.remove(centre_tri[c])
+                b.insert(0, int(centre_tri[c]))
+        k = max(len(b) for b in buckets)
+        table = np.full((len(buckets), max(k, 1)), -1, dtype=np.intp)
+        for c, b in enumerate(buckets):
+            table[c, :len(b)] = b
+        self._grid_lo, self._grid_h, self._grid_shape, self._grid = lo, h, shape, table
+        # a cell whose four corners lie in one triangle lies wholly in it (triangles are convex)
+        ci, cj = np.meshgrid(np.arange(shape[0] + 1), np.arange(shape[1] + 1), indexing="ij")
+        corner = self._delaunay.find_simplex(lo + np.stack([ci.ravel(), cj.ravel()], axis=1) * h)
+        corner = corner.reshape(shape[0] + 1, shape[1] + 1)
+        c00, c10, c01, c11 = corner[:-1, :-1], corner[1:, :-1], corner[:-1, 1:], corner[1:, 1:]
+        pure = np.where((c00 == c10) & (c00 == c01) & (c00 == c11), c00, -1)
+        self._pure = pure.ravel().astype(np.intp)
+        # plain-Python copies for the single-point path
+        self._py = (float(lo[0]), float(lo[1]), h, int(shape[0]), int(shape[1]),
+                    [[t for t in b] for b in buckets], self._transform.tolist(),
+                    self.simplices.tolist(), self.points.tolist())
 
     def __len__(self) -> int:
         return len(self.points)
 
     def find_simplex(self, query: np.ndarray) -> np.ndarray:
         """Index of the triangle holding each (m, 2) point, -1 outside the hull."""
+        q = np.asarray(query, dtype=float).reshape(-1, 2)
         if self._delaunay is None:
-            return np.full(len(query), -1, dtype=np.intp)
-        return self._delaunay.find_simplex(query)
+            return np.full(len(q), -1, dtype=np.intp)
+        return self._locate(q)[0]
+
+    def _locate(self, q: np.ndarray, bary: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
+        """Triangle index (m,) (-1 outside) and, if ``bary``, barycentric coordinates (m, 3).
+
+        A point in a grid cell wholly inside one triangle is settled at once; the others are
+        tested against their cell's candidates, one candidate column at a time, on the points
+        still unresolved (most are settled by the first).
+        """
+        m = len(q)
+        cell = np.floor((q - self._grid_lo) / self._grid_h).astype(np.intp)
+        shape = self._grid_shape
+        in_box = ((cell[:, 0] >= 0) & (cell[:, 0] < shape[0])
+                  & (cell[:, 1] >= 0) & (cell[:, 1] < shape[1]))
+        cid = np.where(in_box, cell[:, 0] * shape[1] + cell[:, 1], 0)
+        simplex = np.where(in_box, self._pure[cid], -1)
+        todo = np.flatnonzero(in_box & (simplex < 0))
+        cid = cid[todo]
+        for k in range(self._grid.shape[1]):
+            if todo.size == 0:
+                break
+            cand = self._grid[cid, k]
+            if k:  # cells with fewer candidates are finished: their points are outside
+                keep = cand >= 0
+                todo, cid, cand = todo[keep], cid[keep], cand[keep]
+            b = self._barycentric(q[todo], cand)
+            hit = (b >= -_EDGE).all(axis=1)
+            simplex[todo[hit]] = cand[hit]
+            miss = ~hit
+            todo, cid = todo[miss], cid[miss]
+        if not bary:
+            return simplex, None
+        b = np.zeros((m, 3))
+        inside = simplex >= 0
+        b[inside] = self._barycentric(q[inside], simplex[inside])
+        return simplex, b
+
+    def _barycentric(self, q: np.ndarray, simplex: np.ndarray) -> np.ndarray:
+        """Barycentric coordinates (s, 3) of points (s, 2) in triangles (s,)."""
+        t = self._transform[simplex]                                      # (s, 3, 2)
+        r = q - t[:, 2, :]
+        b = np.empty((len(q), 3))
+        b[:, 0] = t[:, 0, 0] * r[:, 0] + t[:, 0, 1] * r[:, 1]
+        b[:, 1] = t[:, 1, 0] * r[:, 0] + t[:, 1, 1] * r[:, 1]
+        b[:, 2] = 1.0 - b[:, 0] - b[:, 1]
+        return b
+
+    def weights_one(self, x: float, y: float, method: str = "idw") -> tuple[tuple, tuple]:
+        """Single-point form of `weights` in plain Python floats: ((i, j, k), (wi, wj, wk)).
+
+        Same triangles and weights as the batch form (tested); used on the per-cycle hot path.
+        """
+        if self._delaunay is None:
+            return self._nearest_one(x, y)
+        x0, y0, h, nx, ny, buckets, tf, simplices, pts = self._py
+        i, j = math.floor((x - x0) / h), math.floor((y - y0) / h)
+        if 0 <= i < nx and 0 <= j < ny:
+            for t in buckets[i * ny + j]:
+                (a, b), (c, d), (rx, ry) = tf[t]
+                dx, dy = x - rx, y - ry
+                b0 = a * dx + b * dy
+                b1 = c * dx + d * dy
+                b2 = 1.0 - b0 - b1
+                if b0 >= -_EDGE and b1 >= -_EDGE and b2 >= -_EDGE:
+                    v = simplices[t]
+                    if method == "barycentric":
+                        w = (min(max(b0, 0.0), 1.0), min(max(b1, 0.0), 1.0), min(max(b2, 0.0), 1.0))
+                    elif method == "idw":
+                        dd = [math.hypot(pts[k][0] - x, pts[k][1] - y) for k in v]
+                        if min(dd) < _EXACT:
+                            w = tuple(1.0 if e < _EXACT else 0.0 for e in dd)
+                        else:
+                            w = (1.0 / dd[0], 1.0 / dd[1], 1.0 / dd[2])
+                    else:
+                        raise PlanError(f"unknown interpolation method {method!r}; use one of {METHODS}")
+                    s = w[0] + w[1] + w[2]
+                    return (v[0], v[1], v[2]), (w[0] / s, w[1] / s, w[2] / s)
+        return self._nearest_one(x, y)
 
     def nearest(self, query: np.ndarray) -> np.ndarray:
         """Index of the nearest point for each (m, 2) query."""
@@ -71,43 +195,40 @@ class Triangulation:
         d2 = ((query[:, None, :] - self.points[None, :, :]) ** 2).sum(-1)
         return d2.argmin(axis=1)
 
+    def _nearest_one(self, x: float, y: float) -> tuple[tuple, tuple]:
+        d2 = (self.points[:, 0] - x) ** 2 + (self.points[:, 1] - y) ** 2
+        k = int(d2.argmin())
+        return (k, k, k), (1.0, 0.0, 0.0)
+
     def weights(self, query: np.ndarray, method: str = "idw") -> tuple[np.ndarray, np.ndarray]:
         """Vertex indices (m, 3) and weights (m, 3) for (m, 2) query points."""
         if method not in METHODS:
             raise PlanError(f"unknown interpolation method {method!r}; use one of {METHODS}")
         q = np.asarray(query, dtype=float).reshape(-1, 2)
-        simplex = self.find_simplex(q)
-        inside = simplex >= 0
-        idx = np.empty((len(q), 3), dtype=np.intp)
-        w = np.zeros((len(q), 3))
-        if inside.all():
-            idx[:] = self.simplices[simplex]
-            w[:] = self._inside_weights(q, simplex, idx, method)
-            return idx, w
-        if inside.any():
-            s = simplex[inside]
-            idx[inside] = self.simplices[s]
-            w[inside] = self._inside_weights(q[inside], s, idx[inside], method)
-        out = ~inside
-        idx[out] = self.nearest(q[out])[:, None]
-        w[out, 0] = 1.0
-        return idx, w
-
-    def _inside_weights(self, q: np.ndarray, simplex: np.ndarray, idx: np.ndarray,
-                        method: str) -> np.ndarray:
+        if self._delaunay is None:
+            simplex = np.full(len(q), -1, dtype=np.intp)
+            bary = np.zeros((len(q), 3))
+        else:
+            simplex, bary = self._locate(q, bary=(method == "barycentric"))
+        if len(self.simplices):
+            idx = self.simplices[simplex]      # rows for -1 are overwritten below
+        else:
+            idx = np.zeros((len(q), 3), dtype=np.intp)
         if method == "barycentric":
-            t = self._transform[simplex]                       # (m, 3, 2)
-            b = np.einsum("mij,mj->mi", t[:, :2, :], q - t[:, 2, :])
-            w = np.empty((len(q), 3))
-            w[:, :2] = b
-            w[:, 2] = 1.0 - b.sum(axis=1)
-            return np.clip(w, 0.0, 1.0)  # round-off at edges only
-        d = np.sqrt(((self.points[idx] - q[:, None, :]) ** 2).sum(-1))  # (m, 3)
-        at_vertex = d < _EXACT
-        inv = 1.0 / np.maximum(d, _EXACT)
-        inv = np.where(at_vertex.any(axis=1, keepdims=True), at_vertex, inv)
-        return inv / inv.sum(axis=1, keepdims=True)
-
+            w = np.clip(bary, 0.0, 1.0)
+            w /= np.maximum(w.sum(axis=1, keepdims=True), _EXACT)
+        else:
+            d = self.points[idx] - q[:, None, :]
+            d = np.sqrt(d[..., 0] ** 2 + d[..., 1] ** 2)                    # (m, 3)
+            at_vertex = d < _EXACT
+            inv = 1.0 / np.maximum(d, _EXACT)
+            w = np.where(at_vertex.any(axis=1, keepdims=True), at_vertex, inv)
+            w /= w.sum(axis=1, keepdims=True)
+        out = simplex < 0
+        if out.any():
+            idx[out] = self.nearest(q[out])[:, None]
+            w[out] = (1.0, 0.0, 0.0)
+        return idx, w
 
 def _spans_plane(pts: np.ndarray) -> bool:
     """True when the points are not all on one line (relative tolerance)."""
