@@ -1,0 +1,846 @@
+"""rcssserver 19 physics, vectorised over leading batch axes.
+
+One model for the online skill's look-ahead and the offline simulator. Every function takes
+arrays with any leading batch shape: vectors are ``(..., 2)``, scalars per state ``(...)``;
+``PlayerType`` fields may be floats or arrays broadcastable to the batch (heterogeneous types,
+see ``agent.params.stack_player_types``). Field frame, metres, m/cycle, radians.
+
+Reproduced from rcssserver 19.0.0 (commit ce87001, ``src/``):
+
+- one cycle (``Stadium::step``): the commands of the cycle were parsed before it (a turn sets
+  the body at once, ``Player::turn``; a kick pushes the ball, ``Player::kick`` ->
+  ``Stadium::kickTaken``); then ``Player::applyLegsEffect`` pushes the dash acceleration and
+  consumes stamina; ``Stadium::incMovableObjects`` runs ``MPObject::_inc`` for every object
+  (accel cap -> vel += accel -> speed cap -> noise -> pos += vel -> vel *= decay) and then
+  ``Stadium::collisions``; finally ``Player::updateStamina``.
+- noise: ``MPObject::noise`` (a vector of length U(0, rand * |v|) in a uniform direction),
+  the turn noise ``1 + U(-player_rand, player_rand)``, the kick and tackle noise. ``rng`` is a
+  ``numpy.random.Generator``; ``rng=None`` switches all noise off (deterministic).
+
+Not modelled: goal-post collisions in ``MPObject::_inc``, wind (``wind_rand`` 0 in the
+defaults), ``slowness_on_top_*`` (1 in the defaults), the goalie catch, the asymmetric v19
+bipedal dash ``(dash (l P D) (r P D))`` (a normal dash drives both legs alike, which is what is
+modelled), and ball-player collisions outside play_on (``Stadium::calcBallCollisionPos``).
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, fields, replace
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
+
+__all__ = [
+    "KIND_NONE", "KIND_DASH", "KIND_TURN", "KIND_KICK",
+    "PlayerState", "BallState", "DashEffect",
+    "normalize_angle", "dash_dir_rate", "normalize_dash", "dash_accel", "turn_angle",
+    "kickable", "kick_power_rate", "kick_accel", "tackle_probability", "tackle_accel",
+    "update_stamina", "step", "step_players", "apply_commands", "ball_trajectory",
+    "in_field", "goal_crossed",
+]
+
+#: Command kinds of ``apply_commands``.
+KIND_NONE, KIND_DASH, KIND_TURN, KIND_KICK = 0, 1, 2, 3
+
+EPS = 1.0e-10  # utility.h EPS
+TWO_PI = 2.0 * math.pi
+_Array = np.ndarray
+_ArrayLike = Any
+
+
+# ----------------------------------------------------------------------------- states
+
+def _vec(name: str, v: _ArrayLike) -> _Array:
+    a = np.asarray(v, dtype=float)
+    if a.ndim == 0 or a.shape[-1] != 2:
+        raise ValueError(f"{name} must have shape (..., 2), got {a.shape}")
+    return a
+
+
+def _scal(v: _ArrayLike) -> _Array:
+    return np.asarray(v, dtype=float)
+
+
+@dataclass(frozen=True)
+class PlayerState:
+    """A batch of players: ``pos``/``vel`` (..., 2) in m and m/cycle (field frame),
+    ``body`` (...) radians, ``stamina``, ``effort``, ``recovery``, ``capacity`` (...) as the
+    server's ``sense_body (stamina S E C)`` and ``Player::M_recovery``.
+
+    Arrays are not copied; do not modify them in place. Index the batch axes with ``[...]``,
+    e.g. ``player[:, None]`` to broadcast B states against C candidate commands."""
+
+    pos: _Array
+    vel: _Array
+    body: _Array
+    stamina: _Array
+    effort: _Array
+    recovery: _Array
+    capacity: _Array
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "pos", _vec("PlayerState.pos", self.pos))
+        object.__setattr__(self, "vel", _vec("PlayerState.vel", self.vel))
+        for name in ("body", "stamina", "effort", "recovery", "capacity"):
+            object.__setattr__(self, name, _scal(getattr(self, name)))
+
+    @classmethod
+    def create(cls, pos: _ArrayLike, vel: _ArrayLike = (0.0, 0.0), body: _ArrayLike = 0.0,
+               stamina: _ArrayLike | None = None, effort: _ArrayLike | None = None,
+               recovery: _ArrayLike | None = None, capacity: _ArrayLike | None = None, *,
+               sp: ServerParams = DEFAULT_SERVER_PARAMS,
+               ptype: PlayerType = DEFAULT_PLAYER_TYPE) -> PlayerState:
+        """A state broadcast to one batch shape; missing stamina values are those of
+        ``Player::recoverAll`` (stamina_max, effort_max of the type, recover_init = 1,
+        stamina_capacity)."""
+        pos = _vec("pos", pos)
+        vel = _vec("vel", vel)
+        body = _scal(body)
+        stamina = _scal(sp.stamina_max if stamina is None else stamina)
+        effort = _scal(ptype.effort_max if effort is None else effort)
+        recovery = _scal(sp.recover_init if recovery is None else recovery)
+        capacity = _scal(sp.stamina_capacity if capacity is None else capacity)
+        try:
+            shape = np.broadcast_shapes(pos.shape[:-1], vel.shape[:-1], body.shape,
+                                        stamina.shape, effort.shape, recovery.shape,
+                                        capacity.shape)
+        except ValueError as exc:
+            raise ValueError(f"PlayerState.create: batch shapes do not broadcast: {exc}") from None
+        b = np.broadcast_to
+        return cls(b(pos, shape + (2,)).copy(), b(vel, shape + (2,)).copy(),
+                   b(body, shape).copy(), b(stamina, shape).copy(), b(effort, shape).copy(),
+                   b(recovery, shape).copy(), b(capacity, shape).copy())
+
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """The broadcast batch shape of all fields."""
+        return np.broadcast_shapes(self.pos.shape[:-1], self.vel.shape[:-1], self.body.shape,
+                                   self.stamina.shape, self.effort.shape,
+                                   self.recovery.shape, self.capacity.shape)
+
+    @property
+    def speed(self) -> _Array:
+        """|vel| (m/cycle)."""
+        return np.sqrt(self.vel[..., 0] ** 2 + self.vel[..., 1] ** 2)
+
+    def __getitem__(self, idx: Any) -> PlayerState:
+        shape = self.batch_shape
+        kw = {}
+        for f in fields(self):
+            a = getattr(self, f.name)
+            if f.name in ("pos", "vel"):
+                kw[f.name] = np.broadcast_to(a, shape + (2,))[idx]
+            else:
+                kw[f.name] = np.broadcast_to(a, shape)[idx]
+        return PlayerState(**kw)
+
+    def replace(self, **kw: Any) -> PlayerState:
+        """A copy with the given fields changed."""
+        return replace(self, **kw)
+
+
+@dataclass(frozen=True)
+class BallState:
+    """A batch of balls: ``pos``, ``vel`` (..., 2), m and m/cycle, field frame."""
+
+    pos: _Array
+    vel: _Array
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "pos", _vec("BallState.pos", self.pos))
+        object.__setattr__(self, "vel", _vec("BallState.vel", self.vel))
+
+    @classmethod
+    def create(cls, pos: _ArrayLike, vel: _ArrayLike = (0.0, 0.0)) -> BallState:
+        """A ball state broadcast to one batch shape."""
+        pos, vel = _vec("pos", pos), _vec("vel", vel)
+        try:
+            shape = np.broadcast_shapes(pos.shape, vel.shape)
+        except ValueError as exc:
+            raise ValueError(f"BallState.create: shapes do not broadcast: {exc}") from None
+        return cls(np.broadcast_to(pos, shape).copy(), np.broadcast_to(vel, shape).copy())
+
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        return np.broadcast_shapes(self.pos.shape[:-1], self.vel.shape[:-1])
+
+    @property
+    def speed(self) -> _Array:
+        """|vel| (m/cycle)."""
+        return np.sqrt(self.vel[..., 0] ** 2 + self.vel[..., 1] ** 2)
+
+    def __getitem__(self, idx: Any) -> BallState:
+        shape = self.batch_shape + (2,)
+        return BallState(np.broadcast_to(self.pos, shape)[idx],
+                         np.broadcast_to(self.vel, shape)[idx])
+
+    def replace(self, **kw: Any) -> BallState:
+        """A copy with the given fields changed."""
+        return replace(self, **kw)
+
+
+def _new_player(pos, vel, body, stamina, effort, recovery, capacity) -> PlayerState:
+    """Build without validation (internal, arrays already right)."""
+    p = object.__new__(PlayerState)
+    object.__setattr__(p, "pos", pos)
+    object.__setattr__(p, "vel", vel)
+    object.__setattr__(p, "body", body)
+    object.__setattr__(p, "stamina", stamina)
+    object.__setattr__(p, "effort", effort)
+    object.__setattr__(p, "recovery", recovery)
+    object.__setattr__(p, "capacity", capacity)
+    return p
+
+
+def _new_ball(pos, vel) -> BallState:
+    b = object.__new__(BallState)
+    object.__setattr__(b, "pos", pos)
+    object.__setattr__(b, "vel", vel)
+    return b
+
+
+def _xy(x: _Array, y: _Array) -> _Array:
+    x, y = np.broadcast_arrays(x, y)
+    out = np.empty(x.shape + (2,))
+    out[..., 0] = x
+    out[..., 1] = y
+    return out
+
+
+# ----------------------------------------------------------------------------- helpers
+
+def normalize_angle(a: _ArrayLike) -> _Array:
+    """utility.h ``normalize_angle``: fmod by 2*pi when |a| > 2*pi, then into [-pi, pi]."""
+    a = np.asarray(a, dtype=float)
+    if np.any(np.abs(a) > TWO_PI):
+        a = np.where(np.abs(a) > TWO_PI, np.fmod(a, TWO_PI), a)
+    # the same values as the server's two ifs (x - 0.0 == x)
+    a = a + TWO_PI * (a < -math.pi)
+    return a - TWO_PI * (a > math.pi)
+
+
+def _th(x: _Array, y: _Array) -> _Array:
+    """``PVector::th``: atan2(y, x), 0 for the zero vector (np.arctan2(0, 0) is 0 too)."""
+    return np.arctan2(y, x)
+
+
+def _uniform(rng: np.random.Generator, shape: tuple[int, ...]) -> _Array:
+    return rng.random(shape)
+
+
+# ----------------------------------------------------------------------------- dash
+
+def normalize_dash(power: _ArrayLike, direction: _ArrayLike,
+                   sp: ServerParams = DEFAULT_SERVER_PARAMS) -> tuple[_Array, _Array]:
+    """The dash arguments as the server applies them (``leg.cpp`` ``normalize_dash_power`` /
+    ``normalize_dash_angle``): power clipped to [min_dash_power, max_dash_power], direction
+    (radians, relative to the body) clipped to [min_dash_angle, max_dash_angle] and rounded to
+    a multiple of dash_angle_step (``rint``, half to even)."""
+    power = np.clip(np.asarray(power, dtype=float), sp.min_dash_power, sp.max_dash_power)
+    d = np.clip(np.asarray(direction, dtype=float), sp.min_dash_angle, sp.max_dash_angle)
+    if sp.dash_angle_step >= EPS:
+        d = sp.dash_angle_step * np.rint(d / sp.dash_angle_step)
+    return power, d
+
+
+def dash_dir_rate(direction: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAMS) -> _Array:
+    """The dash direction rate (``Leg::calcDashAccel``) for an already normalised direction
+    (radians): |d| <= 90 deg: side + (1 - side) * (1 - |d|/90);
+    |d| > 90 deg: back - (back - side) * (1 - (|d| - 90)/90); clipped to [0, 1]."""
+    ad = np.abs(np.asarray(direction, dtype=float))
+    half = 0.5 * math.pi
+    side, back = sp.side_dash_rate, sp.back_dash_rate
+    rate = np.where(ad > half,
+                    back - (back - side) * (1.0 - (ad - half) / half),
+                    side + (1.0 - side) * (1.0 - ad / half))
+    return np.clip(rate, 0.0, 1.0)
+
+
+class DashEffect(NamedTuple):
+    """What a dash does: the acceleration pushed on the player (..., 2) and the stamina after
+    the consumption (...). Effort, recovery and capacity change only at the end of the cycle
+    (``update_stamina``)."""
+
+    accel: _Array
+    stamina: _Array
+
+
+def dash_accel(player: PlayerState, power: _ArrayLike, direction: _ArrayLike,
+               sp: ServerParams = DEFAULT_SERVER_PARAMS,
+               ptype: PlayerType = DEFAULT_PLAYER_TYPE) -> DashEffect:
+    """``(dash power dir)``: ``Player::dash`` -> both ``Leg::dash`` -> ``Player::applyDashEffect``
+    with ``Leg::calcDashAccel``.
+
+    consumed = power (forward) or -2 * power (backward, power < 0), limited to
+    stamina + extra_stamina; effective power = consumed (or -consumed / 2 backward);
+    |accel| = |effort * power * dir_rate * dash_power_rate| along body + dir (reversed for a
+    backward dash); stamina -= consumed (>= 0). No effect when consumed < 1e-5. The cap by
+    player_accel_max is applied in ``step`` (``MPObject::_inc``). ``direction`` radians."""
+    p, d = normalize_dash(power, direction, sp)
+    ax, ay, stamina = _dash_xy(player.body, player.stamina, player.effort, p, d,
+                               ptype.extra_stamina, ptype.dash_power_rate, sp)
+    return DashEffect(_xy(ax, ay), stamina)
+
+
+def _dash_xy(body, stamina, effort, p, d, extra_stamina, dash_power_rate, sp):
+    """Core of ``dash_accel`` on normalised arguments: (accel x, accel y, new stamina)."""
+    back = p < 0.0
+    any_back = bool(np.any(back))
+    consumed = np.where(back, -2.0 * p, p) if any_back else p
+    active = consumed >= 1.0e-5
+    consumed = np.minimum(consumed, stamina + extra_stamina) * active
+    # each leg consumes half; its power is 2 * half (forward) or -half (backward)
+    eff_power = np.where(back, -0.5 * consumed, consumed) if any_back else consumed
+    eff_power = np.clip(eff_power, sp.min_dash_power, sp.max_dash_power)
+    mag = np.abs(effort * eff_power * dash_dir_rate(d, sp) * dash_power_rate)
+    if any_back:
+        mag = np.where(eff_power < 0.0, -mag, mag)
+    ang = body + d
+    return mag * np.cos(ang), mag * np.sin(ang), np.maximum(0.0, stamina - consumed)
+
+
+# ----------------------------------------------------------------------------- turn
+
+def turn_angle(moment: _ArrayLike, speed: _ArrayLike,
+               sp: ServerParams = DEFAULT_SERVER_PARAMS,
+               ptype: PlayerType = DEFAULT_PLAYER_TYPE,
+               rng: np.random.Generator | None = None) -> _Array:
+    """The body rotation of ``(turn moment)`` (``Player::turn``): moment (radians) clipped to
+    [minmoment, maxmoment], times 1 + U(-player_rand, player_rand) when ``rng`` is given,
+    divided by 1 + inertia_moment * speed (speed = |vel| at command time, m/cycle)."""
+    m = np.clip(np.asarray(moment, dtype=float), sp.minmoment, sp.maxmoment)
+    return _turn(m, np.asarray(speed, dtype=float), ptype.inertia_moment, sp, rng)
+
+
+def _turn(moment, speed, inertia_moment, sp, rng):
+    """Core of ``turn_angle`` on a clipped moment."""
+    turn = moment / (1.0 + inertia_moment * speed)
+    if rng is not None:
+        turn = turn * (1.0 + sp.player_rand * (2.0 * _uniform(rng, np.shape(turn)) - 1.0))
+    return turn
+
+
+# ----------------------------------------------------------------------------- kick
+
+def kickable(player: PlayerState, ball: BallState,
+             sp: ServerParams = DEFAULT_SERVER_PARAMS,
+             ptype: PlayerType = DEFAULT_PLAYER_TYPE) -> _Array:
+    """``Player::ballKickable``: |ball - player|^2 <= kickable_area^2, with kickable_area =
+    player_size + kickable_margin + ball_size."""
+    dx = ball.pos[..., 0] - player.pos[..., 0]
+    dy = ball.pos[..., 1] - player.pos[..., 1]
+    return dx * dx + dy * dy <= (ptype.player_size + ptype.kickable_margin + sp.ball_size) ** 2
+
+
+def _kick_terms(dx, dy, body, player_size, kickable_margin, sp):
+    """``Player::kick`` geometry for the ball at (dx, dy) from the player: (kickable,
+    dir_diff = |ball angle from the body|, dist_ball = distance - player_size - ball_size)."""
+    d2 = dx * dx + dy * dy
+    ok = d2 <= (player_size + kickable_margin + sp.ball_size) ** 2
+    dir_diff = np.abs(normalize_angle(_th(dx, dy) - body))
+    dist_ball = np.sqrt(d2) - player_size - sp.ball_size
+    return ok, dir_diff, dist_ball
+
+
+def kick_power_rate(player: PlayerState, ball: BallState,
+                    sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                    ptype: PlayerType = DEFAULT_PLAYER_TYPE) -> _Array:
+    """The effective kick power rate of ``Player::kick`` (accel per unit power):
+    kick_power_rate * (1 - 0.25 * dir_diff / pi - 0.25 * dist_ball / kickable_margin), with
+    dir_diff = |angle of the ball from the body| and dist_ball = |ball - player| -
+    player_size - ball_size; 0 when the ball is not kickable."""
+    ok, dir_diff, dist_ball = _kick_terms(ball.pos[..., 0] - player.pos[..., 0],
+                                          ball.pos[..., 1] - player.pos[..., 1], player.body,
+                                          ptype.player_size, ptype.kickable_margin, sp)
+    rate = ptype.kick_power_rate * (1.0 - 0.25 * dir_diff / math.pi
+                                    - 0.25 * dist_ball / ptype.kickable_margin)
+    return np.where(ok, rate, 0.0)
+
+
+def kick_accel(player: PlayerState, ball: BallState, power: _ArrayLike, direction: _ArrayLike,
+               sp: ServerParams = DEFAULT_SERVER_PARAMS,
+               ptype: PlayerType = DEFAULT_PLAYER_TYPE,
+               rng: np.random.Generator | None = None) -> _Array:
+    """The ball acceleration (..., 2) of ``(kick power dir)`` (``Player::kick``): power clipped
+    to [minpower, maxpower], dir (radians, relative to the body) to [minmoment, maxmoment];
+    accel = power * ``kick_power_rate(...)`` along body + dir, plus, with ``rng``, the kick
+    noise of length U(0, kick_rand * power/maxpower * (pos_rate + speed_rate)) in a uniform
+    direction (pos_rate = 0.5 + 0.25 * (dir_diff/pi + dist_ball/kickable_margin),
+    speed_rate = 0.5 + 0.5 * |ball vel| / (ball_speed_max * ball_decay)). Zero when the ball
+    is not kickable. ball_accel_max and ball_speed_max are applied in ``step``."""
+    power = np.clip(np.asarray(power, dtype=float), sp.minpower, sp.maxpower)
+    direction = np.clip(np.asarray(direction, dtype=float), sp.minmoment, sp.maxmoment)
+    ax, ay = _kick_xy(player.pos[..., 0], player.pos[..., 1], player.body, ball.pos[..., 0],
+                      ball.pos[..., 1], ball.vel[..., 0], ball.vel[..., 1], power, direction,
+                      ptype.player_size, ptype.kickable_margin, ptype.kick_power_rate,
+                      ptype.kick_rand, sp, rng)
+    return _xy(ax, ay)
+
+
+def _kick_xy(px, py, body, bx, by, bvx, bvy, power, direction, player_size, kickable_margin,
+             kick_power_rate, kick_rand, sp, rng):
+    """Core of ``kick_accel`` on clipped arguments: (accel x, accel y)."""
+    ok, dir_diff, dist_ball = _kick_terms(bx - px, by - py, body, player_size,
+                                          kickable_margin, sp)
+    eff = power * kick_power_rate * (1.0 - 0.25 * dir_diff / math.pi
+                                     - 0.25 * dist_ball / kickable_margin) * ok
+    ang = direction + body
+    ax = eff * np.cos(ang)
+    ay = eff * np.sin(ang)
+    if rng is not None:
+        pos_rate = 0.5 + 0.25 * (dir_diff / math.pi + dist_ball / kickable_margin)
+        speed_rate = 0.5 + 0.5 * np.sqrt(bvx * bvx + bvy * bvy) / (sp.ball_speed_max
+                                                                  * sp.ball_decay)
+        max_rand = kick_rand * (power / sp.maxpower) * (pos_rate + speed_rate) * ok
+        shape = np.broadcast_shapes(np.shape(ax), np.shape(max_rand))
+        r = max_rand * _uniform(rng, shape)
+        t = math.pi * (2.0 * _uniform(rng, shape) - 1.0)
+        ax = ax + r * np.cos(t)
+        ay = ay + r * np.sin(t)
+    return ax, ay
+
+
+# ----------------------------------------------------------------------------- tackle
+
+def _tackle_rel(player, ball):
+    dx = ball.pos[..., 0] - player.pos[..., 0]
+    dy = ball.pos[..., 1] - player.pos[..., 1]
+    c, s = np.cos(player.body), np.sin(player.body)
+    return dx * c + dy * s, -dx * s + dy * c  # rotated by -body
+
+
+def _tackle_fail(rx, ry, sp, foul):
+    tackle_dist = np.where(rx > 0.0, sp.tackle_dist, sp.tackle_back_dist)
+    exponent = np.where(np.asarray(foul, dtype=bool), sp.foul_exponent, sp.tackle_exponent)
+    possible = np.abs(tackle_dist) > 1.0e-5
+    safe = np.where(possible, tackle_dist, 1.0)
+    fail = (np.abs(rx) / safe) ** exponent + (np.abs(ry) / sp.tackle_width) ** exponent
+    return np.where(possible, fail, np.inf)
+
+
+def tackle_probability(player: PlayerState, ball: BallState,
+                       sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                       foul: _ArrayLike = False) -> _Array:
+    """Success probability of a tackle (``Player::tackle``): with the ball at (x, y) in the
+    body frame, fail = (|x| / tackle_dist)^e + (|y| / tackle_width)^e (tackle_back_dist when
+    x <= 0; no chance when that distance is <= 1e-5, e.g. the default 0); success = 1 - fail
+    when fail < 1, else 0. e = tackle_exponent, or foul_exponent where ``foul`` is true (a
+    ``(tackle dir on)`` while an opponent has the ball kickable)."""
+    rx, ry = _tackle_rel(player, ball)
+    fail = _tackle_fail(rx, ry, sp, foul)
+    return np.where(fail < 1.0, 1.0 - fail, 0.0)
+
+
+def tackle_accel(player: PlayerState, ball: BallState, direction: _ArrayLike,
+                 sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                 ptype: PlayerType = DEFAULT_PLAYER_TYPE,
+                 rng: np.random.Generator | None = None,
+                 foul: _ArrayLike = False) -> _Array:
+    """The ball acceleration (..., 2) of a *successful* v12+ tackle (``Player::tackle``):
+    angle (radians, relative to the body) clipped to [minmoment, maxmoment];
+    |accel| = (max_back_tackle_power + (max_tackle_power - max_back_tackle_power)
+    * (1 - |angle|/pi)) * tackle_power_rate * (1 - 0.5 * |angle of the ball from the body|/pi)
+    along body + angle; with ``rng`` the noise of length U(0, kick_rand * tackle_rand_factor *
+    (pos_rate + speed_rate)), pos_rate = 0.5 + 0.5 * success probability. Draw success
+    yourself with ``tackle_probability``; a failed tackle does not touch the ball."""
+    ang = np.clip(np.asarray(direction, dtype=float), sp.minmoment, sp.maxmoment)
+    rx, ry = _tackle_rel(player, ball)
+    eff = ((sp.max_back_tackle_power
+            + (sp.max_tackle_power - sp.max_back_tackle_power) * (1.0 - np.abs(ang) / math.pi))
+           * sp.tackle_power_rate)
+    eff = eff * (1.0 - 0.5 * np.abs(_th(rx, ry)) / math.pi)
+    a = ang + player.body
+    ax, ay = eff * np.cos(a), eff * np.sin(a)
+    if rng is not None:
+        fail = np.minimum(_tackle_fail(rx, ry, sp, foul), 1.0)
+        pos_rate = 0.5 + 0.5 * (1.0 - fail)
+        bspeed = np.sqrt(ball.vel[..., 0] ** 2 + ball.vel[..., 1] ** 2)
+        speed_rate = 0.5 + 0.5 * bspeed / (sp.ball_speed_max * sp.ball_decay)
+        max_rand = ptype.kick_rand * sp.tackle_rand_factor * (pos_rate + speed_rate)
+        shape = np.broadcast_shapes(np.shape(ax), np.shape(max_rand))
+        r = max_rand * _uniform(rng, shape)
+        t = math.pi * (2.0 * _uniform(rng, shape) - 1.0)
+        ax, ay = ax + r * np.cos(t), ay + r * np.sin(t)
+    return _xy(ax, ay)
+
+
+# ----------------------------------------------------------------------------- stamina
+
+def update_stamina(player: PlayerState, sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                   ptype: PlayerType = DEFAULT_PLAYER_TYPE) -> PlayerState:
+    """End-of-cycle stamina model, ``Player::updateStamina``: recovery -= recover_dec (>=
+    recover_min) when stamina <= recover_dec_thr * stamina_max; effort -= effort_dec (>=
+    effort_min of the type) when stamina <= effort_dec_thr * stamina_max; effort +=
+    effort_inc (<= effort_max) when stamina >= effort_inc_thr * stamina_max; then stamina +=
+    min(recovery * stamina_inc_max, stamina_max - stamina, capacity) and capacity -= that
+    (capacity limits only when server stamina_capacity >= 0)."""
+    st, rec, eff, cap = _update_stamina(player.stamina, player.recovery, player.effort,
+                                        player.capacity, sp, ptype)
+    return _new_player(player.pos, player.vel, player.body, st, eff, rec, cap)
+
+
+def _update_stamina(st, rec, eff, cap, sp, ptype):
+    smax = sp.stamina_max
+    low = st <= sp.recover_dec_thr * smax
+    if np.any(low):
+        rec = np.where(low & (rec > sp.recover_min), rec - sp.recover_dec, rec)
+        rec = np.where(low & (rec < sp.recover_min), sp.recover_min, rec)
+    emin, emax = ptype.effort_min, ptype.effort_max
+    low = st <= sp.effort_dec_thr * smax
+    if np.any(low):
+        eff = np.where(low & (eff > emin), eff - sp.effort_dec, eff)
+        eff = np.where(low & (eff < emin), emin, eff)
+    high = (st >= sp.effort_inc_thr * smax) & (eff < emax)
+    if np.any(high):
+        eff = np.where(high, np.minimum(eff + sp.effort_inc, emax), eff)
+    inc = np.minimum(rec * ptype.stamina_inc_max, smax - st)
+    if sp.stamina_capacity >= 0.0:
+        inc = np.minimum(inc, cap)
+    st = np.minimum(st + inc, smax)
+    if sp.stamina_capacity >= 0.0:
+        cap = np.maximum(cap - inc, 0.0)
+    return st, rec, eff, cap
+
+
+# ----------------------------------------------------------------------------- movement
+
+def _inc(px, py, vx, vy, ax, ay, max_accel, max_speed, rand, decay, rng):
+    """``MPObject::_inc`` without posts and wind. Returns px, py, vx, vy (new arrays)."""
+    a2 = ax * ax + ay * ay
+    over = a2 > max_accel * max_accel
+    if np.any(over):  # where over, a2 > max_accel^2 >= 0, so the maximum() changes nothing
+        scale = np.where(over, max_accel / np.sqrt(np.maximum(a2, 1e-300)), 1.0)
+        ax, ay = ax * scale, ay * scale
+    vx = vx + ax
+    vy = vy + ay
+    s2 = vx * vx + vy * vy
+    over = s2 > max_speed * max_speed
+    if np.any(over):
+        over &= a2 > 0.0  # capped only when accelerated
+        if np.any(over):
+            scale = np.where(over, max_speed / np.sqrt(np.maximum(s2, 1e-300)), 1.0)
+            vx, vy = vx * scale, vy * scale
+            s2 = vx * vx + vy * vy
+    if rng is not None and rand > 0.0:
+        r = rand * np.sqrt(s2) * _uniform(rng, vx.shape)
+        t = math.pi * (2.0 * _uniform(rng, vx.shape) - 1.0)
+        vx = vx + r * np.cos(t)
+        vy = vy + r * np.sin(t)
+    return px + vx, py + vy, vx * decay, vy * decay
+
+
+def _collision_pos(ax, ay, bx, by, half, rng):
+    """``Stadium::calcCollisionPos``: both objects moved apart from their midpoint to
+    (size_a + size_b)/2 + EPS each (then grown by 0.01 % while still overlapping)."""
+    mx = (ax + bx) / 2.0
+    my = (ay + by) / 2.0
+    max_, may = ax - mx, ay - my
+    mbx, mby = bx - mx, by - my
+    ra = np.sqrt(max_ * max_ + may * may)
+    rb = np.sqrt(mbx * mbx + mby * mby)
+    same = ((ax == bx) & (ay == by)) | ((ra < EPS) & (rb < EPS))
+    length = half + EPS
+    fa = length / np.maximum(ra, EPS)
+    fb = length / np.maximum(rb, EPS)
+    max_, may, mbx, mby = max_ * fa, may * fa, mbx * fb, mby * fb
+    if np.any(same):
+        ang = (math.pi * (2.0 * _uniform(rng, same.shape) - 1.0) if rng is not None
+               else np.zeros(same.shape))
+        ca, sa = length * np.cos(ang), length * np.sin(ang)
+        max_, may = np.where(same, ca, max_), np.where(same, sa, may)
+        mbx, mby = np.where(same, -ca, mbx), np.where(same, -sa, mby)
+    pax, pay, pbx, pby = mx + max_, my + may, mx + mbx, my + mby
+    dist2 = (2.0 * half) ** 2
+    for _ in range(10):
+        close = (pax - pbx) ** 2 + (pay - pby) ** 2 < dist2
+        if not np.any(close):
+            break
+        ra = np.sqrt(max_ * max_ + may * may)
+        rb = np.sqrt(mbx * mbx + mby * mby)
+        fa = np.where(close, ra * 1.0001 / np.maximum(ra, EPS), 1.0)
+        fb = np.where(close, rb * 1.0001 / np.maximum(rb, EPS), 1.0)
+        max_, may, mbx, mby = max_ * fa, may * fa, mbx * fb, mby * fb
+        pax, pay, pbx, pby = mx + max_, my + may, mx + mbx, my + mby
+    return pax, pay, pbx, pby
+
+
+def _collisions(xs, ys, vxs, vys, sizes, rng):
+    """``Stadium::collisions`` in play_on for objects 0 (the ball) .. M-1 (players), all 1-D
+    arrays of one length. Modifies the lists in place."""
+    m = len(xs)
+    pairs = [(0, j) for j in range(1, m)] + [(i, j) for i in range(1, m) for j in range(i + 1, m)]
+    n = xs[0].shape[0]
+    collided = [np.zeros(n, dtype=bool) for _ in range(m)]
+    for _ in range(10):  # max_loop
+        sx = [np.zeros(n) for _ in range(m)]
+        sy = [np.zeros(n) for _ in range(m)]
+        cnt = [np.zeros(n) for _ in range(m)]
+        col_any = False
+        for a, b in pairs:
+            limit = sizes[a] + sizes[b]
+            col = (xs[a] - xs[b]) ** 2 + (ys[a] - ys[b]) ** 2 < limit * limit
+            if not np.any(col):
+                continue
+            col_any = True
+            pax, pay, pbx, pby = _collision_pos(xs[a], ys[a], xs[b], ys[b], 0.5 * limit, rng)
+            for k, px, py in ((a, pax, pay), (b, pbx, pby)):
+                sx[k] += np.where(col, px, 0.0)
+                sy[k] += np.where(col, py, 0.0)
+                cnt[k] += col
+        if not col_any:
+            break
+        for k in range(m):
+            hit = cnt[k] > 0
+            c = np.where(hit, cnt[k], 1.0)
+            xs[k] = np.where(hit, sx[k] / c, xs[k])
+            ys[k] = np.where(hit, sy[k] / c, ys[k])
+            collided[k] |= hit
+    for k in range(m):
+        f = np.where(collided[k], -0.1, 1.0)  # MPObject::updateCollisionVel
+        vxs[k] = vxs[k] * f
+        vys[k] = vys[k] * f
+
+
+def _resolve_collisions(bx, by, bvx, bvy, players_xy, sp, ptypes, shape, rng):
+    """Find overlapping states cheaply, run the exact collision loop only on those."""
+    limit2 = [(np.broadcast_to(pt.player_size, shape) + sp.ball_size) ** 2 for pt in ptypes]
+    hit = np.zeros(shape, dtype=bool)
+    for (px, py, _, _), l2 in zip(players_xy, limit2):
+        hit |= (bx - px) ** 2 + (by - py) ** 2 < l2
+    for i in range(len(players_xy)):
+        for j in range(i + 1, len(players_xy)):
+            pi, pj = players_xy[i], players_xy[j]
+            lim = (np.broadcast_to(ptypes[i].player_size, shape)
+                   + np.broadcast_to(ptypes[j].player_size, shape))
+            hit |= (pi[0] - pj[0]) ** 2 + (pi[1] - pj[1]) ** 2 < lim * lim
+    if not np.any(hit):
+        return bx, by, bvx, bvy, players_xy
+    idx = np.flatnonzero(hit)
+
+    def sub(a):
+        return np.broadcast_to(a, shape).reshape(-1)[idx]
+
+    xs = [sub(bx)] + [sub(p[0]) for p in players_xy]
+    ys = [sub(by)] + [sub(p[1]) for p in players_xy]
+    vxs = [sub(bvx)] + [sub(p[2]) for p in players_xy]
+    vys = [sub(bvy)] + [sub(p[3]) for p in players_xy]
+    sizes = [np.full(idx.shape, sp.ball_size)] + [sub(pt.player_size) for pt in ptypes]
+    _collisions(xs, ys, vxs, vys, sizes, rng)
+
+    def put(a, v):
+        out = np.array(np.broadcast_to(a, shape), dtype=float)  # copy
+        out.reshape(-1)[idx] = v
+        return out
+
+    bx, by, bvx, bvy = put(bx, xs[0]), put(by, ys[0]), put(bvx, vxs[0]), put(bvy, vys[0])
+    players_xy = [(put(p[0], xs[k + 1]), put(p[1], ys[k + 1]), put(p[2], vxs[k + 1]),
+                   put(p[3], vys[k + 1])) for k, p in enumerate(players_xy)]
+    return bx, by, bvx, bvy, players_xy
+
+
+def _own(a: _ArrayLike, shape: tuple[int, ...]) -> _Array:
+    """``a`` with the batch shape: as is when it has it, else a broadcast copy."""
+    a = np.asarray(a, dtype=float)
+    return a if a.shape == shape else np.array(np.broadcast_to(a, shape))
+
+
+def step_players(players: Sequence[PlayerState], ptypes: Sequence[PlayerType], ball: BallState,
+                 player_accels: Sequence[_ArrayLike], ball_accel: _ArrayLike,
+                 sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                 rng: np.random.Generator | None = None
+                 ) -> tuple[list[PlayerState], BallState]:
+    """One simulation cycle for several players (e.g. dribbler and defender) and the ball,
+    after the commands (``Stadium::step`` from ``incMovableObjects`` on):
+
+    for each object ``MPObject::_inc``: accel capped at player_accel_max / ball_accel_max,
+    vel += accel, speed capped at player_speed_max (type) / ball_speed_max (only when
+    accelerated), noise (player_rand / ball_rand; ``rng=None`` off), pos += vel, vel *= decay;
+    then ``Stadium::collisions`` (play_on: overlapping ball-player and player-player pairs are
+    pushed apart from their midpoint, repeated up to 10 times; every object that collided gets
+    vel *= -0.1); then ``Player::updateStamina``.
+
+    ``players`` carry the stamina *after* the commands (use ``dash_accel``'s stamina, or
+    ``apply_commands``); ``player_accels[i]`` (..., 2) is the dash acceleration of player i,
+    ``ball_accel`` (..., 2) the sum of kick/tackle accelerations. All batches broadcast to one
+    shape, which the results have."""
+    if len(players) != len(ptypes) or len(players) != len(player_accels):
+        raise ValueError(f"step_players: {len(players)} players, {len(ptypes)} player types and "
+                         f"{len(player_accels)} accelerations: need one of each per player")
+    if len(players) == 0:
+        raise ValueError("step_players: no players given")
+    paccs = [_vec(f"player_accels[{i}]", a) for i, a in enumerate(player_accels)]
+    bacc = _vec("ball_accel", ball_accel)
+    shapes = [ball.batch_shape, bacc.shape[:-1]]
+    for p, pt, a in zip(players, ptypes, paccs):
+        shapes += [p.batch_shape, a.shape[:-1], np.shape(pt.player_size), np.shape(pt.player_decay)]
+    try:
+        shape = np.broadcast_shapes(*shapes)
+    except ValueError as exc:
+        raise ValueError(f"step_players: batch shapes do not broadcast: {exc}") from None
+
+    def full(a: _Array) -> _Array:  # a read-only broadcast view; nothing is written in place
+        return a if a.shape == shape else np.broadcast_to(a, shape)
+
+    bx, by, bvx, bvy = _inc(full(ball.pos[..., 0]), full(ball.pos[..., 1]),
+                            full(ball.vel[..., 0]), full(ball.vel[..., 1]), bacc[..., 0],
+                            bacc[..., 1], sp.ball_accel_max, sp.ball_speed_max, sp.ball_rand,
+                            sp.ball_decay, rng)
+    moved = []
+    for p, pt, a in zip(players, ptypes, paccs):
+        moved.append(_inc(full(p.pos[..., 0]), full(p.pos[..., 1]), full(p.vel[..., 0]),
+                          full(p.vel[..., 1]), a[..., 0], a[..., 1], sp.player_accel_max,
+                          pt.player_speed_max, sp.player_rand, pt.player_decay, rng))
+    bx, by, bvx, bvy, moved = _resolve_collisions(bx, by, bvx, bvy, moved, sp, ptypes, shape, rng)
+    out = []
+    for p, pt, (px, py, vx, vy) in zip(players, ptypes, moved):
+        st, rec, eff, cap = _update_stamina(p.stamina, p.recovery, p.effort, p.capacity, sp, pt)
+        out.append(_new_player(_xy(px, py), _xy(vx, vy), _own(p.body, shape), _own(st, shape),
+                               _own(eff, shape), _own(rec, shape), _own(cap, shape)))
+    return out, _new_ball(_xy(bx, by), _xy(bvx, bvy))
+
+
+def step(player: PlayerState, ball: BallState, player_accel: _ArrayLike, ball_accel: _ArrayLike,
+         sp: ServerParams = DEFAULT_SERVER_PARAMS, ptype: PlayerType = DEFAULT_PLAYER_TYPE,
+         rng: np.random.Generator | None = None) -> tuple[PlayerState, BallState]:
+    """``step_players`` for one player and the ball: returns (player, ball) one cycle later."""
+    players, ball = step_players([player], [ptype], ball, [player_accel], ball_accel, sp, rng)
+    return players[0], ball
+
+
+class _Gather:
+    """Pick the batch elements ``idx`` (flat indices into ``work``) of arrays that broadcast
+    to ``work``, without materialising the broadcast (one flat index per source shape)."""
+
+    def __init__(self, idx: _Array, work: tuple[int, ...]) -> None:
+        self.coords = np.unravel_index(idx, work)
+        self.ndim = len(work)
+        self.flat: dict[tuple[int, ...], _Array] = {}
+
+    def __call__(self, a: _ArrayLike) -> _Array:
+        a = np.asarray(a, dtype=float)
+        if a.ndim == 0:
+            return a
+        flat = self.flat.get(a.shape)
+        if flat is None:
+            own = self.coords[self.ndim - a.ndim:]
+            own = tuple(c if n > 1 else 0 for c, n in zip(own, a.shape))
+            flat = self.flat[a.shape] = np.ravel_multi_index(own, a.shape)
+        return a.reshape(-1).take(flat)
+
+
+def apply_commands(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1: _ArrayLike,
+                   arg2: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                   ptype: PlayerType = DEFAULT_PLAYER_TYPE,
+                   rng: np.random.Generator | None = None) -> tuple[PlayerState, BallState]:
+    """One cycle with one body command per state, for a batch of mixed candidate commands.
+
+    ``kind`` (int array): ``KIND_NONE`` 0, ``KIND_DASH`` 1 (arg1 = power, arg2 = direction),
+    ``KIND_TURN`` 2 (arg1 = moment), ``KIND_KICK`` 3 (arg1 = power, arg2 = direction);
+    directions and moments in radians relative to the body. The command is applied as the
+    server does (``dash_accel``, ``turn_angle``, ``kick_accel``; a kick of a ball out of reach
+    does nothing) and the cycle is run with ``step``. ``kind``, ``arg1``, ``arg2`` broadcast
+    against the states: for B states and C candidates pass ``player[:, None]``,
+    ``ball[:, None]`` and (B, C) command arrays; the results have shape (B, C)."""
+    kind = np.asarray(kind)
+    if not np.issubdtype(kind.dtype, np.integer):
+        raise ValueError(f"apply_commands: kind must be integers 0..3, got dtype {kind.dtype}")
+    if kind.size and (kind.min() < KIND_NONE or kind.max() > KIND_KICK):
+        raise ValueError("apply_commands: kind must be 0 (none), 1 (dash), 2 (turn) or 3 (kick)")
+    arg1 = np.asarray(arg1, dtype=float)
+    arg2 = np.asarray(arg2, dtype=float)
+    try:
+        shape = np.broadcast_shapes(player.batch_shape, ball.batch_shape, kind.shape,
+                                    arg1.shape, arg2.shape,
+                                    *(np.shape(v) for v in vars(ptype).values()))
+    except ValueError as exc:
+        raise ValueError(f"apply_commands: shapes do not broadcast: {exc}") from None
+    work = shape if shape else (1,)
+    kinds = np.broadcast_to(kind, work).reshape(-1)
+    paccel = np.zeros(work + (2,))
+    baccel = np.zeros(work + (2,))
+    body = np.array(np.broadcast_to(player.body, work), dtype=float)
+    stamina = np.array(np.broadcast_to(player.stamina, work), dtype=float)
+    flat_pacc, flat_bacc = paccel.reshape(-1, 2), baccel.reshape(-1, 2)
+    flat_body, flat_stamina = body.reshape(-1), stamina.reshape(-1)
+
+    # each command is computed only for the states that chose it
+    for k in (KIND_DASH, KIND_TURN, KIND_KICK):
+        idx = np.flatnonzero(kinds == k)
+        if idx.size == 0:
+            continue
+        g = _Gather(idx, work)
+
+        pbody = g(player.body)
+        if k == KIND_DASH:
+            p, d = normalize_dash(g(arg1), g(arg2), sp)
+            ax, ay, st = _dash_xy(pbody, g(player.stamina), g(player.effort), p, d,
+                                  g(ptype.extra_stamina), g(ptype.dash_power_rate), sp)
+            flat_pacc[idx, 0], flat_pacc[idx, 1], flat_stamina[idx] = ax, ay, st
+        elif k == KIND_TURN:
+            vx, vy = g(player.vel[..., 0]), g(player.vel[..., 1])
+            moment = np.clip(g(arg1), sp.minmoment, sp.maxmoment)
+            turn = _turn(moment, np.sqrt(vx * vx + vy * vy), g(ptype.inertia_moment), sp, rng)
+            flat_body[idx] = normalize_angle(pbody + turn)
+        else:
+            power = np.clip(g(arg1), sp.minpower, sp.maxpower)
+            direction = np.clip(g(arg2), sp.minmoment, sp.maxmoment)
+            ax, ay = _kick_xy(g(player.pos[..., 0]), g(player.pos[..., 1]), pbody,
+                              g(ball.pos[..., 0]), g(ball.pos[..., 1]), g(ball.vel[..., 0]),
+                              g(ball.vel[..., 1]), power, direction, g(ptype.player_size),
+                              g(ptype.kickable_margin), g(ptype.kick_power_rate),
+                              g(ptype.kick_rand), sp, rng)
+            flat_bacc[idx, 0], flat_bacc[idx, 1] = ax, ay
+    if not shape:
+        paccel, baccel, body, stamina = paccel[0], baccel[0], body[0], stamina[0]
+    moved = _new_player(player.pos, player.vel, body, stamina, player.effort, player.recovery,
+                        player.capacity)
+    return step(moved, ball, paccel, baccel, sp, ptype, rng)
+
+
+def ball_trajectory(ball: BallState, n_cycles: int,
+                    sp: ServerParams = DEFAULT_SERVER_PARAMS) -> tuple[_Array, _Array]:
+    """Noise-free positions and velocities of a free ball for cycles 1..n_cycles (no kick, no
+    collision): pos_k = pos + vel * (1 - decay^k) / (1 - decay), vel_k = vel * decay^k.
+    Returns two arrays of shape (n_cycles, ..., 2)."""
+    if int(n_cycles) != n_cycles or n_cycles < 0:
+        raise ValueError(
+            f"ball_trajectory: n_cycles must be a non-negative integer, got {n_cycles}")
+    k = np.arange(1, int(n_cycles) + 1, dtype=float).reshape((-1,) + (1,) * ball.pos.ndim)
+    dk = sp.ball_decay ** k
+    pos = ball.pos + ball.vel * (1.0 - dk) / (1.0 - sp.ball_decay)
+    return pos, ball.vel * dk
+
+
+# ----------------------------------------------------------------------------- field
+
+def in_field(pos: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAMS) -> _Array:
+    """Whether the ball is in play (``TouchRef::analyseImpl``): out once |x| > 52.5 +
+    ball_size or |y| > 34 + ball_size (the whole ball beyond the line). ``pos`` (..., 2)."""
+    pos = _vec("pos", pos)
+    return ((np.abs(pos[..., 0]) <= sp.pitch_half_length + sp.ball_size)
+            & (np.abs(pos[..., 1]) <= sp.pitch_half_width + sp.ball_size))
+
+
+def goal_crossed(prev_pos: _ArrayLike, pos: _ArrayLike,
+                 sp: ServerParams = DEFAULT_SERVER_PARAMS) -> _Array:
+    """``Referee::crossGoalLine`` for both goals: +1 where the ball moving from ``prev_pos``
+    to ``pos`` crossed x = +(52.5 + ball_size) between the posts (|y at the line| <=
+    goal_width/2 + goal_post_radius), -1 for the goal at -x, 0 otherwise (int array)."""
+    prev = _vec("prev_pos", prev_pos)
+    pos = _vec("pos", pos)
+    line = sp.pitch_half_length + sp.ball_size
+    mouth = sp.goal_half_width + sp.goal_post_radius
+    x0, y0, x1, y1 = prev[..., 0], prev[..., 1], pos[..., 0], pos[..., 1]
+    dx = x1 - x0
+    moving = dx != 0.0
+    grad = (y1 - y0) / np.where(moving, dx, 1.0)
+    offset = y0 - grad * x0
+    side = np.sign(x1)
+    y_at_line = grad * (side * line) + offset
+    ok = (moving & (np.abs(x1) > line) & (np.abs(x0) <= line)
+          & ~((np.abs(y0) > mouth) & (np.abs(x0) > sp.pitch_half_length))
+          & (np.abs(y_at_line) <= mouth))
+    return np.where(ok, side, 0.0).astype(int)
