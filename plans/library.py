@@ -11,7 +11,7 @@ from typing import Sequence
 import numpy as np
 
 from .errors import PlanError
-from .model import TrajectoryPlan
+from .model import PlanValues, TrajectoryPlan
 from .triangulation import Triangulation, triangulation_for
 
 
@@ -61,10 +61,10 @@ class PlanLibrary:
 
     def blend_tables(self, obstacle_xy, method: str = "idw") -> np.ndarray:
         """Blended node tables (m, n, 5) for (m, 2) obstacle positions: accel, cos/sin body_dir,
-        cos/sin ball_dir per node, the angles blended as unit vectors and renormalised."""
+        cos/sin ball_dir per node, the angles blended as unit vectors (sums, not renormalised,
+        so that interpolating a blended table equals interpolating over cells and nodes at once)."""
         idx, w = self.cell_triangulation.weights(obstacle_xy, method)   # (m, 3)
-        t = np.einsum("mk,mknf->mnf", w, self._tables[idx])
-        return _normalise(t)
+        return np.einsum("mk,mknf->mnf", w, self._tables[idx])
 
     def blend_arrays(self, obstacle_xy, method: str = "idw") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Blended node values for (m, 2) obstacle positions: accel, body_dir, ball_dir, (m, n) each."""
@@ -72,25 +72,25 @@ class PlanLibrary:
         return t[..., 0], np.arctan2(t[..., 2], t[..., 1]), np.arctan2(t[..., 4], t[..., 3])
 
     def blend(self, obstacle_xy, method: str = "idw") -> TrajectoryPlan:
-        """The plan for one obstacle field position (2,): blend of its triangle's three plans."""
+        """The plan for one obstacle field position (2,): blend of its triangle's three plans.
+
+        Its angles are the blended unit vectors' directions; querying it equals `query`."""
         ox, oy = np.asarray(obstacle_xy, dtype=float).reshape(2)
         (i, j, k), (wi, wj, wk) = self.cell_triangulation.weights_one(float(ox), float(oy), method)
         if wi == 1.0:
             return self.plans[i]
         tb = self._tables
-        t = _normalise(wi * tb[i] + wj * tb[j] + wk * tb[k])
-        return TrajectoryPlan._from_table(self.node_triangulation, t)
+        return TrajectoryPlan._from_table(self.node_triangulation, wi * tb[i] + wj * tb[j] + wk * tb[k])
 
-
-def _normalise(t: np.ndarray) -> np.ndarray:
-    """Scale the (cos, sin) pairs of node tables (..., n, 5) back to unit length, in place.
-
-    A pair that sums to zero (opposite directions of equal weight) stays (0, 0): no preferred
-    direction; it reads as direction 0 and adds nothing when interpolated further."""
-    cs = t[..., 1:].reshape(t.shape[:-1] + (2, 2))
-    cs /= np.maximum(np.sqrt((cs * cs).sum(axis=-1, keepdims=True)), 1e-12)
-    t[..., 1:] = cs.reshape(t.shape[:-1] + (4,))
-    return t
+    def query(self, obstacle_xy, points, method: str = "idw") -> PlanValues:
+        """Blend and query in one pass for m obstacles (m, 2) and m plan-frame points (m, 2):
+        the sum over the obstacle's three cells and the point's three nodes of both weights
+        times the node values (angles as unit vectors). Equals ``blend(o).query(p)`` row by row."""
+        ci, cw = self.cell_triangulation.weights(obstacle_xy, method)     # (m, 3) cells
+        ni, nw = self.node_triangulation.weights(points, method)          # (m, 3) nodes
+        v = self._tables[ci[:, :, None], ni[:, None, :]]                  # (m, 3, 3, 5)
+        s = np.einsum("mc,mn,mcnf->mf", cw, nw, v)
+        return PlanValues(s[:, 0], np.arctan2(s[:, 2], s[:, 1]), np.arctan2(s[:, 4], s[:, 3]))
 
 
 __all__ = ["PlanLibrary"]

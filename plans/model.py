@@ -66,7 +66,8 @@ class TrajectoryPlan:
 
     @classmethod
     def _from_table(cls, tri: Triangulation, table: np.ndarray) -> "TrajectoryPlan":
-        """A plan from a node table (n, 5) of unit-vector angles (a library blend): no checks."""
+        """A plan from a node table (n, 5) (a library blend; its angle vectors are weighted sums
+        of unit vectors, not renormalised): no checks."""
         plan = cls._trusted(tri, table[:, 0], np.arctan2(table[:, 2], table[:, 1]),
                             np.arctan2(table[:, 4], table[:, 3]))
         plan._table = table

@@ -205,3 +205,14 @@ def test_frames_round_trip_and_axis():
     a = np.array([0.3, -2.0, 3.0])
     np.testing.assert_allclose(plans.wrap_angle(plans.angle_plan_to_field(
         plans.angle_field_to_plan(a, o), o) - a), 0, atol=1e-12)
+
+
+def test_library_query_equals_blend_then_query():
+    lib = _library()
+    rng = np.random.default_rng(5)
+    obs = rng.uniform([-40, -30], [40, 30], (50, 2))
+    pts = rng.uniform([-13, -8], [8, 8], (50, 2))
+    got = lib.query(obs, pts)
+    for i in range(50):
+        one = lib.blend(obs[i]).query_one(*pts[i])
+        assert one == pytest.approx((got.accel[i], got.body_dir[i], got.ball_dir[i]), abs=1e-12)

@@ -1,0 +1,49 @@
+"""Benchmarks of the physics model and the dribble skill. Run: python tests/bench/bench_dribble.py
+
+Targets: `decide` for one state median < 200 us, p99 < 1 ms; `decide_batch` for 10,000 states
+< 100 ms; a physics step for 10,000 states < 5 ms.
+"""
+from __future__ import annotations
+
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+from _timing import measure, report  # noqa: E402
+
+from agent import physics  # noqa: E402
+from agent.physics import BallState, PlayerState  # noqa: E402
+from agent.skills.dribble import DribbleBatch, DribbleSkill, DribbleState  # noqa: E402
+
+
+def states(n: int, rng: np.random.Generator) -> list[DribbleState]:
+    out = []
+    for _ in range(n):
+        me = rng.uniform([-40, -25], [40, 25])
+        out.append(DribbleState(me, rng.uniform(-0.3, 0.5, 2), rng.uniform(-3, 3), 8000.0,
+                                me + rng.uniform(-0.9, 0.9, 2), rng.uniform(-0.5, 0.5, 2),
+                                me + rng.uniform([-2, -6], [10, 6]), rng.uniform(-0.3, 0.3, 2)))
+    return out
+
+
+def main() -> None:
+    rng = np.random.default_rng(0)
+    skill = DribbleSkill()
+    one = states(200, rng)
+    it = iter(range(10 ** 9))
+    report("decide, 1 state", measure(lambda: skill.decide(one[next(it) % 200]), 2000), 200)
+    big = DribbleBatch.of(states(10_000, rng))
+    report("decide_batch, 10,000 states", measure(lambda: skill.decide_batch(big), 10, 2), 100_000, "ms")
+    p = PlayerState.create(big.self_pos, big.self_vel, big.body_dir, big.stamina)
+    b = BallState.create(big.ball_pos, big.ball_vel)
+    acc = rng.uniform(-0.5, 0.5, (10_000, 2))
+    report("physics.step, 10,000 states", measure(lambda: physics.step(p, b, acc, acc * 0.1), 50, 5), 5_000, "ms")
+    kind = rng.integers(0, 4, 10_000)
+    report("physics.apply_commands, 10,000 states",
+           measure(lambda: physics.apply_commands(p, b, kind, 50.0, 0.3), 50, 5), None, "ms")
+
+
+if __name__ == "__main__":
+    main()
