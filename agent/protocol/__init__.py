@@ -3,6 +3,9 @@
 * :func:`parse` (one message's text -> a :class:`Message`), :class:`ProtocolError`.
 * :func:`decode_datagram` / :func:`encode_datagram` / :func:`encode_commands`: the UDP
   framing (NUL terminator, at most :data:`MAX_DATAGRAM_BYTES`), no socket.
+* :class:`PlayerSession`: the player's protocol state machine (init/reconnect/bye bytes,
+  datagram -> messages, malformed input logged once per kind); :mod:`agent.connection` gives
+  it a socket.
 
 Angles in messages are radians (converted from the wire's degrees by the parser); params are
 raw wire values. See :mod:`agent.protocol.messages` for every kind and its units.
@@ -36,6 +39,7 @@ from agent.protocol.messages import (
     WarningReply,
 )
 from agent.protocol.parser import MAX_MESSAGE_CHARS, parse, parse_look
+from agent.protocol.session import ERROR_MEANINGS, PlayerSession, explain_error
 from agent.protocol.wire import (
     MAX_DATAGRAM_BYTES,
     decode_datagram,
@@ -44,7 +48,7 @@ from agent.protocol.wire import (
 )
 
 __all__ = [
-    "MAX_DATAGRAM_BYTES", "MAX_MESSAGE_CHARS", "ChangePlayerType", "CoachInit", "ErrorReply",
+    "ERROR_MEANINGS", "PlayerSession", "explain_error", "MAX_DATAGRAM_BYTES", "MAX_MESSAGE_CHARS", "ChangePlayerType", "CoachInit", "ErrorReply",
     "GlobalObject", "Hear", "Init", "Message", "OkReply", "ParamValue", "PlayerParam",
     "PlayerType", "ProtocolError", "Reconnect", "Score", "See", "SeeGlobal", "SeenBall",
     "SeenClose", "SeenLandmark", "SeenLine", "SeenPlayer", "SenseBody", "ServerParam", "Think",
