@@ -1,0 +1,320 @@
+"""Simulated dribbles: one dribbler, the ball and one defender on rcssserver 19's physics.
+
+The dribbler is driven by the *same* `DribbleSkill.decide_batch` that plays online, so a plan
+is scored by the controller that will use it. Rollouts are batched over individuals x start
+states: every cycle is one `decide_batch`, one vectorised defender decision and one
+`agent.physics.step_players` for all rollouts still running.
+
+The defender tries to win the ball (the paper: "one who tries to harden the dribbling"): it
+runs to the earliest point of the ball's predicted path it can reach (turning first when the
+point is more than ``turn_threshold`` off its body, else dashing at full power towards it),
+kicks the ball away as soon as it is kickable, and tackles when the tackle's success
+probability reaches ``tackle_threshold`` (a failed tackle freezes it for tackle_cycles).
+
+A rollout ends as:
+
+- ``SUCCESS``: dribbler and ball both ``pass_distance`` past the defender along the plan axis
+  (from the obstacle's start towards the opponent goal), the ball within ``control_distance``;
+- ``LOST``: the defender kicked or tackled the ball, or the ball left the field;
+- ``TIMEOUT``: neither within ``cycles``.
+
+Noise is off by default (``seed=None``), which makes a rollout a pure function of the plan and
+the start state: the GA then compares plans on equal terms. ``seed`` switches the server's
+noise on (`agent.physics` noise model), as `offline.evaluate` does.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from plans import PlanLibrary, TrajectoryPlan
+from plans.frames import frame_angle, plan_to_field
+
+from agent import physics
+from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
+from agent.physics import KIND_DASH, KIND_KICK, KIND_TURN, BallState, PlayerState
+from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill
+
+SUCCESS, LOST, TIMEOUT = 1, 2, 3
+OUTCOMES = {SUCCESS: "success", LOST: "lost", TIMEOUT: "timeout"}
+LOST_KICK, LOST_TACKLE, LOST_OUT = 1, 2, 3
+LOSS_CAUSES = {LOST_KICK: "defender kick", LOST_TACKLE: "defender tackle", LOST_OUT: "ball out"}
+_FIELD_MARGIN = 1.0   # start states are kept this far inside the lines (metres)
+
+
+@dataclass(frozen=True)
+class StartStates:
+    """S start states in the plan frame of the obstacle (obstacle at the origin, +x to goal).
+
+    ``self_pos`` (S, 2) m, ``speed`` (S,) m/cycle along +x, ``ball_offset`` (S, 2) ball
+    position relative to the dribbler, m. The body faces +x."""
+
+    self_pos: np.ndarray
+    speed: np.ndarray
+    ball_offset: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.speed)
+
+
+def paper_starts(lateral=(-3.0, -1.0, 1.0, 3.0), speeds=(0.2, 0.4), behind: float = 12.0) -> StartStates:
+    """The paper's starts (Fig. 2): dribbler ``behind`` m before the obstacle (x = -12) at
+    several lateral offsets and speeds (0.4 m/cycle = the paper's 4 m/s), ball at the feet."""
+    ys, vs = np.meshgrid(np.asarray(lateral, float), np.asarray(speeds, float), indexing="ij")
+    n = ys.size
+    pos = np.stack([np.full(n, -behind), ys.ravel()], axis=1)
+    return StartStates(pos, vs.ravel(), np.tile([0.5, 0.0], (n, 1)))
+
+
+def held_out_starts(n: int = 24, seed: int = 2024) -> StartStates:
+    """Start states the GA never sees: random distance 7-13 m, lateral -4..4 m, speed 0-0.5
+    m/cycle, ball 0.3-0.8 m ahead at up to +-40 deg (a fixed seed: the same set every time)."""
+    rng = np.random.default_rng(seed)
+    dist = rng.uniform(7.0, 13.0, n)
+    lat = rng.uniform(-4.0, 4.0, n)
+    ang = np.radians(rng.uniform(-40, 40, n))
+    r = rng.uniform(0.3, 0.8, n)
+    return StartStates(np.stack([-dist, lat], axis=1), rng.uniform(0.0, 0.5, n),
+                       np.stack([r * np.cos(ang), r * np.sin(ang)], axis=1))
+
+
+@dataclass(frozen=True)
+class RolloutConfig:
+    """Rollout settings. Distances in metres, probabilities in [0, 1]."""
+
+    cycles: int = 80
+    pass_distance: float = 2.0
+    control_distance: float = 2.0
+    tackle_threshold: float = 0.7
+    turn_threshold: float = math.radians(20)
+    intercept_horizon: int = 30
+    defender_type: PlayerType = DEFAULT_PLAYER_TYPE
+
+    def __post_init__(self) -> None:
+        if self.cycles < 1:
+            raise ValueError("RolloutConfig.cycles must be at least 1")
+        if not 0.0 <= self.tackle_threshold <= 1.0:
+            raise ValueError("RolloutConfig.tackle_threshold must be in [0, 1]")
+
+
+@dataclass
+class RolloutResult:
+    """Per rollout (R,): outcome (SUCCESS, LOST, TIMEOUT), loss cause (LOST_* or 0), cycles
+    used, stamina spent, progress (m the ball advanced along the plan axis); and the traces
+    (T+1, R, 2) of dribbler, defender and ball when recorded."""
+
+    outcome: np.ndarray
+    cause: np.ndarray
+    cycles: np.ndarray
+    stamina_spent: np.ndarray
+    progress: np.ndarray
+    traces: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def success(self) -> np.ndarray:
+        return self.outcome == SUCCESS
+
+
+def start_arrays(starts: StartStates, obstacle_xy, sp: ServerParams = DEFAULT_SERVER_PARAMS):
+    """Field-frame dribbler position (S, 2), velocity (S, 2), body (S,), ball position (S, 2)
+    for starts in the plan frame of an obstacle at ``obstacle_xy`` (2,). Positions are kept
+    inside the field (``_FIELD_MARGIN`` from the lines)."""
+    ob = np.asarray(obstacle_xy, float).reshape(2)
+    th = float(frame_angle(ob))
+    u = np.array([math.cos(th), math.sin(th)])
+    me = plan_to_field(starts.self_pos, ob)
+    ball = plan_to_field(starts.self_pos + starts.ball_offset, ob)
+    lim = np.array([sp.pitch_half_length - _FIELD_MARGIN, sp.pitch_half_width - _FIELD_MARGIN])
+    shift = np.clip(me, -lim, lim) - me                  # dribbler inside ...
+    shift += np.clip(ball + shift, -lim, lim) - (ball + shift)   # ... and the ball too
+    return me + shift, starts.speed[:, None] * u, np.full(len(starts), th), ball + shift
+
+
+class Simulator:
+    """Runs batched rollouts of a `DribbleSkill` against the defender."""
+
+    def __init__(self, skill: DribbleSkill | None = None, config: RolloutConfig = RolloutConfig(),
+                 server: ServerParams = DEFAULT_SERVER_PARAMS) -> None:
+        self.skill = skill or DribbleSkill()
+        self.config = config
+        self.server = server
+
+    def run(self, obstacle_xy, starts: StartStates, tables: np.ndarray | None = None,
+            seed: int | None = None, record: bool = False) -> RolloutResult:
+        """Rollouts for every (plan, start): ``tables`` (P, n, 5) node tables (one plan per
+        individual; None: the skill's library) -> R = P * S rollouts, index p * S + s."""
+        cfg, sp = self.config, self.server
+        pt, dt = self.skill.player_type, cfg.defender_type
+        rng = None if seed is None else np.random.default_rng(seed)
+        P = 1 if tables is None else len(tables)
+        S = len(starts)
+        R = P * S
+        me0, vel0, body0, ball0 = start_arrays(starts, obstacle_xy, sp)
+        ob = np.asarray(obstacle_xy, float).reshape(2)
+        th = float(frame_angle(ob))
+        axis = np.array([math.cos(th), math.sin(th)])
+        table_index = np.repeat(np.arange(P), S)
+
+        me = PlayerState.create(np.tile(me0, (P, 1)), np.tile(vel0, (P, 1)), np.tile(body0, P),
+                                sp=sp, ptype=pt)
+        to_me = np.arctan2(me0[:, 1] - ob[1], me0[:, 0] - ob[0])
+        de = PlayerState.create(np.tile(ob, (R, 1)), np.zeros((R, 2)), np.tile(to_me, P),
+                                sp=sp, ptype=dt)
+        ball = BallState.create(np.tile(ball0, (P, 1)), np.tile(vel0, (P, 1)))
+        frozen = np.zeros(R, dtype=int)                   # defender tackle lock
+
+        outcome = np.zeros(R, dtype=int)
+        cause = np.zeros(R, dtype=int)
+        cycles = np.full(R, cfg.cycles)
+        stamina0 = me.stamina.copy()
+        spent = np.zeros(R)
+        ball_start = ball.pos @ axis
+        progress = np.zeros(R)
+        traces = {k: np.full((cfg.cycles + 1, R, 2), np.nan) for k in ("self", "defender", "ball")} \
+            if record else {}
+        active = np.arange(R)
+        d_area = dt.player_size + dt.kickable_margin + sp.ball_size
+
+        for t in range(cfg.cycles + 1):
+            if record:
+                traces["self"][t, active] = me.pos
+                traces["defender"][t, active] = de.pos
+                traces["ball"][t, active] = ball.pos
+            # --- referee: end rollouts that are decided
+            gap_b = (ball.pos - de.pos) @ axis
+            gap_s = (me.pos - de.pos) @ axis
+            near = np.hypot(*(ball.pos - me.pos).T) <= cfg.control_distance
+            won = (gap_b >= cfg.pass_distance) & (gap_s >= cfg.pass_distance) & near
+            out = ~physics.in_field(ball.pos, sp)
+            d_kick = (np.hypot(*(ball.pos - de.pos).T) <= d_area) & (frozen == 0)
+            p_tackle = physics.tackle_probability(de, ball, sp)
+            try_tackle = (p_tackle >= cfg.tackle_threshold) & (frozen == 0) & ~d_kick
+            if rng is None:
+                tackled = try_tackle
+            else:
+                tackled = try_tackle & (rng.random(len(active)) < p_tackle)
+            frozen = np.where(try_tackle & ~tackled, sp.tackle_cycles, np.maximum(frozen - 1, 0))
+            lost = out | d_kick | tackled
+            done = won | lost
+            if t == cfg.cycles:
+                done[:] = True
+            if done.any():
+                idx = active[done]
+                outcome[idx] = np.where(won[done], SUCCESS, np.where(lost[done], LOST, TIMEOUT))
+                cause[idx] = np.where(lost[done], np.where(out[done], LOST_OUT,
+                                      np.where(d_kick[done], LOST_KICK, LOST_TACKLE)), 0)
+                cycles[idx] = t
+                spent[idx] = stamina0[idx] - me.stamina[done]
+                progress[idx] = ball.pos[done] @ axis - ball_start[idx]
+                keep = ~done
+                active = active[keep]
+                if active.size == 0:
+                    break
+                me, de, ball, frozen = me[keep], de[keep], ball[keep], frozen[keep]
+            # --- dribbler: the online skill
+            batch = DribbleBatch(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel,
+                                 de.pos, de.vel)
+            dec = self.skill.decide_batch(batch, tables, table_index[active] if tables is not None
+                                          else None, effort=me.effort)
+            me, m_acc, b_acc = command_effects(me, ball, dec.kind, dec.arg1, dec.arg2, sp, pt, rng)
+            # --- defender
+            de, d_acc = self._defender(de, ball, frozen, rng)
+            (me, de), ball = physics.step_players([me, de], [pt, dt], ball, [m_acc, d_acc], b_acc,
+                                                  sp, rng)
+        return RolloutResult(outcome, cause, cycles, spent, progress, traces)
+
+    def _defender(self, de: PlayerState, ball: BallState, frozen: np.ndarray,
+                  rng: np.random.Generator | None) -> tuple[PlayerState, np.ndarray]:
+        """The defender's command effects: to the earliest reachable point of the ball's path."""
+        cfg, sp, dt = self.config, self.server, self.config.defender_type
+        H = cfg.intercept_horizon
+        bpos, _ = physics.ball_trajectory(ball, H, sp)                        # (H, R, 2)
+        reach = self.skill._reach(dt, dt.effort_max, H)[1:]                  # (H,)
+        area = dt.player_size + dt.kickable_margin + sp.ball_size
+        d = np.hypot(*(bpos - de.pos[None]).transpose(2, 0, 1))              # (H, R)
+        can = d <= reach[:, None] + area
+        k = np.where(can.any(axis=0), can.argmax(axis=0), H - 1)
+        target = bpos[k, np.arange(len(k))]
+        rel = target - de.pos
+        ang = physics.normalize_angle(np.arctan2(rel[:, 1], rel[:, 0]) - de.body)
+        far = np.hypot(rel[:, 0], rel[:, 1]) > area
+        turn = (np.abs(ang) > cfg.turn_threshold) & far
+        kind = np.where(frozen > 0, 0, np.where(turn, KIND_TURN, KIND_DASH))
+        moment = ang * (1.0 + dt.inertia_moment * np.hypot(de.vel[:, 0], de.vel[:, 1]))
+        a1 = np.where(turn, moment, 100.0)
+        de, acc, _ = command_effects(de, ball, kind, a1, np.where(turn, 0.0, ang), sp, dt, rng)
+        return de, acc
+
+
+def command_effects(player: PlayerState, ball: BallState, kind, arg1, arg2,
+                    sp: ServerParams = DEFAULT_SERVER_PARAMS, ptype: PlayerType = DEFAULT_PLAYER_TYPE,
+                    rng: np.random.Generator | None = None) -> tuple[PlayerState, np.ndarray, np.ndarray]:
+    """What one body command per state does before the cycle's movement, as the server
+    applies it: the player after a turn (body) and dash (stamina), its dash acceleration
+    (B, 2) and the kick's ball acceleration (B, 2). ``kind`` as in `physics.apply_commands`."""
+    kind = np.asarray(kind)
+    is_dash, is_turn, is_kick = kind == KIND_DASH, kind == KIND_TURN, kind == KIND_KICK
+    dash = physics.dash_accel(player, np.where(is_dash, arg1, 0.0), np.where(is_dash, arg2, 0.0),
+                              sp, ptype)
+    turn = physics.turn_angle(np.where(is_turn, arg1, 0.0), player.speed, sp, ptype,
+                              rng if is_turn.any() else None)
+    body = np.where(is_turn, physics.normalize_angle(player.body + turn), player.body)
+    kick = physics.kick_accel(player, ball, np.where(is_kick, arg1, 0.0), np.where(is_kick, arg2, 0.0),
+                              sp, ptype, rng if is_kick.any() else None)
+    kick = np.where(is_kick[:, None], kick, 0.0)
+    acc = np.where(is_dash[:, None], dash.accel, 0.0)
+    return player.replace(body=body, stamina=np.where(is_dash, dash.stamina, player.stamina)), acc, kick
+
+
+def rollout_score(result: RolloutResult, n_plans: int, n_starts: int, cycles: int) -> np.ndarray:
+    """Fitness per plan (P,) from its S rollouts, higher is better: success rate first
+    (a success scores 1 + 0.25 * the fraction of cycles left), then progress (a failure scores
+    up to 0.3 for the metres the ball advanced, 12 m = full)."""
+    succ = result.outcome == SUCCESS
+    speed_bonus = 0.25 * (1.0 - result.cycles / cycles)
+    partial = 0.3 * np.clip(result.progress / 12.0, 0.0, 1.0)
+    per = np.where(succ, 1.0 + speed_bonus, partial)
+    return per.reshape(n_plans, n_starts).mean(axis=1)
+
+
+def genome_tables(genomes: np.ndarray) -> np.ndarray:
+    """Node tables (P, n, 5) of genomes (P, n, 3) = accel, body_dir, ball_dir (radians)."""
+    g = np.asarray(genomes, float)
+    return np.stack([g[..., 0], np.cos(g[..., 1]), np.sin(g[..., 1]),
+                     np.cos(g[..., 2]), np.sin(g[..., 2])], axis=-1)
+
+
+class RolloutFitness:
+    """The ``rollout`` fitness of a cell: genomes (P, n, 3) -> (P,) by `rollout_score`."""
+
+    def __init__(self, nodes: np.ndarray, obstacle_xy, starts: StartStates | None = None,
+                 config: RolloutConfig = RolloutConfig(), params: DribbleParams = DribbleParams(),
+                 seed: int | None = None) -> None:
+        nodes = np.asarray(nodes, float)
+        dummy = TrajectoryPlan(nodes, np.ones(len(nodes)), np.zeros(len(nodes)), np.zeros(len(nodes)))
+        self.skill = DribbleSkill(PlanLibrary([obstacle_xy], [dummy]), params)
+        self.sim = Simulator(self.skill, config)
+        self.obstacle_xy = np.asarray(obstacle_xy, float)
+        self.starts = starts or paper_starts()
+        self.seed = seed
+
+    def __call__(self, genomes: np.ndarray) -> np.ndarray:
+        g = np.asarray(genomes, float)
+        res = self.sim.run(self.obstacle_xy, self.starts, genome_tables(g), seed=self.seed)
+        return rollout_score(res, len(g), len(self.starts), self.sim.config.cycles)
+
+
+def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles: int = 80,
+                         starts: str = "paper", noise: bool = False, **params) -> RolloutFitness:
+    """The factory `offline.fitness.make_fitness` calls for ``rollout`` and ``mixed``.
+
+    ``cycles``: rollout length; ``starts``: ``"paper"`` (8 starts at x = -12) or ``"held_out"``;
+    ``noise``: server noise on with ``seed`` (off by default: a pure, comparable fitness);
+    other keywords are `DribbleParams` fields."""
+    st = paper_starts() if starts == "paper" else held_out_starts()
+    if starts not in ("paper", "held_out"):
+        raise ValueError(f"rollout starts must be 'paper' or 'held_out', not {starts!r}")
+    return RolloutFitness(nodes, obstacle_xy, st, RolloutConfig(cycles=cycles), DribbleParams(**params),
+                          seed=(seed if noise else None))
