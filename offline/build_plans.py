@@ -491,7 +491,7 @@ def _parser() -> argparse.ArgumentParser:
                          "(x in [-45, 45], y in [-28, 28] m unless the config says otherwise); "
                          "default 7x5")
     ap.add_argument("--generations", type=int, metavar="N",
-                    help="generation count per cell (Table I: 1000)")
+                    help="generation count per cell (default 1000, Table I)")
     ap.add_argument("--population", type=int, metavar="N", help="population size (default 50)")
     ap.add_argument("--selection", choices=SELECTIONS,
                     help="parent selection: roulette wheel (Table I), rank, stochastic universal "
@@ -506,7 +506,7 @@ def _parser() -> argparse.ArgumentParser:
                          "1 runs in this process; ignored with --dask")
     ap.add_argument("--dask", metavar="ADDRESS",
                     help="run the cells on the Dask cluster whose scheduler is at ADDRESS "
-                         "(e.g. tcp://10.0.0.5:8786; needs the 'dask' extra)")
+                         "(e.g. tcp://scheduler-host:8786; needs the 'dask' extra)")
     ap.add_argument("--config", metavar="FILE",
                     help="YAML file of GA, fitness and grid parameters (unknown keys are an error)")
     ap.add_argument("--out", metavar="FILE", default=DEFAULT_OUT,
