@@ -8,6 +8,8 @@ states: every cycle is one `decide_batch`, one vectorised defender decision and 
 The defender tries to win the ball (the paper: "one who tries to harden the dribbling"): it
 runs to the earliest point of the ball's predicted path it can reach (turning first when the
 point is more than ``turn_threshold`` off its body, else dashing at full power towards it),
+predicting from the ball as it was ``reaction_delay`` cycles ago (a real player sees every
+second cycle and acts a cycle late; 0 makes it omniscient),
 kicks the ball away as soon as it is kickable, and tackles when the tackle's success
 probability reaches ``tackle_threshold`` (a failed tackle freezes it for tackle_cycles).
 
@@ -87,7 +89,8 @@ class RolloutConfig:
     cycles: int = 80
     pass_distance: float = 2.0
     control_distance: float = 2.0
-    tackle_threshold: float = 0.7
+    tackle_threshold: float = 0.8
+    reaction_delay: int = 2
     turn_threshold: float = math.radians(20)
     intercept_horizon: int = 30
     defender_type: PlayerType = DEFAULT_PLAYER_TYPE
@@ -95,6 +98,8 @@ class RolloutConfig:
     def __post_init__(self) -> None:
         if self.cycles < 1:
             raise ValueError("RolloutConfig.cycles must be at least 1")
+        if self.reaction_delay < 0:
+            raise ValueError("RolloutConfig.reaction_delay must be >= 0")
         if not 0.0 <= self.tackle_threshold <= 1.0:
             raise ValueError("RolloutConfig.tackle_threshold must be in [0, 1]")
 
@@ -175,6 +180,7 @@ class Simulator:
         traces = {k: np.full((cfg.cycles + 1, R, 2), np.nan) for k in ("self", "defender", "ball")} \
             if record else {}
         active = np.arange(R)
+        seen = [ball] * (cfg.reaction_delay + 1)           # the defender's view: ball k cycles ago
         d_area = dt.player_size + dt.kickable_margin + sp.ball_size
 
         for t in range(cfg.cycles + 1):
@@ -213,6 +219,7 @@ class Simulator:
                 if active.size == 0:
                     break
                 me, de, ball, frozen = me[keep], de[keep], ball[keep], frozen[keep]
+                seen = [b[keep] for b in seen]
             # --- dribbler: the online skill
             batch = DribbleBatch(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel,
                                  de.pos, de.vel)
@@ -220,17 +227,20 @@ class Simulator:
                                           else None, effort=me.effort)
             me, m_acc, b_acc = command_effects(me, ball, dec.kind, dec.arg1, dec.arg2, sp, pt, rng)
             # --- defender
-            de, d_acc = self._defender(de, ball, frozen, rng)
+            de, d_acc = self._defender(de, seen[0], ball, frozen, rng)
             (me, de), ball = physics.step_players([me, de], [pt, dt], ball, [m_acc, d_acc], b_acc,
                                                   sp, rng)
+            seen = seen[1:] + [ball]
         return RolloutResult(outcome, cause, cycles, spent, progress, traces)
 
-    def _defender(self, de: PlayerState, ball: BallState, frozen: np.ndarray,
+    def _defender(self, de: PlayerState, seen: BallState, ball: BallState, frozen: np.ndarray,
                   rng: np.random.Generator | None) -> tuple[PlayerState, np.ndarray]:
-        """The defender's command effects: to the earliest reachable point of the ball's path."""
+        """The defender's command effects: to the earliest reachable point of the path of the
+        ball as it saw it (``seen``, reaction_delay cycles old); ``ball`` is the true ball."""
         cfg, sp, dt = self.config, self.server, self.config.defender_type
         H = cfg.intercept_horizon
-        bpos, _ = physics.ball_trajectory(ball, H, sp)                        # (H, R, 2)
+        bpos, _ = physics.ball_trajectory(seen, H + self.config.reaction_delay, sp)
+        bpos = bpos[self.config.reaction_delay:]                               # (H, R, 2) from now
         reach = self.skill._reach(dt, dt.effort_max, H)[1:]                  # (H,)
         area = dt.player_size + dt.kickable_margin + sp.ball_size
         d = np.hypot(*(bpos - de.pos[None]).transpose(2, 0, 1))              # (H, R)

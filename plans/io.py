@@ -254,6 +254,12 @@ def dumps(doc: dict, header: str = "") -> str:
     return lines + body
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def _write(path, doc: dict, header: str) -> None:
     target = Path(path)
     text = dumps(doc, header)
@@ -264,6 +270,7 @@ def _write(path, doc: dict, header: str) -> None:
             f.write(text)
             f.flush()
             os.fsync(f.fileno())
+        os.chmod(tmp, 0o666 & ~_umask())          # mkstemp makes 0600; a plan file is shared
         os.replace(tmp, target)
     except BaseException:
         try:

@@ -1,0 +1,151 @@
+"""``python -m offline.evaluate``: simulated dribbles against the defender, from held-out starts.
+
+Compares, on the same obstacle positions and start states (`offline.simulate.held_out_starts`:
+a fixed set the GA never sees), with the server's noise on:
+
+- ``seed``: the hand-designed seed plan (`plans.seed_plan`);
+- ``library``: the evolved library (``--library``, default the shipped one);
+- ``straight``: a straight-dribble baseline, no plan: the same skill with every node saying
+  "body towards the goal, ball straight ahead, full dash" and no danger term (kick ahead and run).
+
+Writes a Markdown table and a CSV: success rate with its 95% Wilson interval, mean cycles of
+the successful dribbles with a 95% t interval, and the causes of the failures.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import sys
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+import plans
+from plans import PlanError, PlanLibrary
+
+from agent.skills.dribble import DribbleParams, DribbleSkill
+
+from .simulate import (LOSS_CAUSES, LOST, SUCCESS, TIMEOUT, RolloutConfig, RolloutResult,
+                       Simulator, held_out_starts)
+from .stats import mean_interval, wilson_interval
+
+DEFAULT_OBSTACLES = [(x, y) for x in (-30.0, -10.0, 10.0, 30.0) for y in (-20.0, 0.0, 20.0)]
+
+
+@dataclass
+class Row:
+    """One controller's results over all trials."""
+
+    name: str
+    trials: int
+    successes: int
+    success_low: float
+    success_high: float
+    cycles_mean: float
+    cycles_low: float
+    cycles_high: float
+    causes: dict[str, int]
+
+    @property
+    def success_rate(self) -> float:
+        return self.successes / self.trials if self.trials else float("nan")
+
+
+def straight_skill(params: DribbleParams = DribbleParams()) -> DribbleSkill:
+    """The no-plan baseline: straight towards the goal, ball ahead, full dash, no danger term."""
+    seed = plans.seed_plan()
+    n = len(seed)
+    plan = seed.with_values(np.ones(n), np.zeros(n), np.zeros(n), {"source": "straight baseline"})
+    return DribbleSkill(plan, replace(params, w_danger=0.0))
+
+
+def summarise(name: str, results: list[RolloutResult]) -> Row:
+    """A table row from the rollouts of one controller."""
+    outcome = np.concatenate([r.outcome for r in results])
+    cause = np.concatenate([r.cause for r in results])
+    cycles = np.concatenate([r.cycles for r in results])
+    n, k = len(outcome), int((outcome == SUCCESS).sum())
+    lo, hi = wilson_interval(k, n)
+    m, clo, chi = mean_interval(cycles[outcome == SUCCESS], lower=0.0)
+    causes = {label: int(((outcome == LOST) & (cause == c)).sum()) for c, label in LOSS_CAUSES.items()}
+    causes["timeout"] = int((outcome == TIMEOUT).sum())
+    return Row(name, n, k, lo, hi, m, clo, chi, causes)
+
+
+def evaluate(controllers: dict[str, DribbleSkill], obstacles, n_starts: int = 24,
+             seed: int = 7, config: RolloutConfig = RolloutConfig()) -> list[Row]:
+    """Run every controller from the same held-out starts at every obstacle position."""
+    starts = held_out_starts(n_starts)
+    rows = []
+    for name, skill in controllers.items():
+        sim = Simulator(skill, config)
+        results = [sim.run(ob, starts, seed=seed + i) for i, ob in enumerate(obstacles)]
+        rows.append(summarise(name, results))
+    return rows
+
+
+def _fmt(v: float, spec: str = ".1f") -> str:
+    return "-" if v != v else format(v, spec)
+
+
+def markdown(rows: list[Row]) -> str:
+    """The results as a Markdown table."""
+    causes = list(rows[0].causes) if rows else []
+    head = ["controller", "trials", "success rate (95% CI)", "mean cycles of successes (95% CI)"] + causes
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        cells = [r.name, str(r.trials),
+                 f"{r.success_rate:.1%} ({r.success_low:.1%}-{r.success_high:.1%})",
+                 f"{_fmt(r.cycles_mean)} ({_fmt(r.cycles_low)}-{_fmt(r.cycles_high)})"]
+        cells += [str(r.causes[c]) for c in causes]
+        out.append("| " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+def to_csv(rows: list[Row]) -> str:
+    """The results as CSV text."""
+    buf = io.StringIO()
+    causes = list(rows[0].causes) if rows else []
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["controller", "trials", "successes", "success_rate", "success_low", "success_high",
+                "cycles_mean", "cycles_low", "cycles_high"] + causes)
+    for r in rows:
+        w.writerow([r.name, r.trials, r.successes, f"{r.success_rate:.4f}", f"{r.success_low:.4f}",
+                    f"{r.success_high:.4f}", f"{r.cycles_mean:.2f}", f"{r.cycles_low:.2f}",
+                    f"{r.cycles_high:.2f}"] + [r.causes[c] for c in causes])
+    return buf.getvalue()
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m offline.evaluate", description=__doc__.splitlines()[0])
+    ap.add_argument("--library", default=None, help="evolved library YAML (default: the shipped one)")
+    ap.add_argument("--starts", type=int, default=24, help="held-out start states per obstacle (default 24)")
+    ap.add_argument("--seed", type=int, default=7, help="noise seed (default 7)")
+    ap.add_argument("--out", default=None, help="folder for results.md and results.csv (default: print)")
+    args = ap.parse_args(argv)
+    if args.starts < 1:
+        ap.error("--starts must be at least 1")
+    try:
+        lib = plans.load_library(args.library) if args.library else plans.default_library()
+    except PlanError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    obstacles = [tuple(o) for o in lib.obstacle_positions] if len(lib) > 1 else DEFAULT_OBSTACLES
+    controllers = {"seed plan": DribbleSkill(plans.seed_plan()), "evolved library": DribbleSkill(lib),
+                   "straight (no plan)": straight_skill()}
+    rows = evaluate(controllers, obstacles, args.starts, args.seed)
+    md, text = markdown(rows), to_csv(rows)
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "results.md").write_text(md)
+        (out / "results.csv").write_text(text)
+        print(f"wrote {out / 'results.md'} and {out / 'results.csv'}")
+    print(md, end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

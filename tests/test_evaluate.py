@@ -1,0 +1,54 @@
+"""Evaluation statistics on synthetic cases with known answers, and the command."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from offline.evaluate import main, markdown, summarise, to_csv
+from offline.simulate import LOST, LOST_KICK, LOST_TACKLE, SUCCESS, TIMEOUT, RolloutResult
+from offline.stats import mean_interval, wilson_interval
+
+
+def test_wilson_interval_known_values():
+    assert wilson_interval(5, 10) == pytest.approx((0.2366, 0.7634), abs=1e-4)
+    lo, hi = wilson_interval(0, 10)
+    assert lo == 0.0 and hi == pytest.approx(0.2775, abs=1e-4)
+    assert wilson_interval(10, 10)[1] == pytest.approx(1.0)
+    lo, hi = wilson_interval(30, 100, confidence=0.99)
+    assert lo < 0.3 < hi and hi - lo > wilson_interval(30, 100)[1] - wilson_interval(30, 100)[0]
+
+
+def test_mean_interval_known_values():
+    m, lo, hi = mean_interval([1, 2, 3, 4, 5])
+    assert m == 3.0
+    assert (lo, hi) == pytest.approx((3 - 1.9632, 3 + 1.9632), abs=1e-3)
+    assert np.isnan(mean_interval([])[0])
+
+
+def test_summarise_counts_outcomes_and_causes():
+    r = RolloutResult(np.array([SUCCESS, SUCCESS, LOST, LOST, LOST, TIMEOUT]),
+                      np.array([0, 0, LOST_KICK, LOST_TACKLE, LOST_TACKLE, 0]),
+                      np.array([20, 30, 5, 6, 7, 80]), np.zeros(6), np.zeros(6))
+    row = summarise("x", [r, r])
+    assert row.trials == 12 and row.successes == 4
+    assert row.success_rate == pytest.approx(1 / 3)
+    assert row.cycles_mean == pytest.approx(25.0)
+    assert row.causes == {"defender kick": 2, "defender tackle": 4, "ball out": 0, "timeout": 2}
+    md = markdown([row])
+    assert "| x | 12 | 33.3% (" in md
+    assert to_csv([row]).splitlines()[1].startswith("x,12,4,0.3333")
+
+
+def test_evaluate_command_writes_table(tmp_path, capsys):
+    assert main(["--starts", "2", "--out", str(tmp_path)]) == 0
+    text = (tmp_path / "results.md").read_text()
+    for name in ("seed plan", "evolved library", "straight (no plan)"):
+        assert name in text
+    assert (tmp_path / "results.csv").read_text().count("\n") == 4
+
+
+def test_evaluate_bad_library_is_a_clear_error(tmp_path, capsys):
+    bad = tmp_path / "lib.yaml"
+    bad.write_text("format: 1\nkind: library\ncells: []\n")
+    assert main(["--library", str(bad)]) == 1
+    assert "cells: must be a non-empty list" in capsys.readouterr().err
