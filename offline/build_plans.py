@@ -480,6 +480,12 @@ class BuildError(RuntimeError):
 
 # ---------------------------------------------------------------- command line
 
+#: The build's default generation count. Table I's 1000 generations with the rollout fitness
+#: (about 0.2 s a generation) would take an hour for the 7x5 grid on 2 cores; this keeps the
+#: default build within 10 minutes. `offline.ga.GAConfig` keeps Table I's 1000.
+BUILD_GENERATIONS = 60
+
+
 def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="python -m offline.build_plans",
@@ -491,7 +497,9 @@ def _parser() -> argparse.ArgumentParser:
                          "(x in [-45, 45], y in [-28, 28] m unless the config says otherwise); "
                          "default 7x5")
     ap.add_argument("--generations", type=int, metavar="N",
-                    help="generation count per cell (default 1000, Table I)")
+                    help=f"generation count per cell (default {BUILD_GENERATIONS}: the rollout "
+                         "fitness fits the whole grid in 10 minutes on 2 cores; Table I's 1000 "
+                         "with --generations 1000)")
     ap.add_argument("--population", type=int, metavar="N", help="population size (default 50)")
     ap.add_argument("--selection", choices=SELECTIONS,
                     help="parent selection: roulette wheel (Table I), rank, stochastic universal "
@@ -524,6 +532,7 @@ def settings_from_args(args: argparse.Namespace) -> BuildConfig:
              "population_size": args.population, "selection": args.selection,
              "fitness": args.fitness, "seed": args.seed}
     values.update({k: v for k, v in flags.items() if v is not None})
+    values.setdefault("generations", BUILD_GENERATIONS)
     return build_config(values)
 
 
