@@ -38,6 +38,7 @@ from agent import physics
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.physics import KIND_DASH, KIND_KICK, KIND_TURN, BallState, PlayerState
 from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill
+from agent.skills.intercept import go_to, intercept
 
 SUCCESS, LOST, TIMEOUT = 1, 2, 3
 OUTCOMES = {SUCCESS: "success", LOST: "lost", TIMEOUT: "timeout"}
@@ -238,23 +239,14 @@ class Simulator:
         """The defender's command effects: to the earliest reachable point of the path of the
         ball as it saw it (``seen``, reaction_delay cycles old); ``ball`` is the true ball."""
         cfg, sp, dt = self.config, self.server, self.config.defender_type
-        H = cfg.intercept_horizon
-        bpos, _ = physics.ball_trajectory(seen, H + self.config.reaction_delay, sp)
-        bpos = bpos[self.config.reaction_delay:]                               # (H, R, 2) from now
-        reach = self.skill._reach(dt, dt.effort_max, H)[1:]                  # (H,)
-        area = dt.player_size + dt.kickable_margin + sp.ball_size
-        d = np.hypot(*(bpos - de.pos[None]).transpose(2, 0, 1))              # (H, R)
-        can = d <= reach[:, None] + area
-        k = np.where(can.any(axis=0), can.argmax(axis=0), H - 1)
-        target = bpos[k, np.arange(len(k))]
-        rel = target - de.pos
-        ang = physics.normalize_angle(np.arctan2(rel[:, 1], rel[:, 0]) - de.body)
-        far = np.hypot(rel[:, 0], rel[:, 1]) > area
-        turn = (np.abs(ang) > cfg.turn_threshold) & far
-        kind = np.where(frozen > 0, 0, np.where(turn, KIND_TURN, KIND_DASH))
-        moment = ang * (1.0 + dt.inertia_moment * np.hypot(de.vel[:, 0], de.vel[:, 1]))
-        a1 = np.where(turn, moment, 100.0)
-        de, acc, _ = command_effects(de, ball, kind, a1, np.where(turn, 0.0, ang), sp, dt, rng)
+        delay = cfg.reaction_delay
+        now = BallState(*physics.ball_trajectory(seen, delay, sp)) if delay else seen
+        if delay:
+            now = BallState(now.pos[-1], now.vel[-1])
+        _, target = intercept(de.pos, now, dt, cfg.intercept_horizon, sp)
+        kind, a1, a2 = go_to(de.pos, de.vel, de.body, target, dt, cfg.turn_threshold, arrive=0.0)
+        kind = np.where(frozen > 0, 0, kind)
+        de, acc, _ = command_effects(de, ball, kind, a1, a2, sp, dt, rng)
         return de, acc
 
 
