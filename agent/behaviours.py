@@ -1,0 +1,260 @@
+"""What a player does each cycle, by play mode: the team behaviour around the dribble skill.
+
+`Brain.decide(world)` returns the cycle's commands: exactly one body command (move, dash,
+turn, kick, catch), plus a turn_neck and, when the view width should change, a change_view.
+Our frame: every player attacks +x (the world model mirrors the right side); ``move``
+coordinates are the server's own-side ones, which are the same thing.
+
+- before kick-off and after a goal: ``move`` to the formation position once, then face the ball;
+- play_on, ball kickable: the goalie catches a ball in its penalty area; in shooting range
+  (``shoot_distance`` from the goal) shoot at the far post side; with an opponent within the
+  plan's reach dribble past it with the plan skill; otherwise dribble on with the same skill
+  (its plan is read far from any obstacle: straight and fast);
+- play_on, ball not kickable: the teammate who reaches the ball first (by the physics model's
+  reach bound) intercepts it, the others hold their formation position (shifted with the ball);
+  the goalie guards the goal mouth;
+- set plays: our kick-off, kick-in, corner, goal kick, free kicks: the nearest player goes to
+  the ball and kicks it forward; theirs: everyone holds formation, keeping 9.15 m off the ball.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent.commands import Catch, ChangeView, Command, Dash, Kick, Move, Turn, TurnNeck
+from agent.physics import KIND_DASH, KIND_TURN, BallState
+from agent.skills.dribble import DribbleSkill, DribbleState
+from agent.skills.intercept import go_to, intercept
+from agent.world import WorldModel
+
+#: 4-4-2 kick-off positions (own half, our frame), by uniform number; 1 is the goalie.
+FORMATION = {1: (-50.0, 0.0), 2: (-36.0, -20.0), 3: (-38.0, -7.0), 4: (-38.0, 7.0),
+             5: (-36.0, 20.0), 6: (-22.0, -22.0), 7: (-24.0, -8.0), 8: (-24.0, 8.0),
+             9: (-22.0, 22.0), 10: (-8.0, -6.0), 11: (-8.0, 6.0)}
+GOAL = np.array([52.5, 0.0])
+OWN_GOAL = np.array([-52.5, 0.0])
+#: play modes that are a fault of the side they name (the other side gets the ball)
+FAULT_MODES = ("offside", "foul_charge", "foul_push", "foul_multiple_attack", "foul_ballout",
+               "back_pass", "free_kick_fault", "catch_fault", "illegal_defense")
+STOP_MODES = ("before_kick_off", "time_over", "first_half_over", "pause", "human_judge")
+
+
+@dataclass(frozen=True)
+class BrainParams:
+    """Team-behaviour knobs (metres unless said)."""
+
+    shoot_distance: float = 20.0     # shoot when the goal centre is nearer than this
+    dribble_reach: float = 14.0      # an opponent nearer than this to the ball is the obstacle
+    free_space_ahead: float = 25.0   # the virtual obstacle ahead when no opponent is near
+    set_play_kick_power: float = 70.0
+    formation_ball_shift: float = 0.5   # formation x follows the ball by this fraction
+    low_stamina: float = 3500.0      # below: holding players dash at half power
+
+
+def ball_owner_is_us(world: WorldModel) -> bool | None:
+    """Whose ball the current set play is: True ours, False theirs, None no set play side."""
+    mode = world.play_mode
+    side = world.play_mode_side()
+    if side is None:
+        return None
+    ours = side == "our"
+    return (not ours) if mode.rsplit("_", 1)[0] in FAULT_MODES else ours
+
+
+class Brain:
+    """The per-cycle decision of one player (the world model does the seeing)."""
+
+    def __init__(self, skill: DribbleSkill, params: BrainParams = BrainParams(),
+                 goalie: bool = False) -> None:
+        self.skill = skill
+        self.params = params
+        self.goalie = goalie
+        self._moved_for: tuple[str, int] | None = None
+        self.last_action = ""
+
+    # ------------------------------------------------------------------ entry
+
+    def decide(self, world: WorldModel) -> list[Command]:
+        """The commands of this cycle (one body command first)."""
+        body = self._body(world)
+        out = [body]
+        neck = self._neck(world)
+        if neck is not None:
+            out.append(neck)
+        want = "narrow" if self.last_action in ("dribble", "shoot") else "normal"
+        if world.me.view_width != want and world.sense is not None:
+            out.append(ChangeView(want))
+        return out
+
+    # ------------------------------------------------------------------ body
+
+    def _body(self, world: WorldModel) -> Command:
+        mode = world.play_mode
+        unum = world.unum or 1
+        if mode in STOP_MODES or mode.startswith("goal_l") or mode.startswith("goal_r"):
+            key = (mode, world.score_ours + world.score_theirs)
+            home = FORMATION.get(unum, FORMATION[11])
+            if self._moved_for != key or np.hypot(*(world.me.pos - home)) > 1.0:
+                self._moved_for = key
+                self.last_action = "move"
+                return Move(*home)
+            return self._face_ball(world)
+        ball = world.ball
+        if ball is None or ball.conf < 0.05:
+            self.last_action = "search"
+            return Turn(math.radians(60))
+        owner = ball_owner_is_us(world)
+        if mode == "play_on" or mode == "drop_ball" or owner is True:
+            return self._attack(world, set_play=(mode != "play_on" and owner is True))
+        return self._hold(world, keep_off_ball=True)
+
+    def _attack(self, world: WorldModel, set_play: bool) -> Command:
+        me, ball, pt, sp = world.me, world.ball, world.player_type, world.server_params
+        rel = ball.pos - me.pos
+        dist = float(np.hypot(*rel))
+        kickable = dist <= pt.player_size + pt.kickable_margin + sp.ball_size
+        if self.goalie and not set_play and self._catchable(world, dist, rel):
+            self.last_action = "catch"
+            return Catch(_wrap(math.atan2(rel[1], rel[0]) - me.body))
+        if kickable:
+            if set_play:
+                self.last_action = "set_play_kick"
+                return self._kick_towards(world, GOAL, self.params.set_play_kick_power)
+            if self.goalie:
+                self.last_action = "clear"
+                side = 1.0 if ball.y >= 0 else -1.0
+                return self._kick_towards(world, np.array([ball.x + 30.0, side * 25.0]), 100.0)
+            to_goal = GOAL - ball.pos
+            if np.hypot(*to_goal) < self.params.shoot_distance:
+                self.last_action = "shoot"
+                return self._shoot(world)
+            self.last_action = "dribble"
+            return self.skill.decide(self._dribble_state(world))
+        if self._first_to_ball(world) or (set_play and self._nearest_to_ball(world)):
+            self.last_action = "intercept"
+            return self._intercept(world)
+        return self._hold(world, keep_off_ball=False)
+
+    def _hold(self, world: WorldModel, keep_off_ball: bool) -> Command:
+        """Go to (and face the ball at) the formation position shifted with the ball."""
+        me, ball = world.me, world.ball
+        target = self._formation_target(world)
+        if keep_off_ball and ball is not None:
+            away = target - ball.pos
+            d = float(np.hypot(*away))
+            if d < 9.5:
+                target = ball.pos + (away / max(d, 1e-6)) * 9.5
+        if self.goalie and ball is not None:
+            target = np.array([-50.0, float(np.clip(ball.y * 0.25, -6.0, 6.0))])
+        self.last_action = "hold"
+        power = 50.0 if me.stamina < self.params.low_stamina else 80.0
+        return self._go(world, target, power, arrive=1.5) or self._face_ball(world)
+
+    # ------------------------------------------------------------------ pieces
+
+    def _formation_target(self, world: WorldModel) -> np.ndarray:
+        home = np.array(FORMATION.get(world.unum or 11, FORMATION[11]))
+        if world.ball is None:
+            return home
+        shift = self.params.formation_ball_shift * world.ball.x
+        return np.array([np.clip(home[0] + shift + 10.0, -50.0, 45.0), home[1] + 0.2 * world.ball.y])
+
+    def _go(self, world: WorldModel, target: np.ndarray, power: float, arrive: float) -> Command | None:
+        me = world.me
+        kind, a1, a2 = go_to(me.pos[None], me.vel[None], np.array([me.body]), target[None],
+                             world.player_type, arrive=arrive, power=power)
+        if kind[0] == KIND_TURN:
+            return Turn(float(a1[0]))
+        if kind[0] == KIND_DASH:
+            return Dash(float(a1[0]), float(a2[0]))
+        return None
+
+    def _face_ball(self, world: WorldModel) -> Command:
+        me, ball = world.me, world.ball
+        if ball is None:
+            return Turn(math.radians(60))
+        ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - me.body)
+        return Turn(ang) if abs(ang) > math.radians(10) else Dash(0.0)
+
+    def _intercept(self, world: WorldModel) -> Command:
+        me, ball = world.me, world.ball
+        _, target = intercept(me.pos[None], BallState.create(ball.pos[None], ball.vel[None]),
+                              world.player_type, 30, world.server_params)
+        return self._go(world, target[0], 100.0, arrive=0.0) or self._face_ball(world)
+
+    def _reach_cycles(self, world: WorldModel, pos: np.ndarray) -> np.ndarray:
+        ball = world.ball
+        b = BallState.create(np.repeat(ball.pos[None], len(pos), 0), np.repeat(ball.vel[None], len(pos), 0))
+        k, _ = intercept(pos, b, world.player_type, 30, world.server_params)
+        return k
+
+    def _first_to_ball(self, world: WorldModel) -> bool:
+        mates = [p.pos for p in world.teammates(min_conf=0.2) if not p.goalie or self.goalie]
+        if self.goalie:
+            return self._catchable_zone(world) and self._nearest_cycles_ok(world, mates)
+        return self._nearest_cycles_ok(world, mates)
+
+    def _nearest_cycles_ok(self, world: WorldModel, mates: list[np.ndarray]) -> bool:
+        pos = np.array([world.me.pos] + mates)
+        k = self._reach_cycles(world, pos)
+        return bool(k[0] <= k.min())
+
+    def _nearest_to_ball(self, world: WorldModel) -> bool:
+        b = world.ball.pos
+        mine = np.hypot(*(world.me.pos - b))
+        return all(np.hypot(*(p.pos - b)) >= mine for p in world.teammates(min_conf=0.2))
+
+    def _catchable_zone(self, world: WorldModel) -> bool:
+        b = world.ball
+        return b.x < -52.5 + 16.5 and abs(b.y) < 20.16
+
+    def _catchable(self, world: WorldModel, dist: float, rel: np.ndarray) -> bool:
+        sp = world.server_params
+        return world.play_mode == "play_on" and self._catchable_zone(world) and \
+            dist <= math.hypot(sp.catchable_area_l, sp.catchable_area_w / 2)
+
+    def _kick_towards(self, world: WorldModel, target: np.ndarray, power: float) -> Kick:
+        me = world.me
+        d = target - world.ball.pos
+        return Kick(power, _wrap(math.atan2(d[1], d[0]) - me.body))
+
+    def _shoot(self, world: WorldModel) -> Kick:
+        """Full power at the goal, 5 m off the centre on the side away from their goalie."""
+        keeper = [p for p in world.opponents() if p.goalie]
+        aim_y = 5.0 if not keeper or keeper[0].y < 0 else -5.0
+        return self._kick_towards(world, np.array([52.5, aim_y]), 100.0)
+
+    def _dribble_state(self, world: WorldModel) -> DribbleState:
+        me, ball = world.me, world.ball
+        ob = world.obstacle(min_conf=0.1)
+        if ob is not None and np.hypot(*(ob.pos - ball.pos)) <= self.params.dribble_reach:
+            ob_pos, ob_vel = ob.pos, ob.vel
+        else:   # free space: a virtual obstacle far ahead, the plan reads straight and fast
+            ahead = GOAL - ball.pos
+            ahead = ahead / max(np.hypot(*ahead), 1e-6)
+            ob_pos, ob_vel = ball.pos + ahead * self.params.free_space_ahead, np.zeros(2)
+        return DribbleState(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel, ob_pos,
+                            ob_vel, world.player_type, me.neck)
+
+    # ------------------------------------------------------------------ neck
+
+    def _neck(self, world: WorldModel) -> TurnNeck | None:
+        me, ball = world.me, world.ball
+        sp = world.server_params
+        if ball is None:
+            target = 0.0 if me.neck < 0 else -1.0   # sweep
+            return TurnNeck(_clip(target * sp.maxneckang, sp) - me.neck)
+        if self.last_action == "dribble":
+            return self.skill.turn_neck(self._dribble_state(world))
+        ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - me.body)
+        return TurnNeck(_clip(ang, sp) - me.neck)
+
+
+def _clip(a: float, sp) -> float:
+    return min(max(a, sp.minneckang), sp.maxneckang)
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi

@@ -1,0 +1,116 @@
+"""The per-cycle loop of one player: receive, update the world model, decide, send.
+
+Each cycle the server sends ``sense_body`` (and ``see`` when due). In synch mode it then sends
+``(think)`` and waits for ``(done)``: the player detects this by itself (the first ``think``)
+and from then on acts on ``think``; otherwise it acts on each ``sense_body``. It sends exactly
+one body command (plus turn_neck / change_view) per cycle and never blocks on the network for
+longer than a cycle. Missed cycles (a jump in the server time, or a cycle with no decision)
+are counted and logged. It plays from its own vision (no fullstate).
+"""
+from __future__ import annotations
+
+import json
+import logging
+import math
+import time
+from dataclasses import dataclass, field
+from typing import IO
+
+from agent.behaviours import Brain
+from agent.commands import Command
+from agent.connection import PlayerConnection
+from agent.protocol import ErrorReply, SenseBody, Think, WarningReply
+from agent.world import WorldModel
+
+log = logging.getLogger("agent.player")
+
+
+@dataclass
+class PlayerStats:
+    """Counters of a run: cycles acted, missed cycles, CPU seconds per decision."""
+
+    cycles: int = 0
+    missed: int = 0
+    decide_seconds: list[float] = field(default_factory=list)
+
+
+class Player:
+    """One connected player. ``trace``: a text file receiving one JSON line per cycle."""
+
+    def __init__(self, connection: PlayerConnection, world: WorldModel, brain: Brain,
+                 trace: IO[str] | None = None, server_timeout: float = 10.0) -> None:
+        self.conn = connection
+        self.world = world
+        self.brain = brain
+        self.trace = trace
+        self.server_timeout = server_timeout
+        self.synch = False
+        self.stats = PlayerStats()
+        self._acted_time: int | None = None
+        self._last_heard = time.monotonic()
+
+    def run(self, max_cycles: int | None = None) -> PlayerStats:
+        """Play until the server goes away (nothing heard for ``server_timeout`` s), the
+        server says bye-like errors, or ``max_cycles`` decisions were made."""
+        while max_cycles is None or self.stats.cycles < max_cycles:
+            if not self.poll(timeout=0.5):
+                log.warning("no message from the server for %.0f s: stopping", self.server_timeout)
+                break
+        return self.stats
+
+    def poll(self, timeout: float = 0.5) -> bool:
+        """Handle what has arrived (waiting up to ``timeout`` s); False when the server has been
+        silent for ``server_timeout`` seconds."""
+        msgs = self.conn.recv_messages(timeout=timeout)
+        now = time.monotonic()
+        if msgs:
+            self._last_heard = now
+        elif now - self._last_heard > self.server_timeout:
+            return False
+        for msg in msgs:
+            self.world.update(msg)
+            if isinstance(msg, Think):
+                self.synch = True
+                self._act()
+                self.conn.done()
+            elif isinstance(msg, SenseBody) and not self.synch:
+                self._act()
+            elif isinstance(msg, (ErrorReply, WarningReply)):
+                log.warning("server said %s", msg)
+        return True
+
+    def _act(self) -> None:
+        w = self.world
+        if self._acted_time is not None and w.time == self._acted_time and w.time != 0:
+            return          # one decision per cycle (time stays 0 before kick-off)
+        if self._acted_time is not None and w.time > self._acted_time + 1:
+            missed = w.time - self._acted_time - 1
+            self.stats.missed += missed
+            log.info("missed %d cycle(s) before %d", missed, w.time)
+        t0 = time.process_time()
+        try:
+            commands = self.brain.decide(w)
+        except Exception:   # a bug must not stop the player: log it, do a harmless dash
+            log.exception("decision failed at cycle %d", w.time)
+            from agent.commands import Dash
+            commands = [Dash(0.0)]
+        self.stats.decide_seconds.append(time.process_time() - t0)
+        self.conn.send(commands)
+        w.note_commands(commands)
+        self._acted_time = w.time
+        self.stats.cycles += 1
+        if self.trace is not None:
+            self._trace(commands)
+
+    def _trace(self, commands: list[Command]) -> None:
+        w = self.world
+        ob = w.obstacle()
+        rec = {"cycle": w.time, "play_mode": w.play_mode,
+               "self": [round(w.me.x, 3), round(w.me.y, 3)],
+               "body": round(math.degrees(w.me.body), 2),
+               "vel": [round(w.me.vx, 4), round(w.me.vy, 4)],
+               "ball": None if w.ball is None else [round(w.ball.x, 3), round(w.ball.y, 3)],
+               "obstacle": None if ob is None else [round(ob.x, 3), round(ob.y, 3)],
+               "action": self.brain.last_action,
+               "commands": [c.to_wire() for c in commands]}
+        self.trace.write(json.dumps(rec) + "\n")
