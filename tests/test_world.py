@@ -1,0 +1,367 @@
+"""agent.localize and agent.world on the real rcssserver 19 transcripts, with the trainer's
+see_global (exact positions per cycle) as ground truth, and against the mock server."""
+from __future__ import annotations
+
+import logging
+import math
+import re
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agent import protocol as P
+from agent.commands import Command, Dash, Kick, Move, Turn, TurnNeck
+from agent.field import FLAGS
+from agent.localize import localize, wrap
+from agent.world import CONF_DECAY, WorldModel
+
+DATA = Path(__file__).parent / "data" / "transcripts"
+_CMD = re.compile(r"\((\w+)((?: [^()\s]+)*)\)")
+
+
+def _commands(text: str) -> list[Command]:
+    """The player commands of one sent datagram as agent.commands objects (the rest dropped)."""
+    out: list[Command] = []
+    for name, args in _CMD.findall(text):
+        try:
+            a = [float(x) for x in args.split()]
+            if name == "dash":
+                out.append(Dash(a[0], math.radians(a[1]) if len(a) > 1 else 0.0))
+            elif name == "turn":
+                out.append(Turn(math.radians(a[0])))
+            elif name == "kick":
+                out.append(Kick(a[0], math.radians(a[1])))
+            elif name == "move":
+                out.append(Move(a[0], a[1]))
+            elif name == "turn_neck":
+                out.append(TurnNeck(math.radians(a[0])))
+        except (IndexError, ValueError):
+            pass
+    return out
+
+
+def _truth() -> dict[int, P.SeeGlobal]:
+    out: dict[int, P.SeeGlobal] = {}
+    for line in (DATA / "trainer.txt").read_text().splitlines():
+        if line.startswith("recv (see_global"):
+            g = P.parse(line[5:])
+            out.setdefault(g.time, g)
+    return out
+
+
+TRUTH = _truth()
+
+
+def replay(name: str, team: str, on_think=None, note: bool = True) -> WorldModel:
+    """Feed a player transcript to a WorldModel: every received message in order, and the
+    commands of each cycle (note_commands) when its (done) is sent."""
+    w = WorldModel(team)
+    pending: list[Command] = []
+    for line in (DATA / name).read_text().splitlines():
+        if line.startswith("send "):
+            pending += _commands(line[5:].split("   [")[0])
+            if "(done)" in line:
+                if note:
+                    w.note_commands(pending)
+                pending = []
+        elif line.startswith("recv "):
+            msg = P.parse(line[5:].replace("\\n", "\n"))
+            w.update(msg)
+            if isinstance(msg, P.Think) and on_think is not None:
+                on_think(w)
+    return w
+
+
+def _ours(g: P.SeeGlobal, team: str, side: str):
+    """(x, y, body, vx, vy) of ``team``'s player 1 in the frame of a ``side`` player."""
+    p = [q for q in g.players if q.team == team][0]
+    s = -1.0 if side == "r" else 1.0
+    return (s * p.x, s * p.y, wrap(p.body + (math.pi if s < 0 else 0.0)), s * p.vx, s * p.vy)
+
+
+@pytest.mark.parametrize("name,team,side", [("player_A.txt", "TeamA", "l"),
+                                            ("player_B.txt", "TeamB", "r")])
+def test_localization_error_on_real_sees(name, team, side):
+    errors = []
+
+    def check(w: WorldModel):
+        g = TRUTH.get(w.time)
+        if g is None or w.time < 1 or w.see_time != w.time:
+            return
+        x, y, body, _, _ = _ours(g, team, side)
+        errors.append((math.hypot(w.me.x - x, w.me.y - y), abs(wrap(w.me.body - body))))
+
+    w = replay(name, team, check)
+    assert w.side == side
+    e = np.array(errors)
+    assert len(e) >= 45
+    assert e[:, 0].max() < 1.0 and math.degrees(e[:, 1].max()) < 5.0
+    assert e[:, 0].mean() < 0.3  # measured: 0.04 (A) and 0.12 (B)
+
+
+def test_right_side_is_mirrored():
+    """B stands at (15, -5) in the server's frame facing +x (towards its own goal): in B's
+    frame (attacking +x) that is (-15, 5) facing pi; its opponent A is at -(A's position)."""
+    seen = {}
+
+    def check(w):
+        if w.time == 40 and w.see_time == 40:
+            seen["me"] = (w.me.x, w.me.y, w.me.body)
+            ob = w.obstacle()
+            seen["obstacle"] = (ob.x, ob.y)
+
+    w = replay("player_B.txt", "TeamB", check)
+    x, y, body = seen["me"]
+    assert (x, y) == pytest.approx((-15.0, 5.0), abs=0.3)
+    assert abs(wrap(body - math.pi)) < math.radians(2)
+    a = [p for p in TRUTH[40].players if p.team == "TeamA"][0]
+    assert seen["obstacle"] == pytest.approx((-a.x, -a.y), abs=1.0)
+    assert w.play_mode_side() is None and w.side == "r"
+
+
+def test_localize_absolute_frame_directly():
+    """localize() itself: the absolute frame for both sides, all transcript sees."""
+    for name, team in [("player_A.txt", "TeamA"), ("player_B.txt", "TeamB")]:
+        for line in (DATA / name).read_text().splitlines():
+            if not line.startswith("recv (see "):
+                continue
+            see = P.parse(line[5:])
+            if see.time < 1 or see.time not in TRUTH:
+                continue
+            p = [q for q in TRUTH[see.time].players if q.team == team][0]
+            fix = localize(see.landmarks, see.lines)
+            assert math.hypot(fix.pos[0] - p.x, fix.pos[1] - p.y) < 0.5
+            assert abs(wrap(fix.face - p.body - p.neck)) < math.radians(1.5)
+            assert fix.chi2 < 20 and fix.pos_err < 0.5 and fix.n_landmarks >= 8
+
+
+def test_localize_edge_cases():
+    assert localize([]) is None
+    one = [P.SeenLandmark("f c", 10.0, 0.0)]
+    assert localize(one) is None  # one flag, no line, no hint: undetermined
+    fix = localize(one, face_hint=0.0)
+    assert fix.pos == pytest.approx((-10.0, 0.0)) and fix.face == 0.0
+    # one flag + the right line (A at (-10, 0) facing 0 sees (l r) at 90 deg)
+    fix = localize(one, [P.SeenLine("l r", 62.8, math.radians(90))], face_hint=0.3)
+    assert fix.face == pytest.approx(0.0, abs=1e-9) and fix.line == "l r"
+    # the line's two readings: from inside the pitch (face -20 deg) or from beyond it
+    fix = localize([P.SeenLandmark("g r", 62.2, math.radians(20)),
+                    P.SeenLandmark("f r 0", 67.4, math.radians(20))],
+                   [P.SeenLine("l r", 66.0, math.radians(-70))])
+    assert math.degrees(fix.face) == pytest.approx(-20.0, abs=0.5) and fix.line == "l r"
+    # unknown names and dist-less flags are ignored
+    assert localize([P.SeenLandmark("f zz", 5.0, 0.0), P.SeenLandmark("f c", None, 0.0)]) is None
+
+
+def test_localize_is_quantisation_aware_on_synthetic_sees():
+    """Exact server quantisation of random poses: errors stay small, near flags weigh more."""
+    rng = np.random.default_rng(3)
+    names = list(FLAGS)
+    errs = []
+    for _ in range(200):
+        x, y = rng.uniform(-50, 50), rng.uniform(-32, 32)
+        face = rng.uniform(-math.pi, math.pi)
+        lms = []
+        for nme in names:
+            fx, fy = FLAGS[nme]
+            d = math.hypot(fx - x, fy - y)
+            a = wrap(math.atan2(fy - y, fx - x) - face)
+            if abs(a) >= math.radians(60) or d > 100:
+                continue
+            q = math.exp(round(math.log(d + 1e-10) / 0.01) * 0.01)
+            lms.append(P.SeenLandmark(nme, round(q / 0.1) * 0.1, math.radians(round(
+                math.degrees(a)))))
+        if len(lms) < 3:
+            continue
+        fix = localize(lms)
+        errs.append((math.hypot(fix.pos[0] - x, fix.pos[1] - y), abs(wrap(fix.face - face))))
+    e = np.array(errs)
+    assert len(e) > 150
+    assert np.percentile(e[:, 0], 95) < 0.6 and e[:, 0].max() < 1.5
+    assert math.degrees(np.percentile(e[:, 1], 95)) < 1.0
+
+
+def test_tracks_the_kicked_ball():
+    """Round 5: A kicks the ball (0.5 m ahead) with power 40, then runs after it. From the
+    kick on, every cycle (see or prediction) follows the trainer's exact ball."""
+    rows = []
+
+    def check(w):
+        g = TRUTH.get(w.time)
+        if g is None or not 2 <= w.time <= 30:
+            return
+        b = w.ball
+        rows.append((math.hypot(b.x - g.ball.x, b.y - g.ball.y),
+                     math.hypot(b.vx - g.ball.vx, b.vy - g.ball.vy), b.conf, w.time - b.seen_time))
+
+    replay("player_A.txt", "TeamA", check)
+    r = np.array(rows)
+    assert len(r) == 29
+    assert r[:, 0].max() < 0.35 and r[:, 1].max() < 0.06  # measured 0.22 m, 0.03 m/cycle
+    assert (r[:, 3] > 0).sum() >= 10  # many of these cycles had no see: predicted
+    unseen = r[r[:, 3] == 1]
+    assert np.allclose(unseen[:, 2], CONF_DECAY)
+
+
+def test_own_kick_is_predicted_from_the_counters():
+    """Time 2 has no see: the ball estimate there comes from the executed kick (kick counter
+    rose) and agent.physics; without the noted commands it would stay at the kick spot."""
+    got = {}
+
+    def check(w):
+        if w.time == 2:
+            got["ball"] = (w.ball.x, w.ball.vx)
+
+    replay("player_A.txt", "TeamA", check)
+    with_kick = got.pop("ball")
+    replay("player_A.txt", "TeamA", check, note=False)
+    without = got["ball"]
+    g = TRUTH[2].ball
+    assert abs(with_kick[0] - g.x) < 0.1 and abs(with_kick[1] - g.vx) < 0.05
+    assert abs(without[0] - g.x) > 0.8
+
+
+def test_self_velocity_from_sense_body():
+    errs = []
+
+    def check(w):
+        g = TRUTH.get(w.time)
+        if g is None or w.time < 1:
+            return
+        _, _, _, vx, vy = _ours(g, "TeamA", "l")
+        errs.append(math.hypot(w.me.vx - vx, w.me.vy - vy))
+
+    replay("player_A.txt", "TeamA", check)
+    assert max(errs) < 0.012  # the speed is quantised to 0.01 m/cycle and 1 deg
+
+
+def test_prediction_between_sees_keeps_self_position():
+    errs = []
+    teleports = {49}  # the trainer moved A to (0, 0) before cycle 49 (no see there)
+
+    def check(w):
+        g = TRUTH.get(w.time)
+        if g is None or w.time < 1 or w.time in teleports or w.see_time == w.time:
+            return
+        x, y, body, _, _ = _ours(g, "TeamA", "l")
+        errs.append((math.hypot(w.me.x - x, w.me.y - y), abs(wrap(w.me.body - body))))
+
+    replay("player_A.txt", "TeamA", check)
+    e = np.array(errs)
+    assert len(e) > 30
+    assert e[:, 0].max() < 0.5 and math.degrees(e[:, 1].max()) < 5  # turns predicted too
+
+
+def test_params_types_play_mode_and_score():
+    a = replay("player_A.txt", "TeamA")
+    b = replay("player_B.txt", "TeamB")
+    for w in (a, b):
+        assert w.server_params.ball_decay == 0.94 and len(w.server_param) == 200
+        assert sorted(w.player_types) == list(range(18)) and w.player_param
+        assert w.play_mode == "play_on" and (w.score_ours, w.score_theirs) == (0, 0)
+        assert w.missed_cycles == 0 and w.unum == 1
+    assert b.type_id == 3 and b.player_type.player_decay == b.player_types[3].player_decay
+    assert a.type_id == 0  # A only heard that an opponent changed type
+    w = WorldModel("TeamB")
+    w.update(P.Init("r", 1, "before_kick_off"))
+    w.update(P.Hear(71, "referee", "free_kick_l"))
+    assert w.play_mode == "free_kick_l" and w.play_mode_side() == "their"
+    w.update(P.Hear(80, "referee", "goal_r_1"))
+    assert (w.score_ours, w.score_theirs, w.play_mode) == (1, 0, "goal_r")
+    w.update(P.Hear(81, "referee", "yellow_card_l_5"))
+    assert w.events[-1] == (81, "yellow_card_l_5") and w.play_mode == "goal_r"
+    w.update(P.Score(90, 2, 1))
+    assert (w.score_ours, w.score_theirs) == (2, 1)
+
+
+def test_missed_cycles_are_detected(caplog):
+    sb = P.parse([ln[5:] for ln in (DATA / "player_A.txt").read_text().splitlines()
+                  if ln.startswith("recv (sense_body 3 ")][0])
+    w = WorldModel("TeamA")
+    caplog.set_level(logging.WARNING, logger="agent.world")
+    for t in (1, 2, 5, 6, 9):
+        w.update(P.SenseBody(**{**{f: getattr(sb, f) for f in sb.__slots__}, "time": t}))
+    assert w.missed_cycles == 4 and w.time == 9
+    assert sum("missed" in r.getMessage() for r in caplog.records) == 2
+
+
+def test_confidence_decays_and_a_missing_ball_is_dropped():
+    w = WorldModel("TeamA")
+    w.update(P.Init("l", 1, "play_on"))
+    sb = P.parse("(sense_body 1 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) "
+                 "(head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) "
+                 "(move 0) (change_view 0) (change_focus 0) (arm (movable 0) (expires 0) "
+                 "(target 0 0) (count 0)) (focus (target none) (count 0)) (tackle (expires 0) "
+                 "(count 0)) (collision none) (foul (charged 0) (card none)) (focus_point 0 0))")
+    w.update(sb)
+    flags = " ".join(f"((f {n}) {d} {a})" for n, d, a in [("c", 10, 0), ("r 0", 67.4, 0),
+                                                          ("p r c", 46.1, 0)])
+    w.update(P.parse(f"(see 1 {flags} ((b) 5 10 0.5 0) ((p \"TeamB\" 3) 8 -20 0 0 0 0))"))
+    assert w.ball.conf == 1.0 and w.ball.pos == pytest.approx(
+        (-10 + 5 * math.cos(math.radians(10)), 5 * math.sin(math.radians(10))), abs=0.05)
+    assert w.ball.vel == pytest.approx((0.5 * math.cos(math.radians(10)),
+                                        0.5 * math.sin(math.radians(10))), abs=1e-9)
+    ob = w.obstacle()
+    assert (ob.side, ob.unum) == ("their", 3) and ob.conf == 1.0
+    x1, vx1 = w.ball.x, w.ball.vx
+    for t in (2, 3, 4):
+        w.update(P.SenseBody(**{**{f: getattr(sb, f) for f in sb.__slots__}, "time": t}))
+    assert w.ball.conf == pytest.approx(CONF_DECAY ** 3) and w.ball.age(w.time) == 3
+    assert w.ball.x == pytest.approx(x1 + vx1 * (1 + .94 + .94 ** 2))  # ball_decay 0.94
+    assert w.ball.vx == pytest.approx(vx1 * .94 ** 3)
+    # a see without the ball although the estimate lies in the middle of the view cone
+    w.update(P.parse(f"(see 4 {flags})"))
+    assert w.ball.conf == 0.0 and w.obstacle() is None
+
+
+def test_dribble_inputs_feed_the_skill():
+    got = {}
+
+    def check(w):
+        if w.time == 15:
+            got["inputs"] = w.dribble_inputs()
+
+    replay("player_A.txt", "TeamA", check)
+    d = got["inputs"]
+    g = TRUTH[15]
+    assert d.self_pos == pytest.approx((g.players[0].x, g.players[0].y), abs=0.3)
+    assert d.ball_pos == pytest.approx((g.ball.x, g.ball.y), abs=0.3)
+    assert d.obstacle_pos == pytest.approx((g.players[1].x, g.players[1].y), abs=1.5)
+    assert d.self_age == 0 and d.ball_age == 0 and d.ball_conf == 1.0
+    assert d.player_type.id == 0
+    state = d.state()
+    assert state.body_dir == d.body_dir and tuple(state.obstacle_pos) == tuple(d.obstacle_pos)
+
+
+def test_against_mock_server_both_sides():
+    mock_server = pytest.importorskip("tests.mock.server")
+    from agent.connection import PlayerConnection
+    with mock_server.MockServer(synch=True) as srv:
+        with PlayerConnection("TeamA", port=srv.player_port) as ca, \
+                PlayerConnection("TeamB", port=srv.player_port) as cb:
+            srv.wait_for_players(2)
+            srv.place_player("l", 1, -20.0, 10.0, body=math.radians(30))
+            srv.place_player("r", 1, 25.0, -8.0, body=math.radians(-150))
+            worlds = {"l": WorldModel("TeamA"), "r": WorldModel("TeamB")}
+            conns = {"l": ca, "r": cb}
+            localized = {"l": 0, "r": 0}
+            deadline = time.monotonic() + 10
+            while min(localized.values()) < 3 and time.monotonic() < deadline:
+                for side, conn in conns.items():
+                    for msg in conn.recv_messages(timeout=0.02):
+                        worlds[side].update(msg)
+                        if isinstance(msg, P.See):
+                            snap = srv.snapshot()
+                            p = snap.players[(side, 1)]
+                            s = -1.0 if side == "r" else 1.0
+                            w = worlds[side]
+                            if snap.time == msg.time and w.me.pos_time == msg.time:
+                                assert math.hypot(w.me.x - s * p.x, w.me.y - s * p.y) < 1.0
+                                assert abs(wrap(w.me.face - (p.body + p.neck + (
+                                    math.pi if s < 0 else 0.0)))) < math.radians(5)
+                                localized[side] += 1
+                        if isinstance(msg, P.Think):
+                            conn.done()
+            assert min(localized.values()) >= 3
