@@ -10,6 +10,8 @@ import time
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from agent import protocol as P
 from agent.commands import Dash, Move, Raw, TurnNeck
@@ -236,3 +238,20 @@ def test_against_mock_server():
             snap = srv.step(1, timeout=5)
             me = snap.players[("l", 1)]
             assert (me.x, me.y) == pytest.approx((-10, 5))
+
+
+_SAMPLE_TEXTS = [t for n in ("player_A.txt", "player_B.txt") for t in _recv_texts(n)]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(_SAMPLE_TEXTS), st.binary(max_size=40), st.integers(0, 10_000),
+       st.booleans())
+def test_receive_loop_never_raises(text, noise, cut, nul):
+    """Whatever arrives (truncated, garbage bytes, bad UTF-8, no NUL), the session's receive
+    returns a list of messages and counts the malformed ones; it never raises."""
+    s = P.PlayerSession("TeamA")
+    raw = text.encode()
+    for data in (raw[:cut] + noise, noise + raw, raw + b"\0" + noise, noise):
+        out = s.receive(data + (b"\0" if nul else b""))
+        assert isinstance(out, list) and len(out) <= 1
+        assert all(isinstance(x, P.Message) for x in out)
