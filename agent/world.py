@@ -23,7 +23,7 @@ from __future__ import annotations
 import logging
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -105,8 +105,8 @@ class SelfState:
 class ObjectState:
     """A ball or player estimate, our frame: ``pos`` / ``vel`` (2,), m and m/cycle;
     ``seen_time`` (cycle of the last sighting), ``vel_time`` (of the last velocity
-    observation, None if never), ``conf`` in [0, 1] (1 when just seen, x CONF_DECAY per cycle
-    unseen, 0 when it should have been seen and was not). Players also: ``side`` ("our",
+    observation or own-kick update, None if never), ``conf`` in [0, 1] (1 when just seen,
+    x CONF_DECAY per cycle unseen, 0 when it should have been seen and was not). Players also: ``side`` ("our",
     "their" or None), ``unum``/``goalie`` when known, ``body`` rad (None unless seen),
     ``tackling``, ``kicked``."""
 
@@ -313,21 +313,19 @@ class WorldModel:
                 if s > sp.ball_speed_max:
                     vx, vy = vx * sp.ball_speed_max / s, vy * sp.ball_speed_max / s
                 ball.vel_time = t
-            for _ in range(dt):
-                ball.x += vx
-                ball.y += vy
-                vx *= bdec
-                vy *= bdec
-            ball.vx, ball.vy = vx, vy
+            g, dn = _decay_sum(bdec, dt)
+            ball.x += vx * g
+            ball.y += vy * g
+            ball.vx, ball.vy = vx * dn, vy * dn
             ball.conf *= CONF_DECAY ** dt
         pdec = float(sp.player_decay)
+        g, dn = _decay_sum(pdec, dt)
         keep = []
         for p in self.players:
-            for _ in range(dt):
-                p.x += p.vx
-                p.y += p.vy
-                p.vx *= pdec
-                p.vy *= pdec
+            p.x += p.vx * g
+            p.y += p.vy * g
+            p.vx *= dn
+            p.vy *= dn
             p.conf *= CONF_DECAY ** dt
             if p.conf >= FORGET_CONFIDENCE:
                 keep.append(p)
@@ -583,6 +581,13 @@ class WorldModel:
             None if ob is None else ob.pos, None if ob is None else ob.vel, self.player_type,
             self.time - me.pos_time, b.age(self.time), None if ob is None else ob.age(self.time),
             self.self_confidence(), b.conf, 0.0 if ob is None else ob.conf)
+
+
+def _decay_sum(decay: float, n: int) -> tuple[float, float]:
+    """(1 + d + ... + d^(n-1), d^n): n cycles of ``pos += vel; vel *= d`` move pos by
+    vel * the first and leave vel * the second."""
+    dn = decay ** n
+    return (float(n) if decay == 1.0 else (1.0 - dn) / (1.0 - decay)), dn
 
 
 _HALF_VIEW = {"narrow": math.radians(30), "normal": math.radians(60), "wide": math.radians(90)}

@@ -148,7 +148,8 @@ def test_see_player_markers_and_close_objects():
 
 def test_params_for_agent_params():
     sp = P.parse(_lines("server_param")[0])
-    assert isinstance(sp, P.ServerParam) and len(sp.params) == 200  # README says 201: it counts the head
+    # 200 pairs (the transcripts' README says 201, counting the head)
+    assert isinstance(sp, P.ServerParam) and len(sp.params) == 200
     assert sp.params["ball_decay"] == 0.94 and sp.params["visible_angle"] == 90
     assert sp.params["landmark_file"] == "~/.rcssserver-landmark.xml"
     assert sp.params["fixed_teamname_l"] == "" and sp.params["quantize_step_l"] == 0.01

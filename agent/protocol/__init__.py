@@ -48,7 +48,8 @@ from agent.protocol.wire import (
 )
 
 __all__ = [
-    "ERROR_MEANINGS", "PlayerSession", "explain_error", "MAX_DATAGRAM_BYTES", "MAX_MESSAGE_CHARS", "ChangePlayerType", "CoachInit", "ErrorReply",
+    "ERROR_MEANINGS", "PlayerSession", "explain_error", "MAX_DATAGRAM_BYTES",
+    "MAX_MESSAGE_CHARS", "ChangePlayerType", "CoachInit", "ErrorReply",
     "GlobalObject", "Hear", "Init", "Message", "OkReply", "ParamValue", "PlayerParam",
     "PlayerType", "ProtocolError", "Reconnect", "Score", "See", "SeeGlobal", "SeenBall",
     "SeenClose", "SeenLandmark", "SeenLine", "SeenPlayer", "SenseBody", "ServerParam", "Think",

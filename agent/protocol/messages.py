@@ -47,7 +47,8 @@ class Init(Message):
 
 @dataclass(frozen=True, slots=True)
 class CoachInit(Message):
-    """``(init ok)`` (trainer) or ``(init SIDE ok)`` (online coach); ``side`` None for the trainer."""
+    """``(init ok)`` (trainer) or ``(init SIDE ok)`` (online coach); ``side`` None for the
+    trainer."""
 
     KIND: ClassVar[str] = "init"
     side: str | None
@@ -80,7 +81,8 @@ class PlayerParam(Message):
 
 @dataclass(frozen=True, slots=True)
 class PlayerType(Message):
-    """``(player_type (id N) (name value)...)``: one heterogeneous type; ``params`` includes ``id``."""
+    """``(player_type (id N) (name value)...)``: one heterogeneous type; ``params`` includes
+    ``id``."""
 
     KIND: ClassVar[str] = "player_type"
     id: int
@@ -261,7 +263,8 @@ class Hear(Message):
     * ``"coach"`` (the trainer), ``"online_coach_left"``, ``"online_coach_right"``;
     * ``"our"`` (a teammate, ``unum`` set, ``direction`` rad from the face) or ``"opp"``;
       ``message`` is None in the short form ``(hear T our UNUM)`` / ``(hear T opp)``;
-    * ``"player"``: the old form ``(hear T DIR msg)`` or the trainer's ``(hear T (p "TEAM" N) msg)``.
+    * ``"player"``: the old form ``(hear T DIR msg)`` or the trainer's
+      ``(hear T (p "TEAM" N) msg)``.
 
     A non-string message (the coach's CLang) is kept as its raw text.
     """

@@ -33,7 +33,7 @@ PYRUS_MIRROR = Path("/work/.mirror/Cyrus2D+Pyrus2D/repo")
 PYRUS_FILES = ["lib/player/sensor/visual_sensor.py", "lib/player/sensor/body_sensor.py",
                "lib/parser/message_params_parser_see.py", "lib/rcsc/types.py",
                "lib/rcsc/game_time.py"]
-_LOG_STUB = '''"""Stub of Pyrus2D's lib/debug/debug.py for an isolated benchmark: logs to logging."""
+_LOG_STUB = '''"""Stub of Pyrus2D's lib/debug/debug.py for an isolated benchmark (logging)."""
 import logging
 
 
