@@ -1,0 +1,397 @@
+"""What the mock's player and trainer commands do to the world, and one simulation step.
+
+The rules of acceptance (one body command per cycle, none while tackling, move only before
+kick-off or after a goal, kick only when kickable and not in a stopped mode, the turn_neck and
+change_view limits...) follow ``src/player.cpp``; every physical effect (dash acceleration and
+stamina, turn, kick and tackle accelerations, movement, collisions, stamina recovery) is
+computed by ``agent.physics``, the project's one physics model.
+
+Angles on the wire are degrees; they are converted with the server's own ``Deg2Rad`` so the
+integer degrees in the messages truncate where the real server's do.
+"""
+from __future__ import annotations
+
+import math
+import random
+from collections.abc import Callable
+
+import numpy as np
+
+from agent import physics
+from agent.params import DEFAULT_PLAYER_TYPE
+from .state import MOVE_MODES, NO_KICK_MODES, PLAY_MODES, Ball, Player, World
+from .wire import bound, deg2rad, normalize_angle
+
+#: After a kick in one of these set plays by the side that has it, play goes on
+#: (what the real referee does; the mock runs without a referee unless ``auto_play_on``).
+_SET_PLAYS = ("kick_off", "kick_in", "free_kick", "corner_kick", "goal_kick",
+              "indirect_free_kick")
+
+
+class Simulator:
+    """Applies commands to a ``World`` and advances it by cycles.
+
+    ``noise`` switches on rcssserver's motion noise (player_rand, ball_rand, kick_rand, turn
+    noise), drawn from ``np_rng``; ``rng`` (a seeded ``random.Random``) draws the server's
+    other random choices (tackle success). ``on_play_mode(mode)`` is called whenever the play
+    mode changes (the server then sends the referee's hear messages).
+    """
+
+    def __init__(self, world: World, *, noise: bool = False, seed: int = 0,
+                 auto_play_on: bool = False,
+                 on_play_mode: Callable[[str], None] | None = None) -> None:
+        self.world = world
+        self.noise = noise
+        self.rng = random.Random(seed)
+        self.np_rng = np.random.default_rng(seed)
+        self.auto_play_on = auto_play_on
+        self.on_play_mode = on_play_mode
+
+    @property
+    def _motion_rng(self) -> np.random.Generator | None:
+        return self.np_rng if self.noise else None
+
+    # ------------------------------------------------------------------ helpers
+    def _pstate(self, p: Player, body: float | None = None) -> physics.PlayerState:
+        return physics.PlayerState.create(
+            (p.x, p.y), (p.vx, p.vy), p.body_c if body is None else body, p.stamina,
+            p.effort, p.recovery, p.capacity, sp=self.world.sp, ptype=p.ptype)
+
+    def _bstate(self) -> physics.BallState:
+        b = self.world.ball
+        return physics.BallState.create((b.x, b.y), (b.vx, b.vy))
+
+    # ------------------------------------------------------------------ play mode
+    def change_play_mode(self, mode: str) -> None:
+        """``Stadium::changePlayMode``: set the mode and announce it (hear referee)."""
+        if mode not in PLAY_MODES or not mode:
+            raise ValueError(f"unknown play mode {mode!r}; known: {', '.join(PLAY_MODES[1:])}")
+        self.world.play_mode = mode
+        if self.on_play_mode is not None:
+            self.on_play_mode(mode)
+
+    # ------------------------------------------------------------------ body commands
+    def dash(self, p: Player, power: float, direction: float) -> None:
+        """``(dash power dir)`` (dir degrees): both legs; the effect comes at the step."""
+        if p.command_done:
+            return
+        self.dash_legs(p, (power, direction), (power, direction))
+
+    def dash_legs(self, p: Player, left: tuple[float, float] | None,
+                  right: tuple[float, float] | None) -> None:
+        """``(dash (l P D) (r P D))``: each given leg dashes (``Player::dashLeftLeg``...)."""
+        for leg, cmd in (("left", left), ("right", right)):
+            if cmd is None:
+                continue
+            if getattr(p, f"leg_command_{leg}") is not None:
+                continue
+            setattr(p, f"dash_{leg}", cmd)
+            setattr(p, f"leg_command_{leg}", "dash")
+            p.dash_cycles = 1
+            p.command_done = True
+
+    def _legs_busy(self, p: Player, what: str) -> None:
+        if p.leg_command_left is None:
+            p.leg_command_left = what
+        if p.leg_command_right is None:
+            p.leg_command_right = what
+
+    def turn(self, p: Player, moment: float) -> None:
+        """``(turn moment)`` (degrees): the body turns at once (committed at the step)."""
+        if p.command_done:
+            return
+        self._legs_busy(p, "turn")
+        rng = self._motion_rng
+        turn = float(physics.turn_angle(deg2rad(bound(-180.0, moment, 180.0)),
+                                        math.hypot(p.vx, p.vy), self.world.sp, p.ptype, rng))
+        p.body = normalize_angle(p.body_c + turn)
+        p.turn_count += 1
+        p.command_done = True
+
+    def turn_neck(self, p: Player, moment: float) -> None:
+        """``(turn_neck moment)`` (degrees): neck angle bounded to [-90, 90] deg."""
+        if p.turn_neck_done:
+            return
+        p.neck = bound(deg2rad(-90.0), p.neck_c + deg2rad(bound(-180.0, moment, 180.0)),
+                       deg2rad(90.0))
+        p.turn_neck_count += 1
+        p.turn_neck_done = True
+
+    def kick(self, p: Player, power: float, direction: float) -> None:
+        """``(kick power dir)`` (dir degrees): pushes the ball now if it is kickable."""
+        if p.command_done:
+            return
+        p.command_done = True
+        p.kick_cycles = 1
+        self._legs_busy(p, "kick")
+        w = self.world
+        if w.play_mode in NO_KICK_MODES:
+            return
+        ball = self._bstate()
+        me = self._pstate(p)
+        if not bool(physics.kickable(me, ball, w.sp, p.ptype)):
+            return
+        accel = physics.kick_accel(me, ball, power, deg2rad(bound(-180.0, direction, 180.0)),
+                                   w.sp, p.ptype, self._motion_rng)
+        w.ball.ax += float(accel[0])
+        w.ball.ay += float(accel[1])
+        p.kick_count += 1
+        self._kick_taken(p)
+
+    def _kick_taken(self, p: Player) -> None:
+        mode = self.world.play_mode
+        if not self.auto_play_on:
+            return
+        for sp_name in _SET_PLAYS:
+            if mode == f"{sp_name}_{p.side}":
+                self.change_play_mode("play_on")
+                return
+
+    def tackle(self, p: Player, power_or_angle: float, foul: bool = False) -> None:
+        """``(tackle dir [on])`` (v12+: the argument is a direction in degrees)."""
+        if p.command_done:
+            return
+        self._legs_busy(p, "tackle")
+        p.command_done = True
+        p.tackle_cycles = self.world.sp.tackle_cycles
+        p.tackle_count += 1
+        w = self.world
+        ball = self._bstate()
+        me = self._pstate(p)
+        if foul:
+            foul = any(o.enabled and o.side != p.side
+                       and bool(physics.kickable(self._pstate(o), ball, w.sp, o.ptype))
+                       for o in w.players)
+        prob = float(physics.tackle_probability(me, ball, w.sp, foul))
+        if prob <= 0.0 or self.rng.random() >= prob:
+            return
+        if w.play_mode in NO_KICK_MODES:
+            return
+        if foul:
+            p.tackle_cycles = 0
+        accel = physics.tackle_accel(me, ball, deg2rad(bound(-180.0, power_or_angle, 180.0)),
+                                     w.sp, p.ptype, self._motion_rng, foul)
+        w.ball.ax += float(accel[0])
+        w.ball.ay += float(accel[1])
+        self._kick_taken(p)
+
+    def move(self, p: Player, x: float, y: float) -> str | None:
+        """``(move x y)`` in the player's own frame; returns a warning text or None."""
+        if p.command_done:
+            return None
+        w = self.world
+        if w.play_mode not in MOVE_MODES:
+            return None
+        warning = None
+        if w.play_mode == "before_kick_off" and x >= -p.ptype.player_size:
+            warning = "(warning moving_to_opponent_field)"
+        p.x, p.y = x * p.sign, y * p.sign
+        self._legs_busy(p, "move")
+        p.command_done = True
+        p.move_count += 1
+        return warning
+
+    def catch(self, p: Player, direction: float) -> None:
+        """``(catch dir)``: takes the cycle's body command; only a goalie in play_on counts it
+        (the catch itself is not modelled)."""
+        if p.command_done:
+            return
+        p.command_done = True
+        if not p.goalie or self.world.play_mode != "play_on":
+            return
+        p.catch_count += 1
+
+    # ------------------------------------------------------------------ other commands
+    def change_view(self, p: Player, width: str, quality: str | None) -> None:
+        """``(change_view W [Q])``: only high quality in synch_see mode."""
+        if quality == "low" and p.synch_see:
+            return
+        p.set_view_width(width)
+        if quality is None:
+            p.focus_dir = bound(-p.visible_angle * 0.5, p.focus_dir, p.visible_angle * 0.5)
+        p.change_view_count += 1
+
+    def change_focus(self, p: Player, dist: float, direction: float) -> None:
+        """``(change_focus dist dir)`` (v18+): moves the focus point (dist 0..40 m)."""
+        p.focus_dist = bound(0.0, p.focus_dist + dist, 40.0)
+        p.focus_dir = bound(-p.visible_angle * 0.5,
+                            normalize_angle(p.focus_dir + deg2rad(direction)),
+                            p.visible_angle * 0.5)
+        p.change_focus_count += 1
+
+    def pointto(self, p: Player, on: bool, dist: float, head: float) -> None:
+        """``(pointto dist dir)`` / ``(pointto off)``."""
+        if on:
+            p.arm.point_to(p.x, p.y, p.body_c + p.neck_c, dist, deg2rad(head))
+        else:
+            p.arm.stop()
+
+    def attentionto(self, p: Player, on: bool, team_side: str | None, team_name: str | None,
+                    unum: int) -> None:
+        """``(attentionto our|opp|l|r|TEAM UNUM)`` / ``(attentionto off)``."""
+        w = self.world
+        if not on:
+            p.attention = None
+            p.attention_count += 1
+            return
+        if team_side == "our":
+            side = p.side
+        elif team_side == "opp":
+            side = "r" if p.side == "l" else "l"
+        elif team_side in ("l", "r"):
+            side = team_side
+        else:
+            side = w.side_of(team_name or "")
+            if side is None:
+                return
+        if not (w.team_l if side == "l" else w.team_r):
+            return
+        if side == p.side and unum == p.unum:
+            return
+        target = w.player(side, unum)
+        if target is None:
+            return
+        p.attention = (side, unum)
+        p.attention_count += 1
+
+    # ------------------------------------------------------------------ trainer / hooks
+    def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        """Place the ball (field frame), velocity m/cycle, no pending acceleration."""
+        self.world.ball = Ball(x, y, vx, vy)
+
+    def move_player(self, p: Player, x: float, y: float, body: float | None = None,
+                    vx: float | None = None, vy: float | None = None) -> None:
+        """``Stadium::movePlayer`` / ``Player::place``: position (field frame), optional body
+        direction (radians, global; sets both body copies) and velocity (m/cycle)."""
+        p.x, p.y = x, y
+        if body is not None:
+            p.body = p.body_c = body
+        if vx is not None:
+            p.vx = vx
+        if vy is not None:
+            p.vy = vy
+
+    def recover(self) -> None:
+        """``(recover)``: every player's stamina, effort, recovery and capacity restored."""
+        for p in self.world.players:
+            if p.enabled:
+                self.recover_player(p)
+
+    def recover_player(self, p: Player) -> None:
+        """``Player::recoverAll`` for one player."""
+        p.stamina = self.world.sp.stamina_max
+        p.recovery = 1.0
+        p.effort = float(p.ptype.effort_max)
+        p.capacity = self.world.sp.stamina_capacity
+
+    # ------------------------------------------------------------------ the cycle
+    def _dash_effect(self, p: Player) -> tuple[float, float]:
+        """``Player::applyDashEffect``: the dash acceleration and stamina use of the cycle."""
+        if p.leg_command_left != "dash" and p.leg_command_right != "dash":
+            return 0.0, 0.0
+        p.dash_count += 1
+        legs = [leg for leg in (p.dash_left, p.dash_right) if leg is not None]
+        w = self.world
+        me = self._pstate(p)
+        if len(legs) == 2 and legs[0] == legs[1]:
+            eff = physics.dash_accel(me, legs[0][0], deg2rad(legs[0][1]), w.sp, p.ptype)
+            p.stamina = float(eff.stamina)
+            return float(eff.accel[0]), float(eff.accel[1])
+        # bipedal dash with different legs: each leg's share of a full dash, averaged
+        # (the rotation of asymmetric legs is not modelled)
+        ax = ay = used = 0.0
+        for power, direction in legs:
+            eff = physics.dash_accel(me, power, deg2rad(direction), w.sp, p.ptype)
+            ax += float(eff.accel[0]) / 2.0
+            ay += float(eff.accel[1]) / 2.0
+            used += (p.stamina - float(eff.stamina)) / 2.0
+        p.stamina = max(0.0, p.stamina - used)
+        return ax, ay
+
+    def _reset_command_flags(self, p: Player) -> None:
+        if p.kick_cycles >= 0:
+            p.kick_cycles -= 1
+        if p.dash_cycles >= 0:
+            p.dash_cycles -= 1
+        if p.tackle_cycles > 0:
+            p.tackle_cycles -= 1
+        if p.foul_cycles > 0:
+            p.foul_cycles -= 1
+        if p.kick_cycles <= 0 and p.tackle_cycles == 0 and p.foul_cycles == 0:
+            p.command_done = False
+        p.turn_neck_done = False
+        p.done_received = False
+        p.dash_left = p.dash_right = None
+        p.leg_command_left = p.leg_command_right = None
+
+    def step(self) -> None:
+        """One ``Stadium::step``: dash effects, then before kick-off only the angles are
+        committed (and velocities zeroed); otherwise every object moves (``agent.physics``)
+        and the time advances; then stamina and hearing capacities recover."""
+        w = self.world
+        sp = w.sp
+        active = [p for p in w.players if p.enabled]
+        accels: dict[int, tuple[float, float]] = {}
+        for p in w.players:
+            accels[id(p)] = self._dash_effect(p) if p.enabled else (0.0, 0.0)
+            self._reset_command_flags(p)
+            p.arm.timer += 1
+        if w.play_mode == "before_kick_off":
+            for p in active:
+                p.body_c, p.neck_c = p.body, p.neck
+                p.vx = p.vy = 0.0
+            for p in active:
+                st = physics.update_stamina(self._pstate(p), sp, p.ptype)
+                p.stamina, p.effort = float(st.stamina), float(st.effort)
+                p.recovery, p.capacity = float(st.recovery), float(st.capacity)
+        elif w.play_mode != "time_over":
+            self._move_objects(active, accels)
+            w.time += 1
+        else:
+            for p in active:
+                st = physics.update_stamina(self._pstate(p), sp, p.ptype)
+                p.stamina, p.effort = float(st.stamina), float(st.effort)
+                p.recovery, p.capacity = float(st.recovery), float(st.capacity)
+
+    def _move_objects(self, active: list[Player], accels: dict[int, tuple[float, float]]) -> None:
+        w = self.world
+        b = w.ball
+        if not active:
+            # the ball alone: a far away stand-in player that never collides
+            ghost = physics.PlayerState.create((1.0e6, 1.0e6), sp=w.sp)
+            _, ball = physics.step_players([ghost], [DEFAULT_PLAYER_TYPE],
+                                           self._bstate(), [(0.0, 0.0)], (b.ax, b.ay), w.sp,
+                                           self._motion_rng)
+            b.x, b.y = float(ball.pos[0]), float(ball.pos[1])
+            b.vx, b.vy = float(ball.vel[0]), float(ball.vel[1])
+            b.ax = b.ay = 0.0
+            return
+        states = [self._pstate(p) for p in active]
+        moved, ball = physics.step_players(states, [p.ptype for p in active], self._bstate(),
+                                           [accels[id(p)] for p in active], (b.ax, b.ay),
+                                           w.sp, self._motion_rng)
+        b.x, b.y = float(ball.pos[0]), float(ball.pos[1])
+        b.vx, b.vy = float(ball.vel[0]), float(ball.vel[1])
+        b.ax = b.ay = 0.0
+        for p, s in zip(active, moved):
+            p.x, p.y = float(s.pos[0]), float(s.pos[1])
+            p.vx, p.vy = float(s.vel[0]), float(s.vel[1])
+            p.stamina, p.effort = float(s.stamina), float(s.effort)
+            p.recovery, p.capacity = float(s.recovery), float(s.capacity)
+            p.body_c, p.neck_c = p.body, p.neck
+        self._collision_flags(active)
+
+    def _collision_flags(self, active: list[Player]) -> None:
+        """Mark the objects ``Stadium::collisions`` separated: after a collision two objects
+        touch exactly (distance = sum of the sizes, up to 1e-6 m)."""
+        b = self.world.ball
+        bs = self.world.sp.ball_size
+        for p in active:
+            d = math.hypot(p.x - b.x, p.y - b.y)
+            if abs(d - (bs + p.ptype.player_size)) < 1.0e-6:
+                p.ball_collide = True
+        for i, p in enumerate(active):
+            for q in active[i + 1:]:
+                d = math.hypot(p.x - q.x, p.y - q.y)
+                if abs(d - (p.ptype.player_size + q.ptype.player_size)) < 1.0e-6:
+                    p.player_collide = q.player_collide = True
