@@ -36,7 +36,8 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--plans", metavar="FILE", help="plan library or plan YAML (default: shipped)")
     ap.add_argument("--log-level", default="info", choices=("debug", "info", "warning", "error"))
     ap.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle to FILE")
-    ap.add_argument("--cycles", type=int, default=None, help="stop after N decisions")
+    ap.add_argument("--cycles", type=int, default=None,
+                    help="leave when the server's clock reaches cycle N (default: play on)")
     ap.add_argument("--init-timeout", type=float, default=1.0, help="seconds per init attempt")
     ap.add_argument("--init-attempts", type=int, default=3, help="init attempts before giving up")
     return ap
@@ -70,6 +71,8 @@ def main(argv: list[str] | None = None) -> int:
         except ConnectionFailed as exc:
             print(f"error: {exc}", file=sys.stderr)
             return exc.exit_code
+        except KeyboardInterrupt:
+            return 0
         world = WorldModel(args.team)
         player = Player(conn, world, Brain(skill, goalie=args.goalie), trace)
         try:

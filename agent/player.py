@@ -49,10 +49,10 @@ class Player:
         self._acted_time: int | None = None
         self._last_heard = time.monotonic()
 
-    def run(self, max_cycles: int | None = None) -> PlayerStats:
-        """Play until the server goes away (nothing heard for ``server_timeout`` s), the
-        server says bye-like errors, or ``max_cycles`` decisions were made."""
-        while max_cycles is None or self.stats.cycles < max_cycles:
+    def run(self, until_time: int | None = None) -> PlayerStats:
+        """Play until the server goes away (nothing heard for ``server_timeout`` s) or, with
+        ``until_time``, the server's clock reaches that cycle."""
+        while until_time is None or self.world.time < until_time:
             if not self.poll(timeout=0.5):
                 log.warning("no message from the server for %.0f s: stopping", self.server_timeout)
                 break

@@ -1,0 +1,153 @@
+"""End to end against the mock rcssserver: a player, a team, the command line."""
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from agent.behaviours import FORMATION, Brain
+from agent.connection import PlayerConnection
+from agent.player import Player
+from agent.skills.dribble import DribbleSkill
+from agent.world import WorldModel
+
+
+class ThreadPlayer:
+    """A full player (connection, world model, brain) running in a thread."""
+
+    def __init__(self, port: int, team: str = "Dribblers", goalie: bool = False, trace=None):
+        self.conn = PlayerConnection(team, "127.0.0.1", port, goalie=goalie)
+        self.conn.connect()
+        self.world = WorldModel(team)
+        self.player = Player(self.conn, self.world, Brain(DribbleSkill(), goalie=goalie), trace,
+                             server_timeout=3.0)
+        self.error: BaseException | None = None
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.thread.start()
+
+    def _run(self):
+        try:
+            self.player.run()
+        except BaseException as exc:  # pragma: no cover - reported by the test
+            self.error = exc
+
+    def stop(self):
+        self.conn.close()
+        self.thread.join(5)
+
+
+@pytest.mark.mock_server(manual=True)
+def test_player_moves_before_kickoff_intercepts_and_dribbles(mock_server):
+    p = ThreadPlayer(mock_server.player_port)
+    try:
+        mock_server.wait_for_players(1)
+        snap = mock_server.step(5)
+        me = snap.players[("l", 1)]
+        assert (me.x, me.y) == pytest.approx(FORMATION[1], abs=0.01)        # moved before kick-off
+        mock_server.place_player("l", 1, -30.0, 5.0, body=0.0)
+        mock_server.place_ball(-25.0, 2.0, 0.0, 0.0)
+        mock_server.set_play_mode("play_on")
+        got_ball, kept, best, start_x = None, 0, 0, None
+        for t in range(120):
+            snap = mock_server.step(1)
+            me = snap.players[("l", 1)]
+            bx, by = snap.ball[:2]
+            d = math.hypot(bx - me.x, by - me.y)
+            if got_ball is None and d < 1.1:
+                got_ball, start_x = t, bx
+            if got_ball is not None:
+                kept = kept + 1 if d < 2.5 else 0
+                best = max(best, kept)
+        assert got_ball is not None and got_ball < 25, "did not intercept the ball"
+        assert best >= 40, f"kept the ball only {best} cycles"
+        assert snap.ball[0] > start_x + 15, "did not dribble forward"
+        assert p.error is None and p.player.stats.missed == 0
+    finally:
+        p.stop()
+
+
+def _duel(port_server, y0: float) -> tuple[int, bool]:
+    """Dribbler 12 m before a chasing, tackling mock defender: cycles it keeps the ball (closer
+    to it than the defender, within 2 m) and whether it gets 2 m past the defender with it."""
+    m = port_server
+    m.add_defender("r", 0.0, 0.0, body=math.pi, tackle=True)
+    m.step(3)
+    m.place_player("l", 1, -12.0, y0, body=0.0)
+    m.place_ball(-11.5, y0)
+    m.set_play_mode("play_on")
+    kept = 0
+    for _ in range(80):
+        snap = m.step(1)
+        me, de = snap.players[("l", 1)], snap.players[("r", 1)]
+        bx, by = snap.ball[:2]
+        mine, theirs = math.hypot(bx - me.x, by - me.y), math.hypot(bx - de.x, by - de.y)
+        if not (mine < 2.0 and mine < theirs):
+            return kept, False
+        kept += 1
+        if me.x > de.x + 2.0 and bx > de.x + 2.0:
+            return kept, True
+    return kept, False
+
+
+def test_player_dribbles_past_a_chasing_defender():
+    """From three starts 12 m before a chasing, tackling defender, the player keeps the ball
+    at least 12 cycles every time and gets past the defender with it at least twice."""
+    from tests.mock import MockServer
+    results = []
+    for y0 in (0.0, 2.0, 4.0):
+        with MockServer(manual=True) as m:
+            p = ThreadPlayer(m.player_port)
+            try:
+                m.wait_for_players(1)
+                results.append(_duel(m, y0))
+                assert p.error is None
+            finally:
+                p.stop()
+    assert all(kept >= 12 for kept, _ in results), results
+    assert sum(past for _, past in results) >= 2, results
+
+
+def test_team_of_11_plays_300_cycles_in_synch_mode(mock_server, tmp_path):
+    proc = subprocess.Popen([sys.executable, "-m", "agent.team", "--team", "Dribblers",
+                             "--port", str(mock_server.player_port), "--cycles", "330",
+                             "--trace-dir", str(tmp_path), "--log-level", "warning"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        mock_server.wait_for_players(11, timeout=60)
+        mock_server.step(5, timeout=60)
+        mock_server.place_ball(0.0, 0.0)
+        mock_server.set_play_mode("play_on")
+        snap = mock_server.step(300, timeout=300)
+        assert snap.time >= 300
+        assert mock_server.missed_cycles == 0
+    finally:
+        proc.wait(60) if proc.poll() is None else None
+        if proc.poll() is None:
+            proc.kill()
+        out, err = proc.communicate()
+    assert "Traceback" not in err, err[-2000:]
+    goalie = [json.loads(x) for x in (tmp_path / "player_1.jsonl").read_text().splitlines()]
+    assert goalie[0]["commands"][0].startswith("(move")
+    acted = {json.loads(x)["cycle"] for f in tmp_path.glob("player_*.jsonl")
+             for x in f.read_text().splitlines()}
+    assert max(acted) >= 300
+    assert len(list(tmp_path.glob("player_*.jsonl"))) == 11
+
+
+def test_cli_unreachable_server_and_bad_plan_file(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "agent", "--port", "9", "--init-timeout", "0.2",
+                        "--init-attempts", "2"], capture_output=True, text=True, timeout=30)
+    assert r.returncode == 3 and "cannot connect to rcssserver at 127.0.0.1:9" in r.stderr
+    assert "Traceback" not in r.stderr
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("format: 1\nkind: plan\nnodes: 3\n")
+    r = subprocess.run([sys.executable, "-m", "agent", "--plans", str(bad)], capture_output=True,
+                       text=True, timeout=30)
+    assert r.returncode == 1 and "nodes: must be a list of nodes" in r.stderr
+    assert "Traceback" not in r.stderr
