@@ -1,0 +1,65 @@
+"""A trainer (offline coach) driver for scenario tests: the same code drives the mock's
+trainer port and a real rcssserver's (``server::coach=true``).
+
+Synch mode: once its eye is on, the trainer gets ``(think)`` every cycle and must answer
+``(done)``; `Trainer.step` does that and returns the cycle's ``see_global`` (exact state).
+"""
+from __future__ import annotations
+
+import socket
+import time
+
+from agent.protocol import SeeGlobal, parse
+
+
+class Trainer:
+    """One trainer connection on 127.0.0.1:port."""
+
+    def __init__(self, port: int, host: str = "127.0.0.1", timeout: float = 5.0) -> None:
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.settimeout(timeout)
+        self.timeout = timeout
+        self.sock.sendto(b"(init (version 19))\0", (host, port))
+        data, self.addr = self.sock.recvfrom(65536)
+        if not data.startswith(b"(init ok)"):
+            raise RuntimeError(f"trainer init refused: {data[:80]!r}")
+        self.seen: SeeGlobal | None = None
+        self.send("(eye on)")
+
+    def send(self, text: str) -> None:
+        self.sock.sendto(text.encode() + b"\0", self.addr)
+
+    def step(self, n: int = 1) -> SeeGlobal:
+        """Answer n ``(think)``s with ``(done)``; the newest see_global after them."""
+        deadline = time.monotonic() + self.timeout * max(1, n)
+        done = 0
+        while done < n:
+            self.sock.settimeout(max(0.05, deadline - time.monotonic()))
+            data = self.sock.recvfrom(65536)[0].rstrip(b"\0").decode(errors="replace")
+            if data.startswith("(see_global"):
+                self.seen = parse(data)
+            elif data == "(think)":
+                self.send("(done)")
+                done += 1
+        return self.seen
+
+    def change_mode(self, mode: str) -> None:
+        self.send(f"(change_mode {mode})")
+
+    def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        self.send(f"(move (ball) {x} {y} {vx} {vy} 0)" if (vx or vy) else f"(move (ball) {x} {y})")
+
+    def move_player(self, team: str, unum: int, x: float, y: float, body_deg: float = 0.0) -> None:
+        self.send(f"(move (player {team} {unum}) {x} {y} {body_deg} 0 0)")
+
+    def close(self) -> None:
+        try:
+            self.send("(eye off)")
+        finally:
+            self.sock.close()
+
+
+def find(seen: SeeGlobal, team: str, unum: int):
+    """The see_global entry of a player (None if absent)."""
+    return next((p for p in seen.players if p.team == team and p.unum == unum), None)
