@@ -216,7 +216,8 @@ def test_trainer_parser_errors():
     assert parse_trainer("(move (ball))").error == "(error illegal_object_form)"
     assert parse_trainer("(move (ball) 0 0 0 0)").error == "(error illegal_command_form)"
     assert parse_trainer("(move (player TeamA 12) 0 0)").error == "(error illegal_object_form)"
-    assert parse_trainer("(move (player TeamA 1) -10 0 0 0 0)").args == ("TeamA", 1, -10, 0, 0, 0, 0)
+    move = parse_trainer("(move (player TeamA 1) -10 0 0 0 0)")
+    assert (move.name, move.args) == ("move_player", ("TeamA", 1, -10, 0, 0, 0, 0))
     assert parse_trainer("(bogus)").error == "(error unknown_command)"
     assert parse_trainer("hello").error == "(error illegal_command_form)"
 
@@ -278,7 +279,8 @@ def test_see_objects_have_the_real_shapes(mock_server, raw_client):
         for o in parse(msg)[2:]:
             name = o[0]
             head = name[0] if isinstance(name, list) else name
-            team = "T" if isinstance(name, list) and len(name) > 1 and name[1].startswith('"') else ""
+            named = isinstance(name, list) and len(name) > 1 and name[1].startswith('"')
+            team = "T" if named else ""
             out.add((head, team, len(name) if head == "p" else 0,
                      tuple(shape(x) for x in o[1:])))
         return out
@@ -725,3 +727,116 @@ def test_every_mock_message_parses_with_the_client_parser():
         kinds.add(m.split()[0].strip("()"))
     assert {"init", "server_param", "player_type", "sense_body", "see", "see_global", "hear",
             "think", "ok", "error", "score"} <= kinds
+
+
+def test_simulation_step_is_one_physics_step_players_call():
+    """The mock splits the players into those that may collide and the rest (batched): the
+    result is the one exact ``physics.step_players`` call over everybody."""
+    from tests.mock.sim import Simulator
+
+    rng = random.Random(5)
+    collisions = 0
+    for trial in range(5):
+        w = World(play_mode="play_on")
+        for k in range(22):
+            pt = TRANSCRIPT_PLAYER_TYPES[k % 18]
+            near = k < 4  # a cluster around the ball, the rest spread out
+            p = Player(side="l" if k < 11 else "r", unum=k % 11 + 1, team="T", ptype=pt,
+                       x=rng.uniform(-1, 1) if near else rng.uniform(-50, 50),
+                       y=rng.uniform(-1, 1) if near else rng.uniform(-30, 30),
+                       vx=rng.uniform(-0.5, 0.5), vy=rng.uniform(-0.5, 0.5),
+                       body_c=rng.uniform(-3, 3))
+            p.body = p.body_c
+            w.players.append(p)
+        w.ball = Ball(0.0, 0.0, rng.uniform(-2, 2), rng.uniform(-2, 2))
+        sim = Simulator(w)
+        for k, p in enumerate(w.players):
+            if k % 2:
+                sim.dash(p, rng.uniform(0, 100), rng.uniform(-180, 180))
+        states = [physics.PlayerState.create((p.x, p.y), (p.vx, p.vy), p.body_c, p.stamina,
+                                             p.effort, p.recovery, p.capacity, ptype=p.ptype)
+                  for p in w.players]
+        # what the dashes do, as the server applies them (both legs alike)
+        accels = []
+        for k, (p, st) in enumerate(zip(w.players, states)):
+            if p.dash_left is None:
+                accels.append((0.0, 0.0))
+                continue
+            eff = physics.dash_accel(st, p.dash_left[0], math.radians(p.dash_left[1]),
+                                     ptype=p.ptype)
+            states[k] = st.replace(stamina=eff.stamina)
+            accels.append(tuple(eff.accel))
+        ball = physics.BallState.create((w.ball.x, w.ball.y), (w.ball.vx, w.ball.vy))
+        moved, ball = physics.step_players(states, [p.ptype for p in w.players], ball, accels,
+                                           (0.0, 0.0))
+        sim.step()
+        assert (w.ball.x, w.ball.y) == pytest.approx(tuple(ball.pos), abs=1e-12), trial
+        for p, st in zip(w.players, moved):
+            assert (p.x, p.y, p.vx, p.vy) == pytest.approx(
+                (*st.pos, *st.vel), abs=1e-12), (trial, p.unum)
+            assert p.stamina == pytest.approx(float(st.stamina), abs=1e-9)
+        collisions += sum(p.ball_collide or p.player_collide for p in w.players)
+    assert collisions > 0  # the exact path was exercised
+
+
+@pytest.mark.mock_server(manual=True)
+def test_reconnect_after_bye(mock_server, raw_client):
+    a = connect(raw_client, "TeamA")
+    cycle(mock_server, [a], {a: ["(move -20 4)", "(bye)"]})
+    snap = mock_server.snapshot().players[("l", 1)]
+    assert not snap.enabled and (snap.x, snap.y) == (-3.0, -37.0)  # back off the pitch
+    again = raw_client()
+    replies = again.init("(reconnect TeamA 1)")
+    assert replies[0] == "(reconnect l before_kick_off)" and len(replies) == 21
+    assert replies[1] == server_param_line()
+    assert mock_server.snapshot().players[("l", 1)].enabled
+    msgs = cycle(mock_server, [again])[again]
+    assert msgs[0].startswith("(sense_body 0 ")
+    mock_server.set_play_mode("play_on")
+    late = raw_client()
+    late.send("(reconnect TeamA 1)", to_init_port=True)
+    assert late.recv() == "(error cannot_reconnect_while_playon)"
+
+
+@pytest.mark.mock_server(manual=True)
+def test_trainer_say_recover_and_player_types(mock_server, raw_client):
+    a = connect(raw_client, "TeamA")
+    b = connect(raw_client, "TeamB")
+    t = raw_client(mock_server.trainer_port)
+    t.init("(init (version 19))")
+    mock_server.set_play_mode("play_on")
+    cycle(mock_server, [a, b], {a: ["(dash 100)"]})
+    cycle(mock_server, [a, b])
+    assert mock_server.snapshot().players[("l", 1)].stamina < 8000
+    t.send("(say trainer_hi)")
+    now = mock_server.snapshot().time
+    assert t.recv() == f'(hear {now} referee "trainer_hi")' and t.recv() == "(ok say)"
+    t.send("(recover)")
+    assert t.recv() == "(ok recover)\n"
+    assert mock_server.snapshot().players[("l", 1)].stamina == 8000
+    t.send("(change_player_type TeamA 1 99)")
+    assert t.recv() == "(error out_of_range_player_type)"
+    t.send("(change_player_type TeamB 1 3)")
+    assert t.recv() == "(ok change_player_type TeamB 1 3)"
+    assert b.recv() == "(change_player_type 1 3)" and a.recv() == "(change_player_type 1)"
+    got = cycle(mock_server, [a, b])
+    assert f'(hear {now + 1} coach "trainer_hi")' in got[a]  # players hear it next cycle
+    mock_server.place_ball(60.0, 0.0)
+    t.send("(check_ball)")
+    assert t.recv() == f"(ok check_ball {now + 1} out_of_field)"
+    mock_server.place_ball(53.5, 1.0)
+    t.send("(check_ball)")
+    assert t.recv() == f"(ok check_ball {now + 1} goal_r)"
+
+
+@pytest.mark.mock_server(manual=True, auto_play_on=True)
+def test_kick_off_kick_starts_play_when_auto_play_on(mock_server, raw_client):
+    a = connect(raw_client, "TeamA")
+    cycle(mock_server, [a], {a: ["(move -0.5 0)"]})
+    mock_server.set_play_mode("kick_off_l")
+    assert a.recv() == "(hear 0 referee kick_off_l)"
+    cycle(mock_server, [a], {a: ["(kick 50 0)"]})
+    got = cycle(mock_server, [a])[a]
+    assert mock_server.snapshot().play_mode == "play_on"
+    assert any(re.fullmatch(r"\(hear \d+ referee play_on\)", m) for m in got)
+    assert mock_server.snapshot().ball[2] > 0.5

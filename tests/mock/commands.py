@@ -290,8 +290,8 @@ _COM = re.compile(r"\s*\(\s*([-0-9a-zA-Z.+*/?<>_]+)")
 _MODE_ARG = re.compile(r"\s*\(\s*change_mode\s+([-0-9a-zA-Z.+*/?<>_]+)\s*\)")
 _ONOFF_ARG = re.compile(r"\s*\(\s*(?:ear|eye)\s+([^ ()]+)\s*\)")
 _MOVE_OBJ = re.compile(r"\s*\(\s*move\s*\(\s*([^)]+)\)")
-_LF = re.compile(r"\s*([+\-]?(?:inf(?:inity)?|nan|(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+\-]?[0-9]+)?))",
-                 re.IGNORECASE)
+_LF = re.compile(r"\s*([+\-]?(?:inf(?:inity)?|nan"
+                 r"|(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+\-]?[0-9]+)?))", re.IGNORECASE)
 _PLAYER_OBJ = re.compile(r"player\s+(\S+)\s+([+\-]?[0-9]+)")
 _CPT = re.compile(r"\s*\(\s*change_player_type\s+(\S+)\s+([+\-]?[0-9]+)\s+([+\-]?[0-9]+)\s*\)")
 _SAY = re.compile(r"\s*\(\s*(\S+)\s+([-0-9a-zA-Z ().+*/?<>_]+)")

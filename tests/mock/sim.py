@@ -18,7 +18,7 @@ from collections.abc import Callable
 import numpy as np
 
 from agent import physics
-from agent.params import DEFAULT_PLAYER_TYPE
+from agent.params import DEFAULT_PLAYER_TYPE, PlayerType, stack_player_types
 from .state import MOVE_MODES, NO_KICK_MODES, PLAY_MODES, Ball, Player, World
 from .wire import bound, deg2rad, normalize_angle
 
@@ -46,6 +46,8 @@ class Simulator:
         self.np_rng = np.random.default_rng(seed)
         self.auto_play_on = auto_play_on
         self.on_play_mode = on_play_mode
+        self._types_key: tuple[int, ...] = ()
+        self._types: PlayerType = DEFAULT_PLAYER_TYPE
 
     @property
     def _motion_rng(self) -> np.random.Generator | None:
@@ -285,28 +287,53 @@ class Simulator:
         p.capacity = self.world.sp.stamina_capacity
 
     # ------------------------------------------------------------------ the cycle
-    def _dash_effect(self, p: Player) -> tuple[float, float]:
-        """``Player::applyDashEffect``: the dash acceleration and stamina use of the cycle."""
-        if p.leg_command_left != "dash" and p.leg_command_right != "dash":
-            return 0.0, 0.0
-        p.dash_count += 1
-        legs = [leg for leg in (p.dash_left, p.dash_right) if leg is not None]
+    def _batch(self, players: list[Player]) -> tuple[physics.PlayerState, PlayerType]:
+        """The players as one ``agent.physics`` batch (shape (n,)) and their stacked types."""
+        key = tuple(id(p.ptype) for p in players)
+        if key != self._types_key:
+            self._types_key = key
+            self._types = stack_player_types([p.ptype for p in players])
+        state = physics.PlayerState(
+            np.array([(p.x, p.y) for p in players]), np.array([(p.vx, p.vy) for p in players]),
+            np.array([p.body_c for p in players]), np.array([p.stamina for p in players]),
+            np.array([p.effort for p in players]), np.array([p.recovery for p in players]),
+            np.array([p.capacity for p in players]))
+        return state, self._types
+
+    def _dash_effects(self, active: list[Player]) -> dict[int, tuple[float, float]]:
+        """``Player::applyDashEffect`` of every player: the cycle's dash accelerations (one
+        batched ``physics.dash_accel`` call) and their stamina use."""
         w = self.world
-        me = self._pstate(p)
-        if len(legs) == 2 and legs[0] == legs[1]:
-            eff = physics.dash_accel(me, legs[0][0], deg2rad(legs[0][1]), w.sp, p.ptype)
-            p.stamina = float(eff.stamina)
-            return float(eff.accel[0]), float(eff.accel[1])
-        # bipedal dash with different legs: each leg's share of a full dash, averaged
-        # (the rotation of asymmetric legs is not modelled)
-        ax = ay = used = 0.0
-        for power, direction in legs:
-            eff = physics.dash_accel(me, power, deg2rad(direction), w.sp, p.ptype)
-            ax += float(eff.accel[0]) / 2.0
-            ay += float(eff.accel[1]) / 2.0
-            used += (p.stamina - float(eff.stamina)) / 2.0
-        p.stamina = max(0.0, p.stamina - used)
-        return ax, ay
+        accels: dict[int, tuple[float, float]] = {}
+        even: list[Player] = []
+        for p in active:
+            if p.leg_command_left != "dash" and p.leg_command_right != "dash":
+                continue
+            p.dash_count += 1
+            legs = [leg for leg in (p.dash_left, p.dash_right) if leg is not None]
+            if len(legs) == 2 and legs[0] == legs[1]:
+                even.append(p)
+                continue
+            # bipedal dash with different legs: each leg's share of a full dash, averaged
+            # (the rotation of asymmetric legs is not modelled)
+            me = self._pstate(p)
+            ax = ay = used = 0.0
+            for power, direction in legs:
+                eff = physics.dash_accel(me, power, deg2rad(direction), w.sp, p.ptype)
+                ax += float(eff.accel[0]) / 2.0
+                ay += float(eff.accel[1]) / 2.0
+                used += (p.stamina - float(eff.stamina)) / 2.0
+            p.stamina = max(0.0, p.stamina - used)
+            accels[id(p)] = (ax, ay)
+        if even:
+            state, types = self._batch(even)
+            power = np.array([p.dash_left[0] for p in even])  # type: ignore[index]
+            direction = np.array([deg2rad(p.dash_left[1]) for p in even])  # type: ignore[index]
+            eff = physics.dash_accel(state, power, direction, w.sp, types)
+            for k, p in enumerate(even):
+                p.stamina = float(eff.stamina[k])
+                accels[id(p)] = (float(eff.accel[k, 0]), float(eff.accel[k, 1]))
+        return accels
 
     def _reset_command_flags(self, p: Player) -> None:
         if p.kick_cycles >= 0:
@@ -327,59 +354,101 @@ class Simulator:
     def step(self) -> None:
         """One ``Stadium::step``: dash effects, then before kick-off only the angles are
         committed (and velocities zeroed); otherwise every object moves (``agent.physics``)
-        and the time advances; then stamina and hearing capacities recover."""
+        and the time advances; then stamina recovers."""
         w = self.world
-        sp = w.sp
         active = [p for p in w.players if p.enabled]
-        accels: dict[int, tuple[float, float]] = {}
+        accels = self._dash_effects(active)
         for p in w.players:
-            accels[id(p)] = self._dash_effect(p) if p.enabled else (0.0, 0.0)
             self._reset_command_flags(p)
             p.arm.timer += 1
         if w.play_mode == "before_kick_off":
             for p in active:
                 p.body_c, p.neck_c = p.body, p.neck
                 p.vx = p.vy = 0.0
-            for p in active:
-                st = physics.update_stamina(self._pstate(p), sp, p.ptype)
-                p.stamina, p.effort = float(st.stamina), float(st.effort)
-                p.recovery, p.capacity = float(st.recovery), float(st.capacity)
+            self._recover_stamina(active)
         elif w.play_mode != "time_over":
             self._move_objects(active, accels)
             w.time += 1
         else:
-            for p in active:
-                st = physics.update_stamina(self._pstate(p), sp, p.ptype)
-                p.stamina, p.effort = float(st.stamina), float(st.effort)
-                p.recovery, p.capacity = float(st.recovery), float(st.capacity)
+            self._recover_stamina(active)
+
+    def _recover_stamina(self, players: list[Player]) -> None:
+        if not players:
+            return
+        state, types = self._batch(players)
+        st = physics.update_stamina(state, self.world.sp, types)
+        self._read_back(players, st, positions=False)
+
+    @staticmethod
+    def _read_back(players: list[Player], st: physics.PlayerState, positions: bool) -> None:
+        for k, p in enumerate(players):
+            if positions:
+                p.x, p.y = float(st.pos[k, 0]), float(st.pos[k, 1])
+                p.vx, p.vy = float(st.vel[k, 0]), float(st.vel[k, 1])
+                p.body_c, p.neck_c = p.body, p.neck
+            p.stamina, p.effort = float(st.stamina[k]), float(st.effort[k])
+            p.recovery, p.capacity = float(st.recovery[k]), float(st.capacity[k])
+
+    def _may_collide(self, active: list[Player], accels: dict[int, tuple[float, float]]
+                     ) -> tuple[bool, list[Player], list[Player]]:
+        """Split the objects into those that may touch another one this cycle and the rest.
+
+        An object moves at most (|v| + |a|) * (1 + rand) (``MPObject::_inc``: the caps only
+        shorten it, the noise adds at most rand * |v'|); two objects can collide only if their
+        distance is below the sum of their sizes and of these reaches, plus a 1 m margin for
+        the pushes of ``Stadium::collisions``. Returns (ball involved, colliding, free)."""
+        sp = self.world.sp
+        b = self.world.ball
+        objs = [(b.x, b.y, sp.ball_size,
+                 (math.hypot(b.vx, b.vy) + math.hypot(b.ax, b.ay)) * (1.0 + sp.ball_rand))]
+        for p in active:
+            ax, ay = accels.get(id(p), (0.0, 0.0))
+            objs.append((p.x, p.y, float(p.ptype.player_size),
+                         (math.hypot(p.vx, p.vy) + math.hypot(ax, ay)) * (1.0 + sp.player_rand)))
+        near = [False] * len(objs)
+        for i in range(len(objs)):
+            xi, yi, ri, di = objs[i]
+            for j in range(i + 1, len(objs)):
+                xj, yj, rj, dj = objs[j]
+                reach = ri + rj + di + dj + 1.0
+                dx, dy = xi - xj, yi - yj
+                if dx * dx + dy * dy < reach * reach:
+                    near[i] = near[j] = True
+        colliding = [p for k, p in enumerate(active) if near[k + 1]]
+        free = [p for k, p in enumerate(active) if not near[k + 1]]
+        return near[0], colliding, free
 
     def _move_objects(self, active: list[Player], accels: dict[int, tuple[float, float]]) -> None:
+        """``Stadium::incMovableObjects`` + ``collisions`` + ``updateStamina`` through
+        ``physics.step_players``: the objects that may collide in one exact call, the
+        others (which cannot touch anything) batched in a second one with a far-off ball."""
         w = self.world
         b = w.ball
-        if not active:
-            # the ball alone: a far away stand-in player that never collides
-            ghost = physics.PlayerState.create((1.0e6, 1.0e6), sp=w.sp)
-            _, ball = physics.step_players([ghost], [DEFAULT_PLAYER_TYPE],
-                                           self._bstate(), [(0.0, 0.0)], (b.ax, b.ay), w.sp,
-                                           self._motion_rng)
-            b.x, b.y = float(ball.pos[0]), float(ball.pos[1])
-            b.vx, b.vy = float(ball.vel[0]), float(ball.vel[1])
-            b.ax = b.ay = 0.0
-            return
-        states = [self._pstate(p) for p in active]
-        moved, ball = physics.step_players(states, [p.ptype for p in active], self._bstate(),
-                                           [accels[id(p)] for p in active], (b.ax, b.ay),
-                                           w.sp, self._motion_rng)
+        rng = self._motion_rng
+        _, colliding, free = self._may_collide(active, accels)
+        ghost_state = physics.PlayerState.create((1.0e6, 1.0e6), sp=w.sp)
+        states = [self._pstate(p) for p in colliding] or [ghost_state]
+        types = [p.ptype for p in colliding] or [DEFAULT_PLAYER_TYPE]
+        acc = [accels.get(id(p), (0.0, 0.0)) for p in colliding] or [(0.0, 0.0)]
+        moved, ball = physics.step_players(states, types, self._bstate(), acc, (b.ax, b.ay),
+                                           w.sp, rng)
         b.x, b.y = float(ball.pos[0]), float(ball.pos[1])
         b.vx, b.vy = float(ball.vel[0]), float(ball.vel[1])
         b.ax = b.ay = 0.0
-        for p, s in zip(active, moved):
-            p.x, p.y = float(s.pos[0]), float(s.pos[1])
-            p.vx, p.vy = float(s.vel[0]), float(s.vel[1])
-            p.stamina, p.effort = float(s.stamina), float(s.effort)
-            p.recovery, p.capacity = float(s.recovery), float(s.capacity)
+        for p, st in zip(colliding, moved):
+            p.x, p.y = float(st.pos[0]), float(st.pos[1])
+            p.vx, p.vy = float(st.vel[0]), float(st.vel[1])
+            p.stamina, p.effort = float(st.stamina), float(st.effort)
+            p.recovery, p.capacity = float(st.recovery), float(st.capacity)
             p.body_c, p.neck_c = p.body, p.neck
-        self._collision_flags(active)
+        if free:
+            state, ftypes = self._batch(free)
+            facc = np.array([accels.get(id(p), (0.0, 0.0)) for p in free])
+            far_ball = physics.BallState.create((-1.0e6, -1.0e6))
+            (fmoved,), _ = physics.step_players([state], [ftypes], far_ball, [facc],
+                                                (0.0, 0.0), w.sp, rng)
+            self._read_back(free, fmoved, positions=True)
+        self._collision_flags(colliding)
 
     def _collision_flags(self, active: list[Player]) -> None:
         """Mark the objects ``Stadium::collisions`` separated: after a collision two objects

@@ -1,10 +1,10 @@
 """Number formats and fixed texts of rcssserver 19's messages.
 
 The server writes doubles with a default C++ ``std::ostream`` (``%g``, 6 significant digits,
-``-0`` kept) and integers plainly; ``num`` reproduces that. ``Deg2Rad``/``Rad2IDeg``/``Rad2IDegRound``/
-``Quantize`` mirror ``src/utility.h`` operation for operation, so that the integer degrees the
-mock prints truncate or round exactly where the real server's do (``(turn_neck 30)`` gives
-``(head_angle 29)``).
+``-0`` kept) and integers plainly; ``num`` reproduces that. ``Deg2Rad``, ``Rad2IDeg``,
+``Rad2IDegRound`` and ``Quantize`` mirror ``src/utility.h`` operation for operation, so that
+the integer degrees the mock prints truncate or round exactly where the real server's do
+(``(turn_neck 30)`` gives ``(head_angle 29)``).
 
 The server_param / player_param / player_type lines are the exact texts a real rcssserver
 19.0.0 sent (``tests/data/*.txt``, copied from ``rcss-transcripts/player_A.txt``).
