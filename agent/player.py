@@ -27,11 +27,14 @@ log = logging.getLogger("agent.player")
 
 @dataclass
 class PlayerStats:
-    """Counters of a run: cycles acted, missed cycles, CPU seconds per decision."""
+    """Counters of a run: cycles acted, missed cycles; CPU seconds (of this thread) per
+    decision, and per cycle from the cycle's first message to the commands sent (parse +
+    world update + decide + send)."""
 
     cycles: int = 0
     missed: int = 0
     decide_seconds: list[float] = field(default_factory=list)
+    cycle_seconds: list[float] = field(default_factory=list)
 
 
 class Player:
@@ -47,6 +50,7 @@ class Player:
         self.synch = False
         self.stats = PlayerStats()
         self._acted_time: int | None = None
+        self._cycle_start: float | None = None
         self._last_heard = time.monotonic()
 
     def run(self, until_time: int | None = None) -> PlayerStats:
@@ -62,6 +66,8 @@ class Player:
         """Handle what has arrived (waiting up to ``timeout`` s); False when the server has been
         silent for ``server_timeout`` seconds."""
         msgs = self.conn.recv_messages(timeout=timeout)
+        if self._cycle_start is None:
+            self._cycle_start = time.thread_time()
         now = time.monotonic()
         if msgs:
             self._last_heard = now
@@ -87,15 +93,18 @@ class Player:
             missed = w.time - self._acted_time - 1
             self.stats.missed += missed
             log.info("missed %d cycle(s) before %d", missed, w.time)
-        t0 = time.process_time()
+        t0 = time.thread_time()
         try:
             commands = self.brain.decide(w)
         except Exception:   # a bug must not stop the player: log it, do a harmless dash
             log.exception("decision failed at cycle %d", w.time)
             from agent.commands import Dash
             commands = [Dash(0.0)]
-        self.stats.decide_seconds.append(time.process_time() - t0)
+        self.stats.decide_seconds.append(time.thread_time() - t0)
         self.conn.send(commands)
+        if self._cycle_start is not None:
+            self.stats.cycle_seconds.append(time.thread_time() - self._cycle_start)
+        self._cycle_start = None
         w.note_commands(commands)
         self._acted_time = w.time
         self.stats.cycles += 1
