@@ -18,7 +18,7 @@ from agent.params import DEFAULT_PLAYER_TYPE, TRANSCRIPT_PLAYER_TYPES
 from tests.mock import MockServer
 from tests.mock.client import RawClient
 from tests.mock.commands import IllegalCommand, parse_player, parse_trainer
-from tests.mock.see import observed_dist, see
+from tests.mock.see import observed_dist, see, see_global
 from tests.mock.sexp import parse
 from tests.mock.state import Ball, Player, World
 from tests.mock.wire import (
@@ -840,3 +840,42 @@ def test_kick_off_kick_starts_play_when_auto_play_on(mock_server, raw_client):
     assert mock_server.snapshot().play_mode == "play_on"
     assert any(re.fullmatch(r"\(hear \d+ referee play_on\)", m) for m in got)
     assert mock_server.snapshot().ball[2] > 0.5
+
+
+def test_tackling_and_kicking_players_are_marked():
+    w = World()
+    me = Player(side="r", unum=1, team="B", ptype=DEFAULT_PLAYER_TYPE, x=15.0, y=-5.0,
+                body_c=math.pi)
+    tackler = Player(side="l", unum=1, team="A", ptype=DEFAULT_PLAYER_TYPE, x=8.0, y=-6.0,
+                     tackle_cycles=9)
+    kicker = Player(side="l", unum=2, team="A", ptype=DEFAULT_PLAYER_TYPE, x=5.0, y=-2.0,
+                    kick_cycles=0)
+    w.players += [tackler, kicker, me]
+    objs = {k: v for k, v in _objects(see(w, me, random.Random(0))).items() if k.startswith("p")}
+    assert objs['p "A" 1'][-1] == "t" and len(objs['p "A" 1']) == 7  # as player_B.txt see 96
+    assert objs['p "A" 2'][-1] == "k"
+    glob = parse(see_global(w))
+    assert [o[-1] for o in glob[2:] if o[0][0] == "p"] == ["t", "k", "0"]
+
+
+def test_noise_is_off_by_default_and_seeded_when_on():
+    from tests.mock.sim import Simulator
+
+    def run(noise: bool, seed: int) -> tuple[float, ...]:
+        w = World(play_mode="play_on")
+        p = Player(side="l", unum=1, team="A", ptype=DEFAULT_PLAYER_TYPE)
+        w.players.append(p)
+        w.ball = Ball(0.5, 0.0)
+        sim = Simulator(w, noise=noise, seed=seed)
+        sim.kick(p, 100, 0)
+        sim.step()
+        for _ in range(5):
+            sim.dash(p, 100, 0)
+            sim.step()
+        return (p.x, p.y, w.ball.x, w.ball.y)
+
+    exact = run(False, 0)
+    assert exact[1] == 0.0 and exact[3] == 0.0  # straight ahead, no noise
+    assert run(False, 7) == exact
+    assert run(True, 3) == run(True, 3) != exact
+    assert run(True, 3) != run(True, 4)
