@@ -687,8 +687,7 @@ class MockServer:
 
     def _on_player(self, c: _PlayerClient, data: bytes) -> None:
         raw = c.decode(data)
-        if not raw:
-            c.send("(error illegal_command_form)")
+        if not raw:  # a zero-length datagram (or broken zlib): nothing to parse
             return
         if raw[-1:] != b"\x00":
             c.send("(warning message_not_null_terminated)")
