@@ -28,7 +28,6 @@ import os
 import queue as queue_mod
 import shutil
 import sys
-import tempfile
 import time
 from collections import deque
 from dataclasses import dataclass
@@ -37,6 +36,8 @@ from typing import Any, Callable, Sequence, TextIO
 
 import numpy as np
 import yaml
+
+from plans.io import atomic_write
 
 from .config import CONFIG_KEYS, BuildConfig, ConfigError, build_config, load_config_file
 from .fitness import FitnessConfig, make_fitness, rollout_available
@@ -126,27 +127,7 @@ def history_path(out: Path) -> Path:
 
 
 def _atomic_write(path: Path, write: Callable[[Any], None], mode: str = "wb") -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, mode) as f:
-            write(f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())          # mkstemp makes 0600; give the usual mode
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+    atomic_write(path, write, mode)
 
 
 def build_identity(settings: BuildConfig, nodes: np.ndarray, seed_genome: np.ndarray) -> dict:

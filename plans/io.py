@@ -254,20 +254,16 @@ def dumps(doc: dict, header: str = "") -> str:
     return lines + body
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def _write(path, doc: dict, header: str) -> None:
+def atomic_write(path: str | os.PathLike, write, mode: str = "w") -> None:
+    """Write a file atomically: ``write(f)`` fills a temporary file in the same folder, which is
+    then renamed over ``path`` (no partial file after a crash; the old file stays until then).
+    ``mode`` "w" (text, UTF-8) or "wb"."""
     target = Path(path)
-    text = dumps(doc, header)
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
+        with os.fdopen(fd, mode, **({"encoding": "utf-8"} if "b" not in mode else {})) as f:
+            write(f)
             f.flush()
             os.fsync(f.fileno())
         os.chmod(tmp, 0o666 & ~_umask())          # mkstemp makes 0600; a plan file is shared
@@ -280,5 +276,16 @@ def _write(path, doc: dict, header: str) -> None:
         raise
 
 
-__all__ = ["load_plan", "save_plan", "load_library", "save_library", "load", "dumps",
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _write(path, doc: dict, header: str) -> None:
+    text = dumps(doc, header)
+    atomic_write(path, lambda f: f.write(text))
+
+
+__all__ = ["atomic_write", "load_plan", "save_plan", "load_library", "save_library", "load", "dumps",
            "plan_document", "library_document", "FORMAT"]
