@@ -10,7 +10,8 @@ coordinates are the server's own-side ones, which are the same thing.
   (``shoot_distance`` from the goal) shoot at the far post side; with an opponent within the
   plan's reach dribble past it with the plan skill; otherwise dribble on with the same skill
   (its plan is read far from any obstacle: straight and fast);
-- play_on, ball not kickable: the teammate who reaches the ball first (by the physics model's
+- play_on, ball not kickable: tackle when an opponent has the ball and the tackle would succeed
+  with probability >= 0.8; otherwise the teammate who reaches the ball first (by the physics model's
   reach bound) intercepts it, the others hold their formation position (shifted with the ball);
   the goalie guards the goal mouth;
 - set plays: our kick-off, kick-in, corner, goal kick, free kicks: the nearest player goes to
@@ -23,8 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agent.commands import Catch, ChangeView, Command, Dash, Kick, Move, Turn, TurnNeck
-from agent.physics import KIND_DASH, KIND_TURN, BallState
+from agent import physics
+from agent.commands import Catch, ChangeView, Command, Dash, Kick, Move, Tackle, Turn, TurnNeck
+from agent.physics import KIND_DASH, KIND_TURN, BallState, PlayerState
 from agent.skills.dribble import DribbleSkill, DribbleState
 from agent.skills.intercept import go_to, intercept
 from agent.world import WorldModel
@@ -51,6 +53,7 @@ class BrainParams:
     set_play_kick_power: float = 70.0
     formation_ball_shift: float = 0.5   # formation x follows the ball by this fraction
     low_stamina: float = 3500.0      # below: holding players dash at half power
+    tackle_probability: float = 0.8  # tackle an opponent's ball when at least this likely
 
 
 def ball_owner_is_us(world: WorldModel) -> bool | None:
@@ -132,10 +135,26 @@ class Brain:
                 return self._shoot(world)
             self.last_action = "dribble"
             return self.skill.decide(self._dribble_state(world))
+        if not set_play and self._should_tackle(world):
+            self.last_action = "tackle"
+            to_goal = GOAL - me.pos
+            return Tackle(_wrap(math.atan2(to_goal[1], to_goal[0]) - me.body))
         if self._first_to_ball(world) or (set_play and self._nearest_to_ball(world)):
             self.last_action = "intercept"
             return self._intercept(world)
         return self._hold(world, keep_off_ball=False)
+
+    def _should_tackle(self, world: WorldModel) -> bool:
+        """An opponent has the ball within its kickable area and our tackle would succeed with
+        probability >= ``tackle_probability``."""
+        ball, sp = world.ball, world.server_params
+        area = world.player_type.kickable_area(sp)
+        if not any(np.hypot(*(p.pos - ball.pos)) <= area + 0.2 for p in world.opponents(0.3)):
+            return False
+        me = world.me
+        player = PlayerState.create(me.pos, me.vel, me.body, sp=sp, ptype=world.player_type)
+        p = float(physics.tackle_probability(player, BallState.create(ball.pos, ball.vel), sp))
+        return p >= self.params.tackle_probability
 
     def _hold(self, world: WorldModel, keep_off_ball: bool) -> Command:
         """Go to (and face the ball at) the formation position shifted with the ball."""

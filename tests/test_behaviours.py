@@ -1,0 +1,76 @@
+"""Behaviours by play mode, on a world model fed with hand-made facts."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from agent.behaviours import FORMATION, Brain, ball_owner_is_us
+from agent.commands import Catch, Dash, Kick, Move, Tackle, Turn
+from agent.skills.dribble import DribbleSkill
+from agent.world import ObjectState, WorldModel
+
+
+def world(mode="play_on", side="l", unum=7, me=(0.0, 0.0), body=0.0, ball=(5.0, 0.0),
+          ball_vel=(0.0, 0.0), players=()):
+    w = WorldModel("Us")
+    w.side, w.unum, w.play_mode = side, unum, mode
+    w.me.x, w.me.y, w.me.body = me[0], me[1], body
+    w.me.pos_time = 0
+    w.ball = ObjectState(ball[0], ball[1], ball_vel[0], ball_vel[1], seen_time=0)
+    w.players = list(players)
+    return w
+
+
+def body_of(brain, w):
+    return brain.decide(w)[0]
+
+
+def test_before_kick_off_moves_to_formation_once_then_faces_ball():
+    b = Brain(DribbleSkill())
+    w = world(mode="before_kick_off", unum=7)
+    cmd = body_of(b, w)
+    assert isinstance(cmd, Move) and (cmd.x, cmd.y) == FORMATION[7]
+    w.me.x, w.me.y = FORMATION[7]
+    assert not isinstance(body_of(b, w), Move)
+
+
+def test_kickable_in_range_shoots_far_from_goal_dribbles():
+    b = Brain(DribbleSkill())
+    cmd = body_of(b, world(me=(40.0, 0.0), ball=(40.6, 0.0)))
+    assert isinstance(cmd, Kick) and cmd.power == 100 and b.last_action == "shoot"
+    opp = ObjectState(5.0, 0.0, side="their", unum=3)
+    body_of(b, world(me=(-10.0, 0.0), ball=(-9.4, 0.0), players=[opp]))
+    assert b.last_action == "dribble"
+
+
+def test_not_kickable_first_to_ball_intercepts_else_holds():
+    b = Brain(DribbleSkill())
+    body_of(b, world(me=(0.0, 0.0), ball=(6.0, 0.0)))
+    assert b.last_action == "intercept"
+    mate = ObjectState(5.5, 0.0, side="our", unum=8)
+    body_of(b, world(me=(0.0, 0.0), ball=(6.0, 0.0), players=[mate]))
+    assert b.last_action == "hold"
+
+
+def test_their_free_kick_keeps_away_and_fault_modes_swap_the_owner():
+    w = world(mode="free_kick_r")
+    assert ball_owner_is_us(w) is False
+    assert ball_owner_is_us(world(mode="offside_r")) is True     # their offside: our free kick
+    assert ball_owner_is_us(world(mode="kick_in_l")) is True
+    b = Brain(DribbleSkill())
+    body_of(b, world(mode="free_kick_r", me=(3.0, 0.0), ball=(5.0, 0.0)))
+    assert b.last_action == "hold"
+
+
+def test_goalie_catches_in_its_area_and_tackle_when_opponent_has_ball():
+    g = Brain(DribbleSkill(), goalie=True)
+    cmd = body_of(g, world(unum=1, me=(-50.0, 0.0), ball=(-49.2, 0.3)))
+    assert isinstance(cmd, Catch)
+    b = Brain(DribbleSkill())
+    opp = ObjectState(1.6, 0.0, side="their", unum=9)
+    cmd = body_of(b, world(me=(0.0, 0.0), ball=(1.0, 0.0), players=[opp]))
+    # ball 1 m ahead of us but kickable by us too: we kick, not tackle
+    assert not isinstance(cmd, Tackle)
+    cmd = body_of(b, world(me=(0.0, 0.0), ball=(1.3, 0.0), players=[opp]))
+    assert isinstance(cmd, Tackle) and b.last_action == "tackle"
