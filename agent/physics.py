@@ -38,7 +38,8 @@ __all__ = [
     "PlayerState", "BallState", "DashEffect",
     "normalize_angle", "dash_dir_rate", "normalize_dash", "dash_accel", "turn_angle",
     "kickable", "kick_power_rate", "kick_accel", "tackle_probability", "tackle_accel",
-    "update_stamina", "step", "step_players", "apply_commands", "ball_trajectory",
+    "update_stamina", "step", "step_players", "apply_commands", "apply_commands_one",
+    "ball_trajectory",
     "in_field", "goal_crossed",
 ]
 
@@ -215,11 +216,15 @@ def _xy(x: _Array, y: _Array) -> _Array:
 def normalize_angle(a: _ArrayLike) -> _Array:
     """utility.h ``normalize_angle``: fmod by 2*pi when |a| > 2*pi, then into [-pi, pi]."""
     a = np.asarray(a, dtype=float)
-    if np.any(np.abs(a) > TWO_PI):
-        a = np.where(np.abs(a) > TWO_PI, np.fmod(a, TWO_PI), a)
-    # the same values as the server's two ifs (x - 0.0 == x)
-    a = a + TWO_PI * (a < -math.pi)
-    return a - TWO_PI * (a > math.pi)
+    big = np.abs(a) > TWO_PI
+    if np.count_nonzero(big):
+        a = np.where(big, np.fmod(a, TWO_PI), a)
+    # the same values as the server's two ifs; an add of 0.0 where none applies keeps the
+    # arithmetic of the unconditional form (-0.0 + 0.0 == 0.0; x - 0.0 == x)
+    low = a < -math.pi
+    a = a + TWO_PI * low if np.count_nonzero(low) else a + 0.0
+    high = a > math.pi
+    return a - TWO_PI * high if np.count_nonzero(high) else a
 
 
 def _th(x: _Array, y: _Array) -> _Array:
@@ -239,8 +244,8 @@ def normalize_dash(power: _ArrayLike, direction: _ArrayLike,
     ``normalize_dash_angle``): power clipped to [min_dash_power, max_dash_power], direction
     (radians, relative to the body) clipped to [min_dash_angle, max_dash_angle] and rounded to
     a multiple of dash_angle_step (``rint``, half to even)."""
-    power = np.clip(np.asarray(power, dtype=float), sp.min_dash_power, sp.max_dash_power)
-    d = np.clip(np.asarray(direction, dtype=float), sp.min_dash_angle, sp.max_dash_angle)
+    power = np.asarray(power, dtype=float).clip(sp.min_dash_power, sp.max_dash_power)
+    d = np.asarray(direction, dtype=float).clip(sp.min_dash_angle, sp.max_dash_angle)
     if sp.dash_angle_step >= EPS:
         d = sp.dash_angle_step * np.rint(d / sp.dash_angle_step)
     return power, d
@@ -253,10 +258,11 @@ def dash_dir_rate(direction: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAM
     ad = np.abs(np.asarray(direction, dtype=float))
     half = 0.5 * math.pi
     side, back = sp.side_dash_rate, sp.back_dash_rate
-    rate = np.where(ad > half,
-                    back - (back - side) * (1.0 - (ad - half) / half),
-                    side + (1.0 - side) * (1.0 - ad / half))
-    return np.clip(rate, 0.0, 1.0)
+    rate = side + (1.0 - side) * (1.0 - ad / half)
+    behind = ad > half
+    if np.count_nonzero(behind):
+        rate = np.where(behind, back - (back - side) * (1.0 - (ad - half) / half), rate)
+    return rate.clip(0.0, 1.0)
 
 
 class DashEffect(NamedTuple):
@@ -288,13 +294,15 @@ def dash_accel(player: PlayerState, power: _ArrayLike, direction: _ArrayLike,
 def _dash_xy(body, stamina, effort, p, d, extra_stamina, dash_power_rate, sp):
     """Core of ``dash_accel`` on normalised arguments: (accel x, accel y, new stamina)."""
     back = p < 0.0
-    any_back = bool(np.any(back))
+    any_back = bool(np.count_nonzero(back))
     consumed = np.where(back, -2.0 * p, p) if any_back else p
     active = consumed >= 1.0e-5
-    consumed = np.minimum(consumed, stamina + extra_stamina) * active
+    consumed = np.minimum(consumed, stamina + extra_stamina)
+    if np.count_nonzero(active) != active.size:  # x * True == x: multiply only if needed
+        consumed = consumed * active
     # each leg consumes half; its power is 2 * half (forward) or -half (backward)
     eff_power = np.where(back, -0.5 * consumed, consumed) if any_back else consumed
-    eff_power = np.clip(eff_power, sp.min_dash_power, sp.max_dash_power)
+    eff_power = np.asarray(eff_power).clip(sp.min_dash_power, sp.max_dash_power)
     mag = np.abs(effort * eff_power * dash_dir_rate(d, sp) * dash_power_rate)
     if any_back:
         mag = np.where(eff_power < 0.0, -mag, mag)
@@ -386,7 +394,9 @@ def _kick_xy(px, py, body, bx, by, bvx, bvy, power, direction, player_size, kick
     ok, dir_diff, dist_ball = _kick_terms(bx - px, by - py, body, player_size,
                                           kickable_margin, sp)
     eff = power * kick_power_rate * (1.0 - 0.25 * dir_diff / math.pi
-                                     - 0.25 * dist_ball / kickable_margin) * ok
+                                     - 0.25 * dist_ball / kickable_margin)
+    if np.count_nonzero(ok) != np.size(ok) or np.shape(ok) != np.shape(eff):
+        eff = eff * ok  # x * True == x: multiply only where it changes something
     ang = direction + body
     ax = eff * np.cos(ang)
     ay = eff * np.sin(ang)
@@ -485,16 +495,16 @@ def update_stamina(player: PlayerState, sp: ServerParams = DEFAULT_SERVER_PARAMS
 def _update_stamina(st, rec, eff, cap, sp, ptype):
     smax = sp.stamina_max
     low = st <= sp.recover_dec_thr * smax
-    if np.any(low):
+    if np.count_nonzero(low):
         rec = np.where(low & (rec > sp.recover_min), rec - sp.recover_dec, rec)
         rec = np.where(low & (rec < sp.recover_min), sp.recover_min, rec)
     emin, emax = ptype.effort_min, ptype.effort_max
     low = st <= sp.effort_dec_thr * smax
-    if np.any(low):
+    if np.count_nonzero(low):
         eff = np.where(low & (eff > emin), eff - sp.effort_dec, eff)
         eff = np.where(low & (eff < emin), emin, eff)
     high = (st >= sp.effort_inc_thr * smax) & (eff < emax)
-    if np.any(high):
+    if np.count_nonzero(high):
         eff = np.where(high, np.minimum(eff + sp.effort_inc, emax), eff)
     inc = np.minimum(rec * ptype.stamina_inc_max, smax - st)
     if sp.stamina_capacity >= 0.0:
@@ -511,16 +521,16 @@ def _inc(px, py, vx, vy, ax, ay, max_accel, max_speed, rand, decay, rng):
     """``MPObject::_inc`` without posts and wind. Returns px, py, vx, vy (new arrays)."""
     a2 = ax * ax + ay * ay
     over = a2 > max_accel * max_accel
-    if np.any(over):  # where over, a2 > max_accel^2 >= 0, so the maximum() changes nothing
+    if np.count_nonzero(over):  # where over, a2 > max_accel^2 >= 0: the maximum() changes nothing
         scale = np.where(over, max_accel / np.sqrt(np.maximum(a2, 1e-300)), 1.0)
         ax, ay = ax * scale, ay * scale
     vx = vx + ax
     vy = vy + ay
     s2 = vx * vx + vy * vy
     over = s2 > max_speed * max_speed
-    if np.any(over):
+    if np.count_nonzero(over):
         over &= a2 > 0.0  # capped only when accelerated
-        if np.any(over):
+        if np.count_nonzero(over):
             scale = np.where(over, max_speed / np.sqrt(np.maximum(s2, 1e-300)), 1.0)
             vx, vy = vx * scale, vy * scale
             s2 = vx * vx + vy * vy
@@ -546,7 +556,7 @@ def _collision_pos(ax, ay, bx, by, half, rng):
     fa = length / np.maximum(ra, EPS)
     fb = length / np.maximum(rb, EPS)
     max_, may, mbx, mby = max_ * fa, may * fa, mbx * fb, mby * fb
-    if np.any(same):
+    if np.count_nonzero(same):
         ang = (math.pi * (2.0 * _uniform(rng, same.shape) - 1.0) if rng is not None
                else np.zeros(same.shape))
         ca, sa = length * np.cos(ang), length * np.sin(ang)
@@ -556,7 +566,7 @@ def _collision_pos(ax, ay, bx, by, half, rng):
     dist2 = (2.0 * half) ** 2
     for _ in range(10):
         close = (pax - pbx) ** 2 + (pay - pby) ** 2 < dist2
-        if not np.any(close):
+        if not np.count_nonzero(close):
             break
         ra = np.sqrt(max_ * max_ + may * may)
         rb = np.sqrt(mbx * mbx + mby * mby)
@@ -582,7 +592,7 @@ def _collisions(xs, ys, vxs, vys, sizes, rng):
         for a, b in pairs:
             limit = sizes[a] + sizes[b]
             col = (xs[a] - xs[b]) ** 2 + (ys[a] - ys[b]) ** 2 < limit * limit
-            if not np.any(col):
+            if not np.count_nonzero(col):
                 continue
             col_any = True
             pax, pay, pbx, pby = _collision_pos(xs[a], ys[a], xs[b], ys[b], 0.5 * limit, rng)
@@ -616,7 +626,7 @@ def _resolve_collisions(bx, by, bvx, bvy, players_xy, sp, ptypes, shape, rng):
             lim = (np.broadcast_to(ptypes[i].player_size, shape)
                    + np.broadcast_to(ptypes[j].player_size, shape))
             hit |= (pi[0] - pj[0]) ** 2 + (pi[1] - pj[1]) ** 2 < lim * lim
-    if not np.any(hit):
+    if not np.count_nonzero(hit):
         return bx, by, bvx, bvy, players_xy
     idx = np.flatnonzero(hit)
 
@@ -731,6 +741,195 @@ class _Gather:
         return a.reshape(-1).take(flat)
 
 
+def _check_kind(kind: _Array) -> None:
+    """The ``kind`` argument of ``apply_commands``: integers 0..3."""
+    if not np.issubdtype(kind.dtype, np.integer):
+        raise ValueError(f"apply_commands: kind must be integers 0..3, got dtype {kind.dtype}")
+    if kind.size and (kind.min() < KIND_NONE or kind.max() > KIND_KICK):
+        raise ValueError("apply_commands: kind must be 0 (none), 1 (dash), 2 (turn) or 3 (kick)")
+
+
+# ------------------------------------------------------- apply_commands: noiseless fast path
+#
+# The online skill evaluates one candidate set (C commands) for each of B states: ``kind`` is
+# the same row for every state, the player type is one scalar type and there is no noise. The
+# fast path below computes each command kind on its columns of the (..., C) batch by plain
+# broadcasting (the states stay (..., 1)), runs ``_inc`` and resolves the only possible
+# collision, ball-player, on the overlapping elements. Per element it does the same floating
+# point operations, in the same order, as the general path (tested equal in
+# tests/test_dribble_speedpath.py), so results are identical.
+
+_SCALAR_TYPES: dict[int, tuple[PlayerType, bool]] = {}
+_COLUMN_PLANS: dict[tuple, tuple[tuple[int, Any], ...]] = {}
+_CACHE_MAX = 64
+
+
+def _scalar_type(ptype: PlayerType) -> bool:
+    """True when every field of ``ptype`` is a plain number (one type for the whole batch).
+    Cached by identity (player types are frozen)."""
+    hit = _SCALAR_TYPES.get(id(ptype))
+    if hit is not None and hit[0] is ptype:
+        return hit[1]
+    ok = all(isinstance(v, (int, float)) for v in vars(ptype).values())
+    if len(_SCALAR_TYPES) >= _CACHE_MAX:
+        _SCALAR_TYPES.clear()
+    _SCALAR_TYPES[id(ptype)] = (ptype, ok)
+    return ok
+
+
+def _column_plan(kind: _Array) -> tuple[tuple[int, Any], ...]:
+    """For a ``kind`` that varies along its last axis only: ((kind, columns), ...) for the
+    command kinds present, columns a slice (contiguous) or an index array over the last axis,
+    or None for all of it. Validates ``kind``; cached for short rows (one candidate set)."""
+    key = None
+    if kind.size <= 256:
+        key = (kind.dtype.str, kind.shape, kind.tobytes())
+        hit = _COLUMN_PLANS.get(key)
+        if hit is not None:
+            return hit
+    _check_kind(kind)
+    row = kind.reshape(-1)
+    plan = []
+    for k in (KIND_DASH, KIND_TURN, KIND_KICK):
+        cols = np.flatnonzero(row == k)
+        if cols.size == 0:
+            continue
+        if cols.size == row.size:
+            plan.append((k, None))
+        elif int(cols[-1]) - int(cols[0]) + 1 == cols.size:
+            plan.append((k, slice(int(cols[0]), int(cols[-1]) + 1)))
+        else:
+            plan.append((k, cols))
+    out = tuple(plan)
+    if key is not None:
+        if len(_COLUMN_PLANS) >= _CACHE_MAX:
+            _COLUMN_PLANS.clear()
+        _COLUMN_PLANS[key] = out
+    return out
+
+
+def _cols(a: _Array, cols: Any) -> _Array:
+    """The columns ``cols`` (last batch axis) of a batch array; as is where it broadcasts."""
+    if cols is None or a.ndim == 0 or a.shape[-1] == 1:
+        return a
+    return a[..., cols]
+
+
+def _filled(shape: tuple[int, ...], a: _ArrayLike) -> _Array:
+    """A new float array of ``shape`` holding ``a`` broadcast (``_own`` without the view)."""
+    out = np.empty(shape)
+    out[...] = a
+    return out
+
+
+def _own_fast(a: _Array, shape: tuple[int, ...]) -> _Array:
+    """``_own`` for an array already float: as is when it has the shape, else a copy."""
+    return a if a.shape == shape else _filled(shape, a)
+
+
+def _pack(x: _Array, y: _Array) -> _Array:
+    """(..., 2) from two arrays of one shape."""
+    out = np.empty(x.shape + (2,))
+    out[..., 0] = x
+    out[..., 1] = y
+    return out
+
+
+def _collide_ball_player(bx, by, bvx, bvy, px, py, pvx, pvy, limit):
+    """``_collisions`` for the two objects ball (0) and one player (1), 1-D arrays, in place;
+    ``limit`` = ball_size + player_size. The same operations as the general loop for M = 2:
+    every sum there has a single term, so the positions are simply replaced."""
+    collided = np.zeros(bx.shape, dtype=bool)
+    for _ in range(10):  # max_loop
+        col = (bx - px) ** 2 + (by - py) ** 2 < limit * limit
+        if not np.count_nonzero(col):
+            break
+        pax, pay, pbx, pby = _collision_pos(bx, by, px, py, 0.5 * limit, None)
+        bx[col], by[col], px[col], py[col] = pax[col], pay[col], pbx[col], pby[col]
+        collided |= col
+    for v in (bvx, bvy, pvx, pvy):  # MPObject::updateCollisionVel
+        v[collided] *= -0.1
+
+
+def _apply_commands_noiseless(player: PlayerState, ball: BallState, kind: _Array, arg1: _Array,
+                              arg2: _Array, sp: ServerParams,
+                              ptype: PlayerType) -> tuple[PlayerState, BallState] | None:
+    """Fast path of ``apply_commands`` (no noise, one scalar player type, ``kind`` varying along
+    the last batch axis only): the same results, without gathering states per command. None
+    for a single state (batch shape ()), which the general path handles."""
+    ppx, ppy = player.pos[..., 0], player.pos[..., 1]
+    pvx, pvy = player.vel[..., 0], player.vel[..., 1]
+    bpx, bpy = ball.pos[..., 0], ball.pos[..., 1]
+    bvx, bvy = ball.vel[..., 0], ball.vel[..., 1]
+    try:
+        shape = np.broadcast(ppx, pvx, player.body, player.stamina, player.effort,
+                             player.recovery, player.capacity, bpx, bvx, kind, arg1, arg2).shape
+    except ValueError as exc:
+        raise ValueError(f"apply_commands: shapes do not broadcast: {exc}") from None
+    if not shape:
+        return None
+    plan = _column_plan(kind)
+    f = np.asarray  # the general path sees the type's fields as 0-d arrays: keep its arithmetic
+    body = _filled(shape, player.body)
+    stamina = _filled(shape, player.stamina)
+    pax, pay, bax, bay = (np.zeros(shape) for _ in range(4))
+    for k, cols in plan:
+        pbody = _cols(player.body, cols)
+        if k == KIND_DASH:
+            p, d = normalize_dash(_cols(arg1, cols), _cols(arg2, cols), sp)
+            ax, ay, st = _dash_xy(pbody, _cols(player.stamina, cols), _cols(player.effort, cols),
+                                  p, d, f(ptype.extra_stamina, dtype=float),
+                                  f(ptype.dash_power_rate, dtype=float), sp)
+            if cols is None:
+                pax[...], pay[...], stamina[...] = ax, ay, st
+            else:
+                pax[..., cols], pay[..., cols], stamina[..., cols] = ax, ay, st
+        elif k == KIND_TURN:
+            vx, vy = _cols(pvx, cols), _cols(pvy, cols)
+            moment = np.clip(_cols(arg1, cols), sp.minmoment, sp.maxmoment)
+            turn = _turn(moment, np.sqrt(vx * vx + vy * vy), f(ptype.inertia_moment, dtype=float),
+                         sp, None)
+            if cols is None:
+                body[...] = normalize_angle(pbody + turn)
+            else:
+                body[..., cols] = normalize_angle(pbody + turn)
+        else:
+            power = np.clip(_cols(arg1, cols), sp.minpower, sp.maxpower)
+            direction = np.clip(_cols(arg2, cols), sp.minmoment, sp.maxmoment)
+            ax, ay = _kick_xy(_cols(ppx, cols), _cols(ppy, cols), pbody, _cols(bpx, cols),
+                              _cols(bpy, cols), _cols(bvx, cols), _cols(bvy, cols), power,
+                              direction, f(ptype.player_size, dtype=float),
+                              f(ptype.kickable_margin, dtype=float),
+                              f(ptype.kick_power_rate, dtype=float),
+                              f(ptype.kick_rand, dtype=float), sp, None)
+            if cols is None:
+                bax[...], bay[...] = ax, ay
+            else:
+                bax[..., cols], bay[..., cols] = ax, ay
+
+    # the cycle (step_players for one player): _inc, collisions, stamina
+    bx, by, bvx, bvy = _inc(bpx, bpy, bvx, bvy, bax, bay, sp.ball_accel_max, sp.ball_speed_max,
+                            sp.ball_rand, sp.ball_decay, None)
+    px, py, vx, vy = _inc(ppx, ppy, pvx, pvy, pax, pay, sp.player_accel_max,
+                          ptype.player_speed_max, sp.player_rand, ptype.player_decay, None)
+    limit = sp.ball_size + ptype.player_size
+    hit = (bx - px) ** 2 + (by - py) ** 2 < limit * limit
+    if np.count_nonzero(hit):
+        idx = np.flatnonzero(hit)
+        arrays = [a.reshape(-1) for a in (bx, by, bvx, bvy, px, py, vx, vy)]
+        sub = [a[idx] for a in arrays]
+        _collide_ball_player(*sub, np.full(idx.shape, limit))
+        for a, s in zip(arrays, sub):
+            a[idx] = s
+    st, rec, eff, cap = _update_stamina(stamina, player.recovery, player.effort,
+                                        player.capacity, sp, ptype)
+    return (_new_player(_pack(px, py), _pack(vx, vy), body, _own_fast(st, shape),
+                        _own_fast(np.asarray(eff, dtype=float), shape),
+                        _own_fast(np.asarray(rec, dtype=float), shape),
+                        _own_fast(np.asarray(cap, dtype=float), shape)),
+            _new_ball(_pack(bx, by), _pack(bvx, bvy)))
+
+
 def apply_commands(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1: _ArrayLike,
                    arg2: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAMS,
                    ptype: PlayerType = DEFAULT_PLAYER_TYPE,
@@ -745,12 +944,13 @@ def apply_commands(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1:
     against the states: for B states and C candidates pass ``player[:, None]``,
     ``ball[:, None]`` and (B, C) command arrays; the results have shape (B, C)."""
     kind = np.asarray(kind)
-    if not np.issubdtype(kind.dtype, np.integer):
-        raise ValueError(f"apply_commands: kind must be integers 0..3, got dtype {kind.dtype}")
-    if kind.size and (kind.min() < KIND_NONE or kind.max() > KIND_KICK):
-        raise ValueError("apply_commands: kind must be 0 (none), 1 (dash), 2 (turn) or 3 (kick)")
     arg1 = np.asarray(arg1, dtype=float)
     arg2 = np.asarray(arg2, dtype=float)
+    if rng is None and (kind.ndim == 0 or kind.size == kind.shape[-1]) and _scalar_type(ptype):
+        fast = _apply_commands_noiseless(player, ball, kind, arg1, arg2, sp, ptype)
+        if fast is not None:
+            return fast
+    _check_kind(kind)
     try:
         shape = np.broadcast_shapes(player.batch_shape, ball.batch_shape, kind.shape,
                                     arg1.shape, arg2.shape,
@@ -798,6 +998,228 @@ def apply_commands(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1:
     moved = _new_player(player.pos, player.vel, body, stamina, player.effort, player.recovery,
                         player.capacity)
     return step(moved, ball, paccel, baccel, sp, ptype, rng)
+
+
+# ------------------------------------------------------- one state, plain floats: fast path
+#
+# One player's look-ahead over a few candidate commands: with numpy every operation costs about
+# a microsecond whatever the array size, so this path does the same arithmetic in plain Python
+# floats, operation by operation as the array code (the same rounding: x * x where the array
+# code squares an array, ** 2 where it powers a scalar; np.clip keeps x unless it is outside;
+# np.minimum / np.maximum return their second argument on ties). Tested bit-identical to
+# ``apply_commands`` in tests/test_dribble_speedpath.py. Commands that share an effect share its
+# computation (the ball moves freely unless kicked, the player unless it dashes).
+
+_KINDS = frozenset((KIND_NONE, KIND_DASH, KIND_TURN, KIND_KICK))
+
+
+def _clip1(x: float, lo: float, hi: float) -> float:
+    """np.clip of one float (x kept unless outside: -0.0 and nan stay)."""
+    return lo if x < lo else (hi if x > hi else x)
+
+
+def _normalize_angle1(a: float) -> float:
+    """``normalize_angle`` of one float."""
+    if abs(a) > TWO_PI:
+        a = math.fmod(a, TWO_PI)
+    a = a + TWO_PI if a < -math.pi else a + 0.0
+    return a - TWO_PI if a > math.pi else a
+
+
+def _inc1(px: float, py: float, vx: float, vy: float, ax: float, ay: float,
+          max_accel: float, max_speed: float, decay: float) -> tuple[float, float, float, float]:
+    """``_inc`` of one object without noise."""
+    a2 = ax * ax + ay * ay
+    if a2 > max_accel * max_accel:
+        scale = max_accel / math.sqrt(a2 if a2 > 1e-300 else 1e-300)
+        ax, ay = ax * scale, ay * scale
+    vx = vx + ax
+    vy = vy + ay
+    s2 = vx * vx + vy * vy
+    if s2 > max_speed * max_speed and a2 > 0.0:
+        scale = max_speed / math.sqrt(s2 if s2 > 1e-300 else 1e-300)
+        vx, vy = vx * scale, vy * scale
+    return px + vx, py + vy, vx * decay, vy * decay
+
+
+def _collision_pos1(ax: float, ay: float, bx: float, by: float,
+                    half: float) -> tuple[float, float, float, float]:
+    """``_collision_pos`` of one pair without noise."""
+    mx = (ax + bx) / 2.0
+    my = (ay + by) / 2.0
+    max_, may = ax - mx, ay - my
+    mbx, mby = bx - mx, by - my
+    ra = math.sqrt(max_ * max_ + may * may)
+    rb = math.sqrt(mbx * mbx + mby * mby)
+    same = (ax == bx and ay == by) or (ra < EPS and rb < EPS)
+    length = half + EPS
+    fa = length / (ra if ra > EPS else EPS)
+    fb = length / (rb if rb > EPS else EPS)
+    max_, may, mbx, mby = max_ * fa, may * fa, mbx * fb, mby * fb
+    if same:
+        ca, sa = length * math.cos(0.0), length * math.sin(0.0)
+        max_, may, mbx, mby = ca, sa, -ca, -sa
+    pax, pay, pbx, pby = mx + max_, my + may, mx + mbx, my + mby
+    d = 2.0 * half
+    dist2 = d * d
+    for _ in range(10):
+        ex, ey = pax - pbx, pay - pby
+        if not ex * ex + ey * ey < dist2:
+            break
+        ra = math.sqrt(max_ * max_ + may * may)
+        rb = math.sqrt(mbx * mbx + mby * mby)
+        fa = ra * 1.0001 / (ra if ra > EPS else EPS)
+        fb = rb * 1.0001 / (rb if rb > EPS else EPS)
+        max_, may, mbx, mby = max_ * fa, may * fa, mbx * fb, mby * fb
+        pax, pay, pbx, pby = mx + max_, my + may, mx + mbx, my + mby
+    return pax, pay, pbx, pby
+
+
+def _update_stamina1(st: float, rec: float, eff: float, cap: float, sp: ServerParams,
+                     ptype: PlayerType) -> tuple[float, float, float, float]:
+    """``_update_stamina`` of one player."""
+    smax = sp.stamina_max
+    if st <= sp.recover_dec_thr * smax:
+        if rec > sp.recover_min:
+            rec = rec - sp.recover_dec
+        if rec < sp.recover_min:
+            rec = sp.recover_min
+    emin, emax = ptype.effort_min, ptype.effort_max
+    if st <= sp.effort_dec_thr * smax:
+        if eff > emin:
+            eff = eff - sp.effort_dec
+        if eff < emin:
+            eff = emin
+    if st >= sp.effort_inc_thr * smax and eff < emax:
+        e = eff + sp.effort_inc
+        eff = e if e < emax else emax
+    a, b = rec * ptype.stamina_inc_max, smax - st
+    inc = a if a < b else b
+    if sp.stamina_capacity >= 0.0:
+        inc = inc if inc < cap else cap
+    s = st + inc
+    st = s if s < smax else smax
+    if sp.stamina_capacity >= 0.0:
+        c = cap - inc
+        cap = c if c > 0.0 else 0.0
+    return st, rec, eff, cap
+
+
+def apply_commands_one(player: Sequence[float], ball: Sequence[float], kind: Sequence[int],
+                       arg1: Sequence[float], arg2: Sequence[float],
+                       sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                       ptype: PlayerType = DEFAULT_PLAYER_TYPE) -> list[tuple[float, ...]] | None:
+    """``apply_commands`` without noise for ONE state and a list of candidate commands, in plain
+    Python floats (a fast path for a single player's per-cycle look-ahead; bit-identical to
+    ``apply_commands``, tested).
+
+    ``player`` = (x, y, vx, vy, body, stamina, effort, recovery, capacity), ``ball`` = (x, y,
+    vx, vy), field frame, m, m/cycle, radians; ``kind``/``arg1``/``arg2`` as in
+    ``apply_commands``, one entry per command; ``ptype`` fields plain numbers. Returns one tuple
+    per command: the player's 9 values and the ball's 4 after the cycle, or None when an input
+    is not finite (use ``apply_commands``)."""
+    px, py, pvx, pvy, body, stamina, effort, recovery, capacity = map(float, player)
+    bpx, bpy, bvx, bvy = map(float, ball)
+    a1s, a2s = list(map(float, arg1)), list(map(float, arg2))
+    if not math.isfinite(px + py + pvx + pvy + body + stamina + effort + recovery + capacity
+                         + bpx + bpy + bvx + bvy + sum(a1s) + sum(a2s)):
+        return None     # a nan or infinity somewhere (or an overflow of the check's sum)
+    if len(kind) != len(a1s) or len(kind) != len(a2s):
+        raise ValueError(f"apply_commands_one: {len(kind)} kinds, {len(a1s)} arg1 and "
+                         f"{len(a2s)} arg2 values: need one of each per command")
+    if not _KINDS.issuperset(kind):
+        raise ValueError("apply_commands_one: kind must be 0 (none), 1 (dash), 2 (turn) or "
+                         "3 (kick)")
+    pt = ptype
+    ps, km, bs = pt.player_size, pt.kickable_margin, sp.ball_size
+    limit = bs + ps
+    limit2, half = limit * limit, 0.5 * limit
+    min_dp, max_dp, min_da, max_da = (sp.min_dash_power, sp.max_dash_power, sp.min_dash_angle,
+                                      sp.max_dash_angle)
+    step, stamina_lim, dpr = sp.dash_angle_step, stamina + pt.extra_stamina, pt.dash_power_rate
+    min_m, max_m, min_kp, max_kp = sp.minmoment, sp.maxmoment, sp.minpower, sp.maxpower
+    side, back_rate, half_pi = sp.side_dash_rate, sp.back_dash_rate, 0.5 * math.pi
+    p_accel, p_speed, p_decay = sp.player_accel_max, pt.player_speed_max, pt.player_decay
+    b_accel, b_speed, b_decay = sp.ball_accel_max, sp.ball_speed_max, sp.ball_decay
+    cos, sin = math.cos, math.sin
+    # shared effects: the ball and the player left alone, the stamina without a dash
+    free_ball = _inc1(bpx, bpy, bvx, bvy, 0.0, 0.0, b_accel, b_speed, b_decay)
+    free_player = free_stamina = kick = None
+    out = []
+    for k, a1, a2 in zip(kind, a1s, a2s):
+        pbody = body
+        pnext = bnext = None
+        if k == KIND_DASH:      # normalize_dash, _dash_xy (np.clip inlined: x kept unless out)
+            p = min_dp if a1 < min_dp else (max_dp if a1 > max_dp else a1)
+            d = min_da if a2 < min_da else (max_da if a2 > max_da else a2)
+            if step >= EPS:
+                d = step * float(round(d / step))
+            back = p < 0.0
+            consumed = -2.0 * p if back else p
+            active = consumed >= 1.0e-5
+            consumed = consumed if consumed < stamina_lim else stamina_lim
+            if not active:
+                consumed = consumed * 0.0
+            e = -0.5 * consumed if back else consumed
+            eff_power = min_dp if e < min_dp else (max_dp if e > max_dp else e)
+            ad = abs(d)
+            if ad > half_pi:
+                rate = back_rate - (back_rate - side) * (1.0 - (ad - half_pi) / half_pi)
+            else:
+                rate = side + (1.0 - side) * (1.0 - ad / half_pi)
+            rate = 0.0 if rate < 0.0 else (1.0 if rate > 1.0 else rate)
+            mag = abs(effort * eff_power * rate * dpr)
+            if back and eff_power < 0.0:
+                mag = -mag
+            ang = body + d
+            st = stamina - consumed
+            st = 0.0 if 0.0 > st else st                  # np.maximum(0.0, st)
+            pnext = _inc1(px, py, pvx, pvy, mag * cos(ang), mag * sin(ang), p_accel, p_speed,
+                          p_decay)
+        elif k == KIND_TURN:
+            moment = min_m if a1 < min_m else (max_m if a1 > max_m else a1)
+            speed = math.sqrt(pvx * pvx + pvy * pvy)
+            pbody = _normalize_angle1(body + moment / (1.0 + pt.inertia_moment * speed))
+        elif k == KIND_KICK:
+            if kick is None:   # the kick geometry of this state (``_kick_terms``)
+                dx, dy = bpx - px, bpy - py
+                d2 = dx * dx + dy * dy
+                ok = d2 <= (ps + km + bs) ** 2
+                dir_diff = abs(_normalize_angle1(math.atan2(dy, dx) - body))
+                dist_ball = math.sqrt(d2) - ps - bs
+                kick = (ok, (1.0 - 0.25 * dir_diff / math.pi - 0.25 * dist_ball / km),
+                        pt.kick_power_rate)
+            power = min_kp if a1 < min_kp else (max_kp if a1 > max_kp else a1)
+            direction = min_m if a2 < min_m else (max_m if a2 > max_m else a2)
+            eff = power * kick[2] * kick[1]
+            if not kick[0]:
+                eff = eff * 0.0
+            ang = direction + body
+            bnext = _inc1(bpx, bpy, bvx, bvy, eff * cos(ang), eff * sin(ang), b_accel, b_speed,
+                          b_decay)
+        if pnext is None:
+            if free_player is None:
+                free_player = _inc1(px, py, pvx, pvy, 0.0, 0.0, p_accel, p_speed, p_decay)
+            pnext = free_player
+        nbx, nby, nbvx, nbvy = free_ball if bnext is None else bnext
+        npx, npy, npvx, npvy = pnext
+        ex, ey = nbx - npx, nby - npy
+        if ex * ex + ey * ey < limit2:          # ball-player collision (``_collisions``)
+            for _ in range(10):
+                ex, ey = nbx - npx, nby - npy
+                if not ex * ex + ey * ey < limit2:
+                    break
+                nbx, nby, npx, npy = _collision_pos1(nbx, nby, npx, npy, half)
+            nbvx, nbvy, npvx, npvy = nbvx * -0.1, nbvy * -0.1, npvx * -0.1, npvy * -0.1
+        if k == KIND_DASH:
+            stam = _update_stamina1(st, recovery, effort, capacity, sp, pt)
+        else:
+            if free_stamina is None:
+                free_stamina = _update_stamina1(stamina, recovery, effort, capacity, sp, pt)
+            stam = free_stamina
+        out.append((npx, npy, npvx, npvy, pbody, stam[0], stam[2], stam[1], stam[3],
+                    nbx, nby, nbvx, nbvy))
+    return out
 
 
 def ball_trajectory(ball: BallState, n_cycles: int,

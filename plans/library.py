@@ -6,6 +6,7 @@ triangle of obstacle positions that holds the obstacle; nearest cell outside the
 """
 from __future__ import annotations
 
+import math
 from typing import Sequence
 
 import numpy as np
@@ -86,11 +87,44 @@ class PlanLibrary:
         """Blend and query in one pass for m obstacles (m, 2) and m plan-frame points (m, 2):
         the sum over the obstacle's three cells and the point's three nodes of both weights
         times the node values (angles as unit vectors). Equals ``blend(o).query(p)`` row by row."""
-        ci, cw = self.cell_triangulation.weights(obstacle_xy, method)     # (m, 3) cells
-        ni, nw = self.node_triangulation.weights(points, method)          # (m, 3) nodes
+        ob = np.asarray(obstacle_xy, dtype=float).reshape(-1, 2)
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        if len(ob) == 1 and len(pts) == 1:
+            one = self.query_one(float(ob[0, 0]), float(ob[0, 1]), float(pts[0, 0]),
+                                  float(pts[0, 1]), method)
+            if one is not None:
+                return PlanValues(np.array([one[0]]), np.array([one[1]]), np.array([one[2]]))
+        ci, cw = self.cell_triangulation.weights(ob, method)              # (m, 3) cells
+        ni, nw = self.node_triangulation.weights(pts, method)             # (m, 3) nodes
         v = self._tables[ci[:, :, None], ni[:, None, :]]                  # (m, 3, 3, 5)
         s = np.einsum("mc,mn,mcnf->mf", cw, nw, v)
         return PlanValues(s[:, 0], np.arctan2(s[:, 2], s[:, 1]), np.arctan2(s[:, 4], s[:, 3]))
 
+    def query_one(self, ox: float, oy: float, x: float, y: float,
+                  method: str = "idw") -> tuple[float, float, float] | None:
+        """`query` for one obstacle (ox, oy) and one plan-frame point (x, y), as plain floats
+        (accel, body_dir, ball_dir radians): the per-cycle fast path. The same weights and the
+        same sum as the batch einsum (cells outer, nodes inner, (cell weight * node weight) *
+        value added from 0.0), so bit-identical to `query` (tested). None where the weights
+        need the batch path (a point not finite or very far away)."""
+        cell = self.cell_triangulation._weights_exact_one(ox, oy, method)
+        node = self.node_triangulation._weights_exact_one(x, y, method)
+        if cell is None or node is None:
+            return None
+        rows = self.__dict__.get("_rows")
+        if rows is None:
+            rows = self._rows = self._tables.tolist()
+        (ci, cw), (ni, nw) = cell, node
+        s0 = s1 = s2 = s3 = s4 = 0.0
+        for c in range(3):
+            table, wc = rows[ci[c]], cw[c]
+            for n in range(3):
+                w = wc * nw[n]
+                if w == 0.0:    # adds +-0.0 to a sum that started at +0.0: no change
+                    continue
+                v = table[ni[n]]
+                s0, s1, s2 = s0 + w * v[0], s1 + w * v[1], s2 + w * v[2]
+                s3, s4 = s3 + w * v[3], s4 + w * v[4]
+        return s0, math.atan2(s2, s1), math.atan2(s4, s3)
 
 __all__ = ["PlanLibrary"]

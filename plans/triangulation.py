@@ -205,6 +205,10 @@ class Triangulation:
         if method not in METHODS:
             raise PlanError(f"unknown interpolation method {method!r}; use one of {METHODS}")
         q = np.asarray(query, dtype=float).reshape(-1, 2)
+        if len(q) == 1:
+            one = self._weights_exact_one(float(q[0, 0]), float(q[0, 1]), method)
+            if one is not None:
+                return np.array([one[0]], dtype=np.intp), np.array([one[1]])
         if self._delaunay is None:
             simplex = np.full(len(q), -1, dtype=np.intp)
             bary = np.zeros((len(q), 3))
@@ -229,6 +233,81 @@ class Triangulation:
             idx[out] = self.nearest(q[out])[:, None]
             w[out] = (1.0, 0.0, 0.0)
         return idx, w
+
+    def _weights_exact_one(self, x: float, y: float,
+                           method: str = "idw") -> tuple[tuple, tuple] | None:
+        """`weights` for one query point in plain Python: ((i, j, k), (wi, wj, wk)). The batch
+        path's grid lookup and arithmetic, operation by operation (same triangle, bit-identical
+        weights; tested), without its per-array overhead: the per-cycle fast path of `weights`
+        and `PlanLibrary.query` (`weights_one` is close but not bit-identical: it uses hypot).
+        None for a point that is not finite or very far away (use `weights`)."""
+        if method not in METHODS:
+            raise PlanError(f"unknown interpolation method {method!r}; use one of {METHODS}")
+        if not (abs(x) < 1e15 and abs(y) < 1e15):     # also False for nan
+            return None
+        if self._delaunay is None:
+            return self._nearest_exact_one(x, y)
+        single = self.__dict__.get("_single")
+        if single is None:
+            single = self._single = (self._py, self._pure.tolist(), self._grid.tolist())
+        (x0, y0, h, nx, ny, _, tf, simplices, pts), pure, grid = single
+        i, j = math.floor((x - x0) / h), math.floor((y - y0) / h)
+        if not (0 <= i < nx and 0 <= j < ny):
+            return self._nearest_exact_one(x, y)
+
+        def bary(t: int) -> tuple[float, float, float]:
+            (a, b), (c, d), (rx, ry) = tf[t]
+            dx, dy = x - rx, y - ry
+            b0 = a * dx + b * dy
+            b1 = c * dx + d * dy
+            return b0, b1, 1.0 - b0 - b1
+
+        cid = i * ny + j
+        t = pure[cid]           # a cell wholly inside one triangle: no test (as _locate)
+        if t < 0:
+            for c in grid[cid]:
+                if c >= 0 and all(e >= -_EDGE for e in bary(c)):
+                    t = c
+                    break
+            else:
+                return self._nearest_exact_one(x, y)
+        v = simplices[t]
+        if method == "barycentric":     # np.clip(b, 0, 1), then / max(sum, _EXACT)
+            w = [e if e >= 0.0 else 0.0 for e in bary(t)]   # np.clip keeps -0.0
+            w = [e if e <= 1.0 else 1.0 for e in w]
+            s = w[0] + w[1] + w[2]
+            s = s if s >= _EXACT else _EXACT
+        else:                           # eq. (1): inverse distances, exact at a vertex
+            dd = []
+            for k in v:
+                ex, ey = pts[k][0] - x, pts[k][1] - y
+                dd.append(math.sqrt(ex * ex + ey * ey))
+            if dd[0] < _EXACT or dd[1] < _EXACT or dd[2] < _EXACT:
+                w = [1.0 if e < _EXACT else 0.0 for e in dd]
+            else:
+                w = [1.0 / e for e in dd]
+            s = w[0] + w[1] + w[2]
+        return (v[0], v[1], v[2]), (w[0] / s, w[1] / s, w[2] / s)
+
+    def _nearest_exact_one(self, x: float, y: float) -> tuple[tuple, tuple]:
+        """The outside-the-hull answer of `weights` for one point: the nearest point (the
+        first of equals, as argmin), weight 1; plain Python for small sets."""
+        n = len(self.points)
+        if n == 1:
+            return (0, 0, 0), (1.0, 0.0, 0.0)
+        if n > 32:
+            return self._nearest_one(x, y)
+        pts = self.__dict__.get("_points_py")
+        if pts is None:
+            pts = self._points_py = self.points.tolist()
+        best, bd = 0, math.inf
+        for k, (px, py) in enumerate(pts):
+            ex, ey = px - x, py - y
+            d2 = ex * ex + ey * ey
+            if d2 < bd:
+                best, bd = k, d2
+        return (best, best, best), (1.0, 0.0, 0.0)
+
 
 def _spans_plane(pts: np.ndarray) -> bool:
     """True when the points are not all on one line (relative tolerance)."""

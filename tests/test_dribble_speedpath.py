@@ -57,11 +57,13 @@ def run_case(name, ref, setup):
     if name == "library":
         return DribbleSkill(lib, params).decide_batch(batch)
     if name == "bary":
-        return DribbleSkill(lib, dataclasses.replace(params, method="barycentric")).decide_batch(batch)
+        bary = dataclasses.replace(params, method="barycentric")
+        return DribbleSkill(lib, bary).decide_batch(batch)
+    skill = DribbleSkill(lib, params)
     if name == "hetero":
-        return DribbleSkill(lib, params).decide_batch(batch, player_type=hetero, effort=ref["effort"])
+        return skill.decide_batch(batch, player_type=hetero, effort=ref["effort"])
     tables = np.stack([p.node_table() for p in lib.plans])
-    return DribbleSkill(lib, params).decide_batch(batch, tables=tables, table_index=ref["table_index"])
+    return skill.decide_batch(batch, tables=tables, table_index=ref["table_index"])
 
 
 @pytest.mark.parametrize("name", CASES)
@@ -101,3 +103,165 @@ def test_single_decide_equals_row_of_batch(ref, setup):
                          float(batch.stamina[i]), batch.ball_pos[i], batch.ball_vel[i],
                          batch.obstacle_pos[i], batch.obstacle_vel[i])
         assert skill.decide(s) == d.command(i)
+
+
+# ----------------------------------------------------------------- the fast paths, bit for bit
+
+def random_dribble_states(n, rng, types=()):
+    """Varied single states: ball at the feet, away, on the player; zeros; random types."""
+    out = []
+    for t in range(n):
+        me = rng.uniform([-52, -34], [52, 34]) * rng.choice([0.0, 1.0], p=[0.1, 0.9])
+        ball = me + rng.uniform(-1.5, 1.5, 2) * rng.choice([0.0, 0.1, 0.5, 1.0, 2.0])
+        ob = me + rng.uniform([-3, -8], [12, 8]) * rng.choice([0.0, 0.2, 1.0], p=[0.05, 0.2, 0.75])
+        out.append(DribbleState(
+            me, rng.uniform(-0.6, 0.8, 2) * rng.choice([0.0, 1.0], p=[0.1, 0.9]),
+            float(rng.uniform(-np.pi, np.pi) * rng.choice([0.0, 0.1, 1.0])),
+            float(rng.choice([8000.0, 1500.0, 0.0, rng.uniform(0, 8000)])), ball,
+            rng.uniform(-2, 2, 2) * rng.choice([0.0, 0.3, 1.0]), ob,
+            rng.uniform(-0.4, 0.4, 2) * rng.choice([0.0, 1.0]),
+            types[t % len(types)] if types and t % 3 == 0 else None))
+    return out
+
+
+def bitwise_equal(a, b) -> bool:
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return a.shape == b.shape and np.array_equal(a, b, equal_nan=True)
+
+
+@pytest.mark.parametrize("lib_name", ["seed", "library"])
+def test_plain_float_evaluation_equals_the_batch_bit_for_bit(lib_name, setup):
+    """`_evaluate_one` (decide's path) gives exactly the arg1, arg2 and costs of `_evaluate`, on
+    a batch of one and as a row of a batch of many."""
+    params, seed_lib, lib, _, _ = setup
+    skill = DribbleSkill(seed_lib if lib_name == "seed" else lib, params)
+    rng = np.random.default_rng(7)
+    states = random_dribble_states(300, rng)
+    batch = DribbleBatch.of(states)
+    many = skill._evaluate(batch, None, None, skill.player_type, None)
+    types = set()
+    for i, s in enumerate(states):
+        kinds, a1, a2, costs = skill._evaluate_one(s, skill.player_type)
+        one = skill._evaluate(DribbleBatch.of([s]), None, None, skill.player_type, None)
+        for ev, row in ((one, 0), (many, i)):
+            assert bitwise_equal(kinds, ev.constants.kind)
+            assert bitwise_equal(a1, ev.arg1[row]), (i, np.subtract(a1, ev.arg1[row]))
+            assert bitwise_equal(a2, ev.arg2[row]), (i, np.subtract(a2, ev.arg2[row]))
+            assert bitwise_equal(costs, ev.cost[row]), (i, np.subtract(costs, ev.cost[row]))
+        types.update(kinds[int(np.argmin(costs))] for _ in [0])
+    assert types >= {KIND_DASH, KIND_TURN, KIND_KICK}      # the states exercise every kind
+
+
+def test_plain_float_decide_equals_decide_batch_with_player_types(setup):
+    """`decide` (pruned plain-float path) == `decide_batch` row by row, heterogeneous types."""
+    params, _, lib, _, _ = setup
+    skill = DribbleSkill(lib, params)
+    states = random_dribble_states(400, np.random.default_rng(8), TRANSCRIPT_PLAYER_TYPES)
+    for s in states:
+        pt = s.player_type or skill.player_type
+        assert skill._evaluate_one(s, pt) is not None           # the fast path is taken
+        want = skill.decide_batch(DribbleBatch.of([s]), player_type=pt).command(0)
+        assert skill.decide(s) == want
+
+
+def test_decide_falls_back_to_the_batch_path():
+    """Inputs not finite or a player type with array fields: no plain-float path; `decide`
+    then answers as `decide_batch` does."""
+    skill = DribbleSkill()
+    s = DribbleState((0.0, 0.0), (0.0, 0.0), 0.0, 8000.0, (0.5, 0.0), (0.0, 0.0), (5.0, 0.0))
+    stacked = stack_player_types(TRANSCRIPT_PLAYER_TYPES[:1], np.zeros(1, dtype=int))
+    assert skill._evaluate_one(s, stacked) is None
+    bad = dataclasses.replace(s, ball_vel=(np.nan, 0.0))
+    assert skill._evaluate_one(bad, DEFAULT_PLAYER_TYPE) is None
+    assert skill.decide(bad) == skill.decide_batch(DribbleBatch.of([bad])).command(0)
+
+
+def random_physics_batch(rng, B, C, pshape_full=False):
+    pos = rng.uniform(-50, 50, (B, 1, 2))
+    ball = pos + rng.uniform(-1.5, 1.5, (B, 1, 2)) * rng.choice([0.0, 0.05, 0.3, 1.0], (B, 1, 1))
+    shape = (B, C) if pshape_full else (B, 1)
+    if pshape_full:
+        pos = np.broadcast_to(pos, shape + (2,)).copy()
+    player = PlayerState(pos, rng.uniform(-1.2, 1.2, shape + (2,)), rng.uniform(-4, 4, shape),
+                         rng.choice([0.0, 10.0, 2400.0, 8000.0], shape),
+                         rng.uniform(0.5, 1.0, shape), rng.uniform(0.4, 1.0, shape),
+                         rng.choice([0.0, 20.0, 130600.0], shape))
+    return player, BallState(ball, rng.uniform(-3, 3, (B, 1, 2)))
+
+
+@pytest.mark.parametrize("layout", ["sorted", "mixed", "player_full", "single_kind"])
+def test_apply_commands_noiseless_fast_path_equals_general_path(layout):
+    """One kind row for all states (the fast path) == the same kinds as a full (B, C) array
+    (the general, gathering path), bit for bit, collisions included."""
+    seeds = {"sorted": 1, "mixed": 2, "player_full": 3, "single_kind": 4}
+    rng = np.random.default_rng(seeds[layout])
+    collided = 0
+    for trial in range(40):
+        B, C = int(rng.integers(1, 30)), int(rng.integers(2, 16))
+        pt = TRANSCRIPT_PLAYER_TYPES[trial % 18]
+        player, ball = random_physics_batch(rng, B, C, layout == "player_full")
+        row = rng.integers(0, 4, C)
+        if layout == "sorted":
+            row = np.sort(row)
+        if layout == "single_kind":
+            row = np.full(C, trial % 4)
+        a1 = rng.uniform(-150, 150, (B, C)) * rng.choice([0.0, 1e-6, 1.0], (B, C))
+        a2 = rng.uniform(-4, 4, (B, C))
+        fast = physics.apply_commands(player, ball, row, a1, a2, physics.DEFAULT_SERVER_PARAMS, pt)
+        general = physics.apply_commands(player, ball, np.broadcast_to(row, (B, C)).copy(), a1, a2,
+                                         physics.DEFAULT_SERVER_PARAMS, pt)
+        for f in ("pos", "vel", "body", "stamina", "effort", "recovery", "capacity"):
+            assert bitwise_equal(getattr(fast[0], f), getattr(general[0], f)), f
+        assert bitwise_equal(fast[1].pos, general[1].pos)
+        assert bitwise_equal(fast[1].vel, general[1].vel)
+        gap = np.hypot(*np.moveaxis(fast[1].pos - fast[0].pos, -1, 0))
+        collided += np.count_nonzero(gap < pt.player_size + 0.085 + 1e-6)
+    assert collided > 0                                  # ball-player collisions were resolved
+
+
+def test_apply_commands_one_equals_apply_commands():
+    """The plain-float one-state path == apply_commands, every output, bit for bit."""
+    rng = np.random.default_rng(11)
+    sp = physics.DEFAULT_SERVER_PARAMS
+    for trial in range(300):
+        pt = TRANSCRIPT_PLAYER_TYPES[trial % 18]
+        C = int(rng.integers(1, 20))
+        player, ball = random_physics_batch(rng, 1, 1)
+        p, b = player[0, 0], ball[0, 0]
+        kind = rng.integers(0, 4, C)
+        a1 = rng.uniform(-150, 150, C) * rng.choice([0.0, 1e-6, 1.0], C)
+        a2 = rng.uniform(-4, 4, C) * rng.choice([0.0, 1.0], C)
+        got = physics.apply_commands_one(
+            (*p.pos, *p.vel, p.body, p.stamina, p.effort, p.recovery, p.capacity),
+            (*b.pos, *b.vel), kind.tolist(), a1, a2, sp, pt)
+        rp, rb = physics.apply_commands(p, b, kind, a1, a2, sp, pt)     # general path (C,)
+        want = np.column_stack([rp.pos, rp.vel, rp.body, rp.stamina, rp.effort, rp.recovery,
+                                rp.capacity, rb.pos, rb.vel])
+        assert bitwise_equal(got, want), trial
+    with pytest.raises(ValueError, match="kind"):
+        physics.apply_commands_one((0.0,) * 9, (0.0,) * 4, [5], [0.0], [0.0])
+    inf_state = (np.inf,) + (0.0,) * 8
+    assert physics.apply_commands_one(inf_state, (0.0,) * 4, [1], [50.0], [0.0]) is None
+
+
+@pytest.mark.parametrize("method", ["idw", "barycentric"])
+def test_single_point_weights_and_query_equal_the_batch(method, setup):
+    """`Triangulation.weights` / `PlanLibrary.query` for one point (plain-float path) == the
+    batch path row by row, bit for bit: inside, at vertices, on edges, outside the hull."""
+    params, seed_lib, lib, _, _ = setup
+    rng = np.random.default_rng(12)
+    nodes = seed_lib.node_positions
+    for L in (seed_lib, lib):
+        pts = np.concatenate([rng.uniform(-25, 25, (400, 2)), nodes, (nodes[:-1] + nodes[1:]) / 2])
+        obs = rng.uniform(-60, 60, (len(pts), 2))
+        obs[:20] = L.obstacle_positions[np.arange(20) % len(L)]
+        for tri, q in ((L.node_triangulation, pts), (L.cell_triangulation, obs)):
+            bi, bw = tri.weights(q, method)
+            for k in range(len(q)):
+                si, sw = tri.weights(q[k:k + 1], method)
+                assert bitwise_equal(si[0], bi[k]) and bitwise_equal(sw[0], bw[k]), k
+                assert np.array_equal(np.signbit(sw[0]), np.signbit(bw[k]))
+        batch = L.query(obs, pts, method)
+        for k in range(len(pts)):
+            one = L.query_one(*obs[k], *pts[k], method)
+            assert bitwise_equal(one, [batch.accel[k], batch.body_dir[k], batch.ball_dir[k]]), k

@@ -24,18 +24,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import NamedTuple, Sequence
 
 import numpy as np
 
 import plans
 from plans import PlanLibrary, TrajectoryPlan
-from plans.frames import field_to_plan, frame_angle, wrap_angle
+from plans.frames import GOAL_CENTRE, frame_angle, wrap_angle
 
 from agent import physics
 from agent.commands import Command, Dash, Kick, Turn, TurnNeck
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN, BallState, PlayerState
+from agent.physics import _normalize_angle1, _scalar_type  # plain-float helpers
 
 _Vec = Sequence[float] | np.ndarray
 
@@ -167,13 +168,19 @@ class DribbleSkill:
         self.server = server
         self.player_type = player_type
         self._reach_cache: dict[tuple, np.ndarray] = {}
+        self._type_cache: dict[int, tuple[PlayerType, _TypeConstants]] = {}
+        self._constants(player_type)
 
     # ------------------------------------------------------------------ public
 
     def decide(self, state: DribbleState) -> Command:
-        """The body command for one state (a batch of one through `decide_batch`)."""
+        """The body command for one state: `decide_batch` on a batch of one (computed by its
+        plain-float twin `_decide_one`, which gives the same command faster)."""
         ptype = state.player_type or self.player_type
-        return self.decide_batch(DribbleBatch.of([state]), player_type=ptype).command(0)
+        cmd = self._decide_one(state, ptype)
+        if cmd is None:
+            cmd = self.decide_batch(_batch_of_one(state), player_type=ptype).command(0)
+        return cmd
 
     def turn_neck(self, state: DribbleState) -> TurnNeck:
         """A turn_neck that points the head between the ball and the obstacle (radians moment,
@@ -192,12 +199,25 @@ class DribbleSkill:
 
         ``tables`` (T, n, 5) with ``table_index`` (B,) give each state its own plan (node tables
         as `TrajectoryPlan.node_table`, same node set as the library), bypassing the blend."""
+        ob = np.asarray(batch.obstacle_pos, dtype=float)
+        return self._plan_values(np.asarray(batch.self_pos, dtype=float), ob, frame_angle(ob),
+                                 tables, table_index)
+
+    def _plan_values(self, me: np.ndarray, ob: np.ndarray, frame: np.ndarray,
+                     tables: np.ndarray | None,
+                     table_index: np.ndarray | None) -> plans.PlanValues:
+        """`plan_values` for self positions ``me`` and obstacles ``ob`` (B, 2) whose plan-frame
+        angles ``frame`` (B,) are known (``field_to_plan`` with the rotation done here)."""
         method = self.params.method
-        pp = field_to_plan(batch.self_pos, batch.obstacle_pos)
+        c, s = np.cos(frame), np.sin(frame)
+        d = me - ob
+        pp = np.empty(d.shape)
+        pp[:, 0] = c * d[:, 0] + s * d[:, 1]
+        pp[:, 1] = -s * d[:, 0] + c * d[:, 1]
         if tables is None:
-            return self.library.query(batch.obstacle_pos, pp, method)
+            return self.library.query(ob, pp, method)
         ni, nw = self.library.node_triangulation.weights(pp, method)
-        idx = np.zeros(len(batch), dtype=np.intp) if table_index is None else np.asarray(table_index)
+        idx = np.zeros(len(me), dtype=np.intp) if table_index is None else np.asarray(table_index)
         v = tables[idx[:, None], ni]                                            # (B, 3, 5)
         s = np.einsum("bk,bkf->bf", nw, v)
         return plans.PlanValues(s[:, 0], np.arctan2(s[:, 2], s[:, 1]), np.arctan2(s[:, 4], s[:, 3]))
@@ -207,104 +227,385 @@ class DribbleSkill:
                      player_type: PlayerType | None = None,
                      effort: np.ndarray | float | None = None) -> Decision:
         """Decisions for B states (see the module docstring for the logic)."""
-        prm, sp = self.params, self.server
         pt = player_type or self.player_type
-        B = len(batch)
-        pv = self.plan_values(batch, tables, table_index)
-        accel_frac = np.clip(pv.accel, 0.0, 1.0)
-        body_goal = wrap_angle(pv.body_dir + frame_angle(batch.obstacle_pos))   # field frame
+        ev = self._evaluate(batch, tables, table_index, pt, effort)
+        B, tc, cost = len(ev.accel_frac), ev.constants, ev.cost
+        best = cost.argmin(axis=1)
+        flat = np.arange(B) * tc.n_candidates + best
+        return Decision(tc.kind[best], ev.arg1.reshape(-1)[flat], ev.arg2.reshape(-1)[flat],
+                        ev.accel_frac, ev.body_goal, ev.ball_goal, cost.reshape(-1)[flat],
+                        ev.next_player.pos.reshape(-1, 2)[flat],
+                        ev.next_ball.pos.reshape(-1, 2)[flat], tc.ahead[best])
+
+    def _evaluate(self, batch: DribbleBatch, tables: np.ndarray | None,
+                  table_index: np.ndarray | None, pt: PlayerType,
+                  effort: np.ndarray | float | None) -> "_Evaluation":
+        """Every candidate of every state: commands, predicted next states, costs (B, C)."""
+        sp = self.server
+        tc = self._constants(pt)
+        me, me_vel, body, stamina, ball_pos, ball_vel, ob, ob_vel = _checked(batch)
+        B = len(body)
+        frame = frame_angle(ob)
+        pv = self._plan_values(me, ob, frame, tables, table_index)
+        accel_frac = pv.accel.clip(0.0, 1.0)
+        body_goal = wrap_angle(pv.body_dir + frame)   # field frame
         ball_goal = pv.ball_dir
 
         eff = pt.effort_max if effort is None else effort
-        player = PlayerState.create(batch.self_pos, batch.self_vel, batch.body_dir,
-                                    batch.stamina, eff, sp=sp, ptype=pt)
-        ball = BallState.create(batch.ball_pos, batch.ball_vel)
-        kind, a1, a2, ahead = self._candidates(player, ball, accel_frac, body_goal, ball_goal, pt)
-        nxt_p, nxt_b = physics.apply_commands(player[:, None], ball[:, None], kind, a1, a2, sp, pt)
-        cost = self._score(player, ball, nxt_p, nxt_b, kind, accel_frac, body_goal, ball_goal,
-                           batch, pt)
-        best = cost.argmin(axis=1)
-        r = np.arange(B)
-        return Decision(kind[r, best], a1[r, best], a2[r, best], accel_frac, body_goal, ball_goal,
-                        cost[r, best], nxt_p.pos[r, best], nxt_b.pos[r, best], ahead[best])
+        effort_b = np.empty(B)                          # as PlayerState.create broadcasts it
+        try:
+            effort_b[...] = eff
+        except ValueError:
+            raise ValueError(f"decide_batch: effort must be a number or have shape ({B},), "
+                             f"got shape {np.shape(eff)}") from None
+        player = _Player(me, me_vel, body, stamina, effort_b)
+        kick_rate, can_kick = self._kick_terms(player, ball_pos, pt)
+        a1, a2 = self._candidates(player, ball_pos, ball_vel, accel_frac, body_goal, ball_goal,
+                                  kick_rate, tc, pt)
+        col = (slice(None), None)
+        state = PlayerState(me[:, None], me_vel[:, None], body[col], stamina[col],
+                            effort_b[col], tc.recover_init, tc.stamina_capacity)
+        ball = BallState(ball_pos[:, None], ball_vel[:, None])
+        nxt_p, nxt_b = physics.apply_commands(state, ball, tc.kind, a1, a2, sp, pt)
+        cost = self._score(player, nxt_p, nxt_b, accel_frac, body_goal, ball_goal, can_kick,
+                           ob, ob_vel, tc, pt)
+        return _Evaluation(tc, accel_frac, body_goal, ball_goal, a1, a2, nxt_p, nxt_b, cost)
+
+    # ------------------------------------------------------------------ one state, plain floats
+
+    def _decide_one(self, state: DribbleState, pt: PlayerType) -> Command | None:
+        """`decide` without numpy (see `_evaluate_one`): the cheapest candidate as a command,
+        or None where the plain-float path does not apply."""
+        ev = self._evaluate_one(state, pt, prune=True)
+        if ev is None:
+            return None
+        kinds, a1, a2, costs = ev
+        best, best_cost = 0, costs[0]
+        for j in range(1, len(costs)):   # argmin: the first minimum, the first nan
+            c = costs[j]
+            if c < best_cost or (c != c and best_cost == best_cost):
+                best, best_cost = j, c
+        kind = kinds[best]
+        if kind == KIND_DASH:
+            return Dash(_round_power(a1[best]), _round_dir(a2[best]))
+        if kind == KIND_TURN:
+            return Turn(_round_dir(a1[best]))
+        if kind == KIND_KICK:
+            return Kick(_round_power(a1[best]), _round_dir(a2[best]))
+        return Dash(0.0, 0.0)
+
+    def _evaluate_one(self, state: DribbleState, pt: PlayerType,
+                      prune: bool = False) -> tuple[list, list, list, list] | None:
+        """`_evaluate` of one state without numpy: (kinds, arg1, arg2, costs), one entry per
+        candidate. Numpy costs about a microsecond per call whatever the array size, and one
+        state has only C = 15 candidates, so this does the same steps in plain Python floats:
+        the same arithmetic operation by operation, with numpy's rounding rules (see
+        `physics.apply_commands_one`), hence bit-identical values (tested in
+        tests/test_dribble_speedpath.py). Keep it in step with `_candidates`, `_dash_path` and
+        `_score`. None where it does not apply (a player type with array fields, inputs not
+        finite).
+
+        ``prune``: a candidate whose cost is sure to exceed the cheapest so far gets cost inf
+        without the rest of its scoring (its first terms already exceed it and the others
+        cannot lower it by more than the tempo reward; only with non-negative weights), which
+        leaves the argmin unchanged."""
+        if not _scalar_type(pt):
+            return None
+        tc = self._constants(pt)
+        sp, prm = self.server, self.params
+        sx, sy = _pair(state.self_pos)
+        svx, svy = _pair(state.self_vel)
+        bx, by = _pair(state.ball_pos)
+        bvx, bvy = _pair(state.ball_vel)
+        ox, oy = _pair(state.obstacle_pos)
+        ovx, ovy = _pair(state.obstacle_vel)
+        body, stamina = float(state.body_dir), float(state.stamina)
+        if not all(map(math.isfinite, (sx, sy, svx, svy, bx, by, bvx, bvy, ox, oy, ovx, ovy,
+                                       body, stamina))):
+            return None
+
+        # the plan (plan_values, decide_batch)
+        frame = math.atan2(GOAL_CENTRE[1] - oy, GOAL_CENTRE[0] - ox)
+        c, s = math.cos(frame), math.sin(frame)
+        dx, dy = sx - ox, sy - oy
+        pv = self.library.query_one(ox, oy, c * dx + s * dy, -s * dx + c * dy, prm.method)
+        if pv is None:
+            return None
+        accel_frac = _clip1(pv[0], 0.0, 1.0)
+        body_goal = _wrap1(pv[1] + frame)
+        ball_goal = pv[2]
+        effort = float(pt.effort_max)
+
+        # kick power rate and kickable now (physics.kick_power_rate / kickable)
+        ps, km, bs = pt.player_size, pt.kickable_margin, sp.ball_size
+        kx, ky = bx - sx, by - sy
+        d2 = kx * kx + ky * ky
+        can_kick = d2 <= (ps + km + bs) ** 2
+        dir_diff = abs(_normalize_angle1(math.atan2(ky, kx) - body))
+        dist_ball = math.sqrt(d2) - ps - bs
+        kick_rate = (pt.kick_power_rate * (1.0 - 0.25 * dir_diff / math.pi
+                                           - 0.25 * dist_ball / km)) if can_kick else 0.0
+
+        # candidates (_candidates): none, 4 dashes, 2 turns, kicks
+        rnx, rny = (bx + bvx) - (sx + svx), (by + bvy) - (sy + svy)
+        d_goal = _wrap1(body_goal - body)
+        d_ball = _wrap1(math.atan2(rny, rnx) - body)
+        ang0, ang1 = body + ball_goal, body + 0.0
+        dirs = ((math.cos(ang0), math.sin(ang0)), (math.cos(ang1), math.sin(ang1)))
+        # _dash_path: kick now, then dash along the body at the plan's acceleration
+        a = accel_frac * 100.0 * pt.dash_power_rate * effort
+        a = a if a < sp.player_accel_max else sp.player_accel_max
+        accx, accy = a * dirs[1][0], a * dirs[1][1]
+        decay, vmax = pt.player_decay, pt.player_speed_max
+        px, py = sx + svx, sy + svy
+        vx, vy = svx * decay, svy * decay
+        path = [(px, py)]
+        for _ in range(1, tc.n_max):
+            wx, wy = vx + accx, vy + accy
+            # the cap, with numpy's hypot; sqrt is within a few ulp of it, so far below the
+            # cap the speed is surely under (then the factor would be 1.0: nothing to do)
+            if math.sqrt(wx * wx + wy * wy) > vmax * (1.0 - 1e-9):
+                sv = float(np.hypot(wx, wy))
+                if sv > vmax:
+                    f = vmax / (sv if sv > 1e-12 else 1e-12)
+                    f = f if 1.0 > f else 1.0    # np.minimum(1.0, f): second on ties
+                    wx, wy = wx * f, wy * f
+            px, py = px + wx, py + wy
+            vx, vy = wx * decay, wy * decay
+            path.append((px, py))
+        cd = prm.catch_distance
+        need_x, need_y = [], []
+        for n, scale in zip(tc.kick_ahead, tc.kick_scale_py):
+            pnx, pny = path[n - 1]
+            for cj, sj in dirs:
+                need_x.append((pnx + cd * cj - bx) * scale - bvx)
+                need_y.append((pny + cd * sj - by) * scale - bvy)
+        # numpy's hypot (libm), for the speed and the kicks' needed velocities, in one call
+        speed, *mags = np.hypot([svx, *need_x], [svy, *need_y]).tolist()
+        inertia = 1.0 + pt.inertia_moment * speed
+        a1 = [0.0, 100.0, 100.0 * accel_frac, 100.0, 100.0, d_goal * inertia, d_ball * inertia]
+        a2 = [0.0, 0.0, 0.0, d_goal, d_ball, 0.0, 0.0]
+        rate = kick_rate if kick_rate > 1e-9 else 1e-9
+        maxpower, pi, two_pi = sp.maxpower, math.pi, 2 * math.pi
+        for mag, nx, ny in zip(mags, need_x, need_y):
+            p = mag / rate
+            a1.append(p if p < maxpower else maxpower)
+            a2.append((math.atan2(ny, nx) - body + pi) % two_pi - pi)
+
+        # the physics look-ahead (apply_commands)
+        nxt = physics.apply_commands_one((sx, sy, svx, svy, body, stamina, effort,
+                                          float(sp.recover_init), float(sp.stamina_capacity)),
+                                         (bx, by, bvx, bvy), tc.kind_py, a1, a2, sp, pt)
+        if nxt is None:
+            return None
+
+        # scoring (_score), candidate by candidate; the terms that are the same for every
+        # candidate (the body unless it turns, the free ball's path) are computed once
+        sqrt, cos, sin, atan2 = math.sqrt, math.cos, math.sin, math.atan2
+        tt, bt = prm.turn_tolerance, prm.ball_tolerance
+        want = accel_frac * tc.max_acc
+        wx, wy = cos(body_goal) * want, sin(body_goal) * want
+        ma2 = tc.max_acc ** 2
+        side, back = sp.side_dash_rate, sp.back_dash_rate
+        rate_ahead, rate_behind = 1 - side, back - side
+        ctrl, hl, hw = tc.control_radius, sp.pitch_half_length, sp.pitch_half_width
+        lost_cost, w_ball, w_danger = prm.lost_cost, prm.w_ball, prm.w_danger
+        tempo = prm.w_tempo * can_kick
+        chase = prm.w_chase * (not can_kick)
+        kick_lost = prm.lost_cost * (not can_kick)
+        reach = self._reach(pt, effort, prm.control_cycles - 1).tolist()
+        # the dash rate r lies in [min, max] of (back, side, 1) (its values at cosines -1, 0,
+        # 1; the margin covers rounding), so reach * r is bounded: with the distance below the
+        # lower threshold or above the upper one, ``dist <= ctrl + reach * r`` is already known
+        # (rounding is monotonic), without r
+        r_lo, r_hi = min(back, side, 1.0) - 1e-9, max(back, side, 1.0) + 1e-9
+        sure_in = [ctrl + q * r_lo for q in reach]
+        sure_out = [ctrl + q * r_hi for q in reach]
+        fb, fp = tc.ball_drift_py, tc.player_drift_py
+        fo, o_reach = tc.obstacle_drift_py, tc.obstacle_reach_py
+        K = prm.control_cycles
+        kinds = tc.kind_py
+        body_terms = (cos(body), sin(body), ((body - body_goal + pi) % two_pi - pi) / tt)
+        free_ball = nxt[0][9:]          # the ball's next state unless kicked or collided
+        free_path = []
+        for k in range(K):
+            bkx, bky = free_ball[0] + free_ball[2] * fb[k], free_ball[1] + free_ball[3] * fb[k]
+            ex, ey = bkx - (ox + ovx * fo[k]), bky - (oy + ovy * fo[k])
+            x = o_reach[k] - sqrt(ex * ex + ey * ey)
+            x = x if x > 0.0 else 0.0
+            free_path.append((bkx, bky, abs(bkx) > hl or abs(bky) > hw, x * x))
+        # pruning: every later term is >= 0 except the tempo reward, >= -tempo * K
+        prune = prune and tc.weights_non_negative
+        tempo_max = tempo * K
+        best = math.inf
+        costs = []
+        for j, cand in enumerate(nxt):
+            npx, npy, npvx, npvy, nbody, _, _, _, _, nbx, nby, nbvx, nbvy = cand
+            kind = kinds[j]
+            if kind == KIND_TURN:
+                cb, sb, e = cos(nbody), sin(nbody), ((nbody - body_goal + pi) % two_pi - pi) / tt
+            else:                                   # the body as it was
+                cb, sb, e = body_terms
+            gx = npvx / decay - svx - wx
+            gy = npvy / decay - svy - wy
+            cost = e * e + (gx * gx + gy * gy) / ma2
+            if prune and cost - tempo_max > best:   # monotonic rounding: final cost > best
+                costs.append(math.inf)
+                continue
+            path = free_path if (nbx, nby, nbvx, nbvy) == free_ball else None
+            # control: the first of the K cycles at which the ball is within reach
+            first = 0
+            controlled = False
+            for k in range(K):
+                if path is None:
+                    bkx, bky = nbx + nbvx * fb[k], nby + nbvy * fb[k]
+                else:
+                    bkx, bky = path[k][0], path[k][1]
+                rx, ry = bkx - (npx + npvx * fp[k]), bky - (npy + npvy * fp[k])
+                if k == 0:
+                    fx, fy = rx, ry
+                dist = sqrt(rx * rx + ry * ry)
+                if dist <= sure_in[k]:
+                    ok = True
+                elif dist > sure_out[k]:
+                    ok = False
+                else:
+                    cc = (rx * cb + ry * sb) / (dist if dist > 1e-9 else 1e-9)
+                    r = (side + rate_ahead * (cc if cc > 0.0 else 0.0)
+                         + rate_behind * (-cc if -cc > 0.0 else 0.0))
+                    ok = dist <= ctrl + reach[k] * r
+                if ok:
+                    first, controlled, fx, fy = k, True, rx, ry
+                    break
+            # the cycles up to the next touch (as argmax: the first one if never in reach)
+            lost = not controlled
+            danger = 0.0
+            for k in range(first + 1):
+                if path is None:
+                    bkx, bky = nbx + nbvx * fb[k], nby + nbvy * fb[k]
+                    ex, ey = bkx - (ox + ovx * fo[k]), bky - (oy + ovy * fo[k])
+                    x = o_reach[k] - sqrt(ex * ex + ey * ey)
+                    x = x if x > 0.0 else 0.0
+                    off, d2 = abs(bkx) > hl or abs(bky) > hw, x * x
+                else:
+                    _, _, off, d2 = path[k]
+                lost = lost or off
+                danger = d2 if k == 0 else danger + d2
+            cost = cost + lost_cost * lost
+            e = ((atan2(fy, fx) - nbody - ball_goal + pi) % two_pi - pi) / bt
+            cost = cost + w_ball * e * e
+            cost = cost - tempo * (first + 1)
+            cost = cost + chase * first
+            cost = cost + (kick_lost if kind == KIND_KICK else 0.0)
+            cost = cost + w_danger * danger
+            costs.append(cost)
+            if cost < best:
+                best = cost
+        return kinds, a1, a2, costs
+
+    # ------------------------------------------------------------------ constants
+
+    def _constants(self, pt: PlayerType) -> "_TypeConstants":
+        """The candidate layout and the look-ahead factors for player type ``pt`` (computed
+        once per type; the params and server of the skill are fixed)."""
+        hit = self._type_cache.get(id(pt))
+        if hit is not None and hit[0] is pt:
+            return hit[1]
+        tc = _TypeConstants.build(self.params, self.server, pt, self._reach)
+        self._type_cache[id(pt)] = (pt, tc)
+        return tc
 
     # ------------------------------------------------------------------ candidates
 
-    def _candidates(self, player: PlayerState, ball: BallState, accel_frac, body_goal, ball_goal,
-                    pt: PlayerType) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Candidate commands (B, C): kind, arg1, arg2; and (C,) each kick's cycles ahead."""
+    def _kick_terms(self, player: "_Player", ball_pos: np.ndarray,
+                    pt: PlayerType) -> tuple[np.ndarray, np.ndarray]:
+        """The kick power rate (B,) of `physics.kick_power_rate` and whether the ball is
+        kickable now (B, 1) (`physics.kickable`), for the ball at ``ball_pos``."""
+        sp = self.server
+        p = PlayerState(player.pos, player.vel, player.body, player.stamina, player.effort,
+                        sp.recover_init, sp.stamina_capacity)
+        b = BallState(ball_pos, np.zeros(2))
+        return (physics.kick_power_rate(p, b, sp, pt),
+                physics.kickable(p, b, sp, pt)[:, None])
+
+    def _candidates(self, player: "_Player", ball_pos: np.ndarray, ball_vel: np.ndarray,
+                    accel_frac, body_goal, ball_goal, kick_rate,
+                    tc: "_TypeConstants", pt: PlayerType) -> tuple[np.ndarray, np.ndarray]:
+        """Candidate commands (B, C): arg1, arg2 in the layout of ``tc.kind`` (none, dashes,
+        turns, kicks); ``tc.ahead`` (C,) is each kick's cycles ahead."""
         sp, prm = self.server, self.params
-        B = player.pos.shape[0]
+        B = len(player.body)
         body = player.body
-        # where the ball is heading relative to where the player drifts (for dash/turn to ball)
-        rel_next = (ball.pos + ball.vel) - (player.pos + player.vel)
-        to_ball = np.arctan2(rel_next[:, 1], rel_next[:, 0])
-        d_goal = wrap_angle(body_goal - body)
-        d_ball = wrap_angle(to_ball - body)
+        # where the ball is heading relative to where the player drifts (for dash/turn to ball);
+        # goal[:, 0] = body_goal, goal[:, 1] = direction to the ball, both field frame
+        rel_next = (ball_pos + ball_vel) - (player.pos + player.vel)
+        goal = np.empty((B, 2))
+        goal[:, 0] = body_goal
+        np.arctan2(rel_next[:, 1], rel_next[:, 0], out=goal[:, 1])
+        d_goal_ball = wrap_angle(goal - body[:, None])                   # (B, 2) d_goal, d_ball
         speed = np.hypot(player.vel[:, 0], player.vel[:, 1])
         inertia = 1.0 + pt.inertia_moment * speed
 
         # dashes: full and plan power along the body, full power towards the plan's direction
-        # and towards the ball (v19 omni-directional dash)
-        full = np.full(B, 100.0)
-        zero = np.zeros(B)
-        dash_p = np.stack([full, 100.0 * accel_frac, full, full], axis=1)
-        dash_d = np.stack([zero, zero, d_goal, d_ball], axis=1)
-        turn_m = np.stack([d_goal * inertia, d_ball * inertia], axis=1)
+        # and towards the ball (v19 omni-directional dash); turns to both directions
+        a1 = np.empty((B, tc.n_candidates))
+        a1[:] = tc.arg1_row
+        a2 = np.zeros((B, tc.n_candidates))
+        a1[:, tc.dash_plan] = 100.0 * accel_frac
+        a2[:, tc.dash_dirs] = d_goal_ball
+        a1[:, tc.turns] = d_goal_ball * inertia[:, None]
 
         # kicks: meet the ball n cycles later, catch_distance off the body at ball_goal (or 0)
-        ns = np.asarray(prm.kick_ahead)
-        pos_n = self._dash_path(player, accel_frac, ns, pt)                             # (B, N, 2)
-        kick_dirs = np.stack([ball_goal, zero], axis=1)                                 # (B, 2)
-        ang = body[:, None, None] + kick_dirs[:, None, :]                                # (B, 1, 2)
-        tgt = pos_n[:, :, None, :] + prm.catch_distance * np.stack([np.cos(ang), np.sin(ang)], -1)
-        d = sp.ball_decay
-        scale = (1.0 - d) / (1.0 - d ** ns)                                             # (N,)
-        need = ((tgt - ball.pos[:, None, None, :]) * scale[None, :, None, None]
-                - ball.vel[:, None, None, :]).reshape(B, -1, 2)                          # (B, 2N, 2)
-        rate = physics.kick_power_rate(player, ball, sp, pt)                            # (B,)
-        mag = np.hypot(need[..., 0], need[..., 1])
-        kick_p = np.minimum(mag / np.maximum(rate, 1e-9)[:, None], sp.maxpower)
-        kick_d = wrap_angle(np.arctan2(need[..., 1], need[..., 0]) - body[:, None])
+        kick_dirs = np.zeros((B, 2))
+        kick_dirs[:, 0] = ball_goal
+        ang = body[:, None] + kick_dirs                                 # (B, 2)
+        trig = np.empty((B, 2, 2))                                       # [b, dir, (cos, sin)]
+        np.cos(ang, out=trig[..., 0])
+        np.sin(ang, out=trig[..., 1])
+        pos_n = self._dash_path(player, accel_frac, trig[:, 1], tc, pt)  # (B, N, 2)
+        tgt = pos_n[:, :, None, :] + prm.catch_distance * trig[:, None]  # (B, N, 2, 2)
+        need = ((tgt - ball_pos[:, None, None, :]) * tc.kick_scale
+                - ball_vel[:, None, None, :])                            # (B, N, 2, 2)
+        nx, ny = need[..., 0], need[..., 1]
+        mag = np.hypot(nx, ny).reshape(B, -1)
+        a1[:, tc.kicks] = np.minimum(mag / np.maximum(kick_rate, 1e-9)[:, None], sp.maxpower)
+        a2[:, tc.kicks] = wrap_angle(np.arctan2(ny, nx).reshape(B, -1) - body[:, None])
+        return a1, a2
 
-        nd, nt, nk = dash_p.shape[1], turn_m.shape[1], kick_p.shape[1]
-        kind = np.concatenate([np.full((B, 1), KIND_NONE), np.full((B, nd), KIND_DASH),
-                               np.full((B, nt), KIND_TURN), np.full((B, nk), KIND_KICK)], axis=1)
-        a1 = np.concatenate([np.zeros((B, 1)), dash_p, turn_m, kick_p], axis=1)
-        a2 = np.concatenate([np.zeros((B, 1)), dash_d, np.zeros((B, nt)), kick_d], axis=1)
-        ahead = np.concatenate([np.zeros(1 + nd + nt, dtype=int), np.repeat(ns, 2)])
-        return kind.astype(np.int64), a1, a2, ahead
-
-    def _dash_path(self, player: PlayerState, accel_frac, ns: np.ndarray, pt: PlayerType) -> np.ndarray:
+    def _dash_path(self, player: "_Player", accel_frac, body_dir: np.ndarray,
+                   tc: "_TypeConstants", pt: PlayerType) -> np.ndarray:
         """Player positions (B, N, 2) n cycles from now if it kicks now and then dashes along its
-        body at the plan's acceleration (no noise, speed capped as the server caps it)."""
+        body at the plan's acceleration (no noise, speed capped as the server caps it).
+        ``body_dir`` (B, 2): cos and sin of the body direction."""
         sp = self.server
-        B = player.pos.shape[0]
+        B = len(player.body)
         a = np.minimum(accel_frac * 100.0 * pt.dash_power_rate * player.effort, sp.player_accel_max)
-        acc = a[:, None] * np.stack([np.cos(player.body), np.sin(player.body)], axis=1)
+        acc = a[:, None] * body_dir
         decay, vmax = pt.player_decay, pt.player_speed_max
         pos = player.pos + player.vel            # cycle 1: the kick cycle, no dash
         vel = player.vel * decay
-        out = np.empty((B, int(ns.max()), 2))
+        out = np.empty((B, tc.n_max, 2))
         out[:, 0] = pos
-        for k in range(1, int(ns.max())):
+        for k in range(1, tc.n_max):
             v = vel + acc
             sv = np.hypot(v[:, 0], v[:, 1])
-            v = v * np.minimum(1.0, vmax / np.maximum(sv, 1e-12))[:, None]
+            if np.count_nonzero(sv > vmax):       # else the cap's factor is 1.0 (v * 1.0 == v)
+                v = v * np.minimum(1.0, vmax / np.maximum(sv, 1e-12))[:, None]
             pos = pos + v
             vel = v * decay
             out[:, k] = pos
-        return out[:, ns - 1]
+        return out if tc.all_n else out[:, tc.n_index]
 
     # ------------------------------------------------------------------ scoring
 
     def _reach(self, pt: PlayerType, effort: float, n: int) -> np.ndarray:
         """Distance (n+1,) a player of type pt covers from rest dashing at full power for
         0..n cycles (speed capped): the reachability bound of the control test."""
-        key = (pt.dash_power_rate, pt.player_decay, pt.player_speed_max, float(np.mean(effort)), n)
+        e = effort if isinstance(effort, float) else float(np.mean(effort))
+        key = (pt.dash_power_rate, pt.player_decay, pt.player_speed_max, e, n)
         r = self._reach_cache.get(key)
         if r is None:
-            a = min(100.0 * pt.dash_power_rate * float(np.mean(effort)), self.server.player_accel_max)
+            a = min(100.0 * pt.dash_power_rate * e, self.server.player_accel_max)
             v, s, out = 0.0, 0.0, [0.0]
             for _ in range(n):
                 step = min(v + a, pt.player_speed_max)
@@ -314,68 +615,221 @@ class DribbleSkill:
             r = self._reach_cache[key] = np.array(out)
         return r
 
-    def _score(self, player, ball, nxt_p: PlayerState, nxt_b: BallState, kind, accel_frac,
-               body_goal, ball_goal, batch: DribbleBatch, pt: PlayerType) -> np.ndarray:
+    def _score(self, player: "_Player", nxt_p: PlayerState, nxt_b: BallState, accel_frac,
+               body_goal, ball_goal, can_kick, ob, ob_vel, tc: "_TypeConstants",
+               pt: PlayerType) -> np.ndarray:
         """Cost (B, C) of each candidate's predicted next state against the plan.
 
-        Works on x and y arrays of shape (K, B, C) for the K cycles after the next one."""
+        Works on (K, B, C, 2) arrays (x, y last) for the K cycles after the next one."""
         sp, prm = self.server, self.params
-        K = prm.control_cycles
-        kick_area = pt.player_size + pt.kickable_margin + sp.ball_size
+        B = len(player.body)
         body1 = nxt_p.body
         cb, sb = np.cos(body1), np.sin(body1)
         # plan terms on the next state: body direction, acceleration
         e_body = wrap_angle(body1 - body_goal[:, None]) / prm.turn_tolerance
-        max_acc = min(100.0 * pt.dash_power_rate * pt.effort_max, sp.player_accel_max)
-        want = accel_frac * max_acc
-        gx = nxt_p.vel[..., 0] / pt.player_decay - player.vel[:, None, 0] - (want * np.cos(body_goal))[:, None]
-        gy = nxt_p.vel[..., 1] / pt.player_decay - player.vel[:, None, 1] - (want * np.sin(body_goal))[:, None]
-        cost = e_body * e_body + (gx * gx + gy * gy) / max_acc ** 2
+        want = np.empty((B, 2))
+        np.cos(body_goal, out=want[:, 0])
+        np.sin(body_goal, out=want[:, 1])
+        want *= (accel_frac * tc.max_acc)[:, None]
+        g = nxt_p.vel / pt.player_decay - player.vel[:, None]
+        g -= want[:, None]
+        gx, gy = g[..., 0], g[..., 1]
+        cost = e_body * e_body + (gx * gx + gy * gy) / tc.max_acc ** 2
 
         # control: first cycle k (1..K) at which the ball is within reach (drift + dash bound)
-        k = np.arange(K, dtype=float)[:, None, None]                        # cycles after next
-        db, dp = sp.ball_decay, pt.player_decay
-        fb, fp = (1 - db ** k) / (1 - db), (1 - dp ** k) / (1 - dp)
-        bx = nxt_b.pos[..., 0] + nxt_b.vel[..., 0] * fb                      # (K, B, C)
-        by = nxt_b.pos[..., 1] + nxt_b.vel[..., 1] * fb
-        rx = bx - (nxt_p.pos[..., 0] + nxt_p.vel[..., 0] * fp)
-        ry = by - (nxt_p.pos[..., 1] + nxt_p.vel[..., 1] * fp)
+        ball_k = nxt_b.pos + nxt_b.vel * tc.ball_drift                      # (K, B, C, 2)
+        rel = ball_k - (nxt_p.pos + nxt_p.vel * tc.player_drift)
+        rx, ry = rel[..., 0], rel[..., 1]
         dist = np.sqrt(rx * rx + ry * ry)
         # dash direction rate towards the ball, linear in the cosine (a bound, not the server's
         # exact rate): 1 ahead, side_dash_rate abeam, back_dash_rate behind
         c = (rx * cb + ry * sb) / np.maximum(dist, 1e-9)
         side, back = sp.side_dash_rate, sp.back_dash_rate
         rate = side + (1 - side) * np.maximum(c, 0.0) + (back - side) * np.maximum(-c, 0.0)
-        reach = self._reach(pt, player.effort, K - 1)[:, None, None]         # (K, 1, 1)
-        ok = dist <= (kick_area - prm.control_margin) + reach * rate
+        reach = self._reach(pt, player.effort, prm.control_cycles - 1)[:, None, None]
+        ok = dist <= tc.control_radius + reach * rate
         first = ok.argmax(axis=0)                                            # (B, C), 0-based
-        controlled = np.take_along_axis(ok, first[None], axis=0)[0]
-        before = k <= first                                                  # (K, B, C)
-        out = (np.abs(bx) > sp.pitch_half_length) | (np.abs(by) > sp.pitch_half_width)
-        lost = ~controlled | (out & before).any(axis=0)
+        controlled = ok.any(axis=0)          # == ok at first (argmax is 0 where none is true)
+        before = tc.k <= first                                               # (K, B, C)
+        out = np.abs(ball_k) > tc.pitch_half                                 # (K, B, C, 2)
+        lost = ~controlled | ((out[..., 0] | out[..., 1]) & before).any(axis=0)
         cost = cost + prm.lost_cost * lost
 
         # ball direction at the next touch, relative to the body
-        fx = np.take_along_axis(rx, first[None], axis=0)[0]
-        fy = np.take_along_axis(ry, first[None], axis=0)[0]
-        e_ball = wrap_angle(np.arctan2(fy, fx) - body1 - ball_goal[:, None]) / prm.ball_tolerance
+        n = first.size
+        at_first = rel.reshape(-1, 2)[first.reshape(-1) * n + np.arange(n)]  # (B*C, 2)
+        e_ball = wrap_angle(np.arctan2(at_first[:, 1], at_first[:, 0]).reshape(first.shape)
+                            - body1 - ball_goal[:, None]) / prm.ball_tolerance
         cost = cost + prm.w_ball * e_ball * e_ball
 
         # with the ball at the feet: tempo reward per cycle until the next touch (so a kick
         # ahead beats a dash only when it sends the ball far enough); no kick out of reach
-        is_kick = kind == KIND_KICK
-        can_kick = physics.kickable(player, ball, sp, pt)[:, None]
         cost = cost - prm.w_tempo * can_kick * (first + 1)
         # chasing the ball (not kickable now): the sooner the next touch, the better
         cost = cost + prm.w_chase * ~can_kick * first
-        cost = cost + prm.lost_cost * (is_kick & ~can_kick)
+        cost = cost + prm.lost_cost * (tc.is_kick & ~can_kick)
 
         # danger: the obstacle's reach into the ball's path until the next touch
-        do = pt.player_decay
-        fo = (1 - do ** (k + 1.0)) / (1 - do)
-        ox = bx - (batch.obstacle_pos[None, :, 0, None] + batch.obstacle_vel[None, :, 0, None] * fo)
-        oy = by - (batch.obstacle_pos[None, :, 1, None] + batch.obstacle_vel[None, :, 1, None] * fo)
-        o_reach = prm.obstacle_reach + self._reach(pt, pt.effort_max, K)[1:][:, None, None]
-        intrude = np.maximum(o_reach - np.sqrt(ox * ox + oy * oy), 0.0) * before
+        o_k = ob[None, :, None, :] + ob_vel[None, :, None, :] * tc.obstacle_drift  # (K, B, 1, 2)
+        d = ball_k - o_k
+        dx, dy = d[..., 0], d[..., 1]
+        intrude = np.maximum(tc.obstacle_reach - np.sqrt(dx * dx + dy * dy), 0.0) * before
         cost = cost + prm.w_danger * (intrude * intrude).sum(axis=0)
         return cost
+
+
+class _Evaluation(NamedTuple):
+    """`DribbleSkill._evaluate`: the candidates of B states and their costs."""
+
+    constants: "_TypeConstants"
+    accel_frac: np.ndarray      # (B,) the plan's values
+    body_goal: np.ndarray
+    ball_goal: np.ndarray
+    arg1: np.ndarray            # (B, C) candidate commands (kinds: constants.kind)
+    arg2: np.ndarray
+    next_player: PlayerState    # (B, C) predicted next states
+    next_ball: BallState
+    cost: np.ndarray            # (B, C)
+
+
+class _Player(NamedTuple):
+    """The dribbler's state (B, 2) / (B,) arrays, field frame (the skill's working copy)."""
+
+    pos: np.ndarray
+    vel: np.ndarray
+    body: np.ndarray
+    stamina: np.ndarray
+    effort: np.ndarray
+
+
+@dataclass(frozen=True)
+class _TypeConstants:
+    """What `DribbleSkill` precomputes per player type: the candidate layout (C columns: one
+    no-op, dashes, turns, kicks) and the look-ahead factors of the control and danger terms."""
+
+    kind: np.ndarray            # (C,) KIND_* per candidate column
+    is_kick: np.ndarray         # (C,) bool
+    ahead: np.ndarray           # (C,) a kick's cycles until the next touch, else 0
+    arg1_row: np.ndarray        # (C,) the constant arg1 values (dash powers 100)
+    n_candidates: int
+    dash_plan: int              # column of the dash at the plan's power
+    dash_dirs: slice            # columns of the dashes to the plan direction and to the ball
+    turns: slice
+    kicks: slice
+    n_max: int                  # the longest kick ahead (cycles)
+    n_index: np.ndarray         # kick_ahead - 1
+    all_n: bool                 # kick_ahead is 1..n_max
+    kick_scale: np.ndarray      # (N, 1, 1): velocity needed per metre to travel in n cycles
+    max_acc: float
+    control_radius: float       # kickable area minus the control margin (m)
+    k: np.ndarray               # (K, 1, 1) cycles after the next one, 0..K-1
+    ball_drift: np.ndarray      # (K, 1, 1, 1) distance factors of a free ball, player, obstacle
+    player_drift: np.ndarray
+    obstacle_drift: np.ndarray
+    obstacle_reach: np.ndarray  # (K, 1, 1)
+    pitch_half: np.ndarray      # (2,) half length, half width
+    recover_init: np.ndarray    # 0-d: the physics look-ahead's recovery and capacity
+    stamina_capacity: np.ndarray
+    # the same as plain Python values, for `DribbleSkill._decide_one`
+    weights_non_negative: bool  # the cost weights allow pruning (_evaluate_one)
+    kind_py: list
+    kick_ahead: tuple
+    kick_scale_py: list
+    ball_drift_py: list
+    player_drift_py: list
+    obstacle_drift_py: list
+    obstacle_reach_py: list
+
+    @classmethod
+    def build(cls, prm: DribbleParams, sp: ServerParams, pt: PlayerType, reach) -> "_TypeConstants":
+        ns = np.asarray(prm.kick_ahead)
+        n_dash, n_turn, n_kick = 4, 2, 2 * len(ns)
+        kind = np.array([KIND_NONE] + [KIND_DASH] * n_dash + [KIND_TURN] * n_turn
+                        + [KIND_KICK] * n_kick, dtype=np.int64)
+        ahead = np.concatenate([np.zeros(1 + n_dash + n_turn, dtype=int), np.repeat(ns, 2)])
+        arg1 = np.zeros(len(kind))
+        arg1[1:1 + n_dash] = 100.0
+        n_max = int(ns.max())
+        d = sp.ball_decay
+        scale = (1.0 - d) / (1.0 - d ** ns)                                             # (N,)
+        K = prm.control_cycles
+        k = np.arange(K, dtype=float)[:, None, None]                   # cycles after next
+        db, dp, do = sp.ball_decay, pt.player_decay, pt.player_decay
+        fb, fp = (1 - db ** k) / (1 - db), (1 - dp ** k) / (1 - dp)
+        fo = (1 - do ** (k + 1.0)) / (1 - do)
+        kick_area = pt.player_size + pt.kickable_margin + sp.ball_size
+        o_reach = prm.obstacle_reach + reach(pt, pt.effort_max, K)[1:][:, None, None]
+        return cls(
+            kind=kind, is_kick=kind == KIND_KICK, ahead=ahead, arg1_row=arg1,
+            n_candidates=len(kind), dash_plan=2, dash_dirs=slice(3, 5),
+            turns=slice(1 + n_dash, 1 + n_dash + n_turn),
+            kicks=slice(1 + n_dash + n_turn, len(kind)),
+            n_max=n_max, n_index=ns - 1, all_n=bool(np.array_equal(ns, np.arange(1, n_max + 1))),
+            kick_scale=scale[:, None, None],
+            max_acc=min(100.0 * pt.dash_power_rate * pt.effort_max, sp.player_accel_max),
+            control_radius=kick_area - prm.control_margin,
+            k=k, ball_drift=fb[..., None], player_drift=fp[..., None],
+            obstacle_drift=fo[..., None],
+            obstacle_reach=o_reach,
+            pitch_half=np.array([sp.pitch_half_length, sp.pitch_half_width]),
+            recover_init=np.asarray(float(sp.recover_init)),
+            stamina_capacity=np.asarray(float(sp.stamina_capacity)),
+            weights_non_negative=min(prm.lost_cost, prm.w_ball, prm.w_tempo, prm.w_chase,
+                                     prm.w_danger) >= 0.0,
+            kind_py=kind.tolist(), kick_ahead=tuple(int(n) for n in ns),
+            kick_scale_py=scale.tolist(), ball_drift_py=fb.ravel().tolist(),
+            player_drift_py=fp.ravel().tolist(), obstacle_drift_py=fo.ravel().tolist(),
+            obstacle_reach_py=o_reach.ravel().tolist())
+
+
+def _clip1(x: float, lo: float, hi: float) -> float:
+    """np.clip of one float (x kept unless outside, so -0.0 and nan stay)."""
+    return lo if x < lo else (hi if x > hi else x)
+
+
+def _pair(v) -> tuple[float, float]:
+    """A 2-vector (tuple, list or array) as two Python floats."""
+    if isinstance(v, np.ndarray) and v.shape == (2,):
+        x, y = v.tolist()
+    elif isinstance(v, (tuple, list)) and len(v) == 2:
+        x, y = v
+    else:
+        x, y = np.asarray(v, dtype=float).reshape(2).tolist()
+    return float(x), float(y)
+
+
+def _wrap1(a: float) -> float:
+    """`plans.frames.wrap_angle` of one float: into [-pi, pi)."""
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def _checked(batch: DribbleBatch) -> tuple[np.ndarray, ...]:
+    """The batch's arrays as floats, checked: vectors (B, 2), body_dir and stamina (B,)."""
+    arrays = []
+    n = None
+    for f in _BATCH_FIELDS:
+        a = np.asarray(getattr(batch, f), dtype=float)
+        vec = f not in ("body_dir", "stamina")
+        if n is None:
+            n = a.shape[0] if a.ndim else -1
+        want = (n, 2) if vec else (n,)
+        if a.shape != want:
+            raise ValueError(f"DribbleBatch.{f} must have shape (B, 2) for vectors or (B,) "
+                             f"(B = {n} from self_pos), got {a.shape}")
+        arrays.append(a)
+    return tuple(arrays)
+
+
+_BATCH_FIELDS = ("self_pos", "self_vel", "body_dir", "stamina", "ball_pos", "ball_vel",
+                 "obstacle_pos", "obstacle_vel")
+
+
+def _batch_of_one(state: DribbleState) -> DribbleBatch:
+    """`DribbleBatch.of([state])` without the per-field stacking."""
+    def vec(v):
+        return np.array(v, dtype=float).reshape(1, 2)
+
+    return DribbleBatch(vec(state.self_pos), vec(state.self_vel),
+                        np.array([state.body_dir], dtype=float),
+                        np.array([state.stamina], dtype=float), vec(state.ball_pos),
+                        vec(state.ball_vel), vec(state.obstacle_pos), vec(state.obstacle_vel))
