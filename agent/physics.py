@@ -777,10 +777,20 @@ def _scalar_type(ptype: PlayerType) -> bool:
     return ok
 
 
+def _candidate_axis(kind: _Array) -> int | None:
+    """The axis along which ``kind`` varies, counted from the last (0: the last axis), 0 when it
+    does not vary, None when it varies along several (no fast path)."""
+    axes = [i for i, n in enumerate(kind.shape) if n != 1]
+    if len(axes) > 1:
+        return None
+    return kind.ndim - 1 - axes[0] if axes else 0
+
+
 def _column_plan(kind: _Array) -> tuple[tuple[int, Any], ...]:
-    """For a ``kind`` that varies along its last axis only: ((kind, columns), ...) for the
-    command kinds present, columns a slice (contiguous) or an index array over the last axis,
-    or None for all of it. Validates ``kind``; cached for short rows (one candidate set)."""
+    """For a ``kind`` that varies along one axis only (the candidate axis): ((kind, columns),
+    ...) for the command kinds present, columns a slice (contiguous) or an index array along
+    that axis, or None for all of it. Validates ``kind``; cached for short kind arrays (one
+    candidate set)."""
     key = None
     if kind.size <= 256:
         key = (kind.dtype.str, kind.shape, kind.tobytes())
@@ -808,11 +818,20 @@ def _column_plan(kind: _Array) -> tuple[tuple[int, Any], ...]:
     return out
 
 
-def _cols(a: _Array, cols: Any) -> _Array:
-    """The columns ``cols`` (last batch axis) of a batch array; as is where it broadcasts."""
-    if cols is None or a.ndim == 0 or a.shape[-1] == 1:
+def _cols(a: _Array, cols: Any, axis: int = 0) -> _Array:
+    """The columns ``cols`` along the candidate axis (``axis`` from the last) of a batch
+    array; the array as is where it broadcasts along that axis."""
+    if cols is None or a.ndim <= axis or a.shape[-1 - axis] == 1:
         return a
-    return a[..., cols]
+    return a[(Ellipsis, cols) + (slice(None),) * axis]
+
+
+def _put(out: _Array, cols: Any, axis: int, value: _ArrayLike) -> None:
+    """``out`` (the full batch shape) at columns ``cols`` along the candidate axis = value."""
+    if cols is None:
+        out[...] = value
+    else:
+        out[(Ellipsis, cols) + (slice(None),) * axis] = value
 
 
 def _filled(shape: tuple[int, ...], a: _ArrayLike) -> _Array:
@@ -855,8 +874,8 @@ def _apply_commands_noiseless(player: PlayerState, ball: BallState, kind: _Array
                               arg2: _Array, sp: ServerParams,
                               ptype: PlayerType) -> tuple[PlayerState, BallState] | None:
     """Fast path of ``apply_commands`` (no noise, one scalar player type, ``kind`` varying along
-    the last batch axis only): the same results, without gathering states per command. None
-    for a single state (batch shape ()), which the general path handles."""
+    one batch axis only): the same results, without gathering states per command. None for a
+    single state (batch shape ()), which the general path handles."""
     ppx, ppy = player.pos[..., 0], player.pos[..., 1]
     pvx, pvy = player.vel[..., 0], player.vel[..., 1]
     bpx, bpy = ball.pos[..., 0], ball.pos[..., 1]
@@ -869,43 +888,40 @@ def _apply_commands_noiseless(player: PlayerState, ball: BallState, kind: _Array
     if not shape:
         return None
     plan = _column_plan(kind)
+    ax = _candidate_axis(kind)
     f = np.asarray  # the general path sees the type's fields as 0-d arrays: keep its arithmetic
     body = _filled(shape, player.body)
     stamina = _filled(shape, player.stamina)
     pax, pay, bax, bay = (np.zeros(shape) for _ in range(4))
     for k, cols in plan:
-        pbody = _cols(player.body, cols)
+        def c(a: _Array) -> _Array:
+            return _cols(a, cols, ax)
+
+        pbody = c(player.body)
         if k == KIND_DASH:
-            p, d = normalize_dash(_cols(arg1, cols), _cols(arg2, cols), sp)
-            ax, ay, st = _dash_xy(pbody, _cols(player.stamina, cols), _cols(player.effort, cols),
-                                  p, d, f(ptype.extra_stamina, dtype=float),
+            p, d = normalize_dash(c(arg1), c(arg2), sp)
+            dx, dy, st = _dash_xy(pbody, c(player.stamina), c(player.effort), p, d,
+                                  f(ptype.extra_stamina, dtype=float),
                                   f(ptype.dash_power_rate, dtype=float), sp)
-            if cols is None:
-                pax[...], pay[...], stamina[...] = ax, ay, st
-            else:
-                pax[..., cols], pay[..., cols], stamina[..., cols] = ax, ay, st
+            _put(pax, cols, ax, dx)
+            _put(pay, cols, ax, dy)
+            _put(stamina, cols, ax, st)
         elif k == KIND_TURN:
-            vx, vy = _cols(pvx, cols), _cols(pvy, cols)
-            moment = np.clip(_cols(arg1, cols), sp.minmoment, sp.maxmoment)
+            vx, vy = c(pvx), c(pvy)
+            moment = np.clip(c(arg1), sp.minmoment, sp.maxmoment)
             turn = _turn(moment, np.sqrt(vx * vx + vy * vy), f(ptype.inertia_moment, dtype=float),
                          sp, None)
-            if cols is None:
-                body[...] = normalize_angle(pbody + turn)
-            else:
-                body[..., cols] = normalize_angle(pbody + turn)
+            _put(body, cols, ax, normalize_angle(pbody + turn))
         else:
-            power = np.clip(_cols(arg1, cols), sp.minpower, sp.maxpower)
-            direction = np.clip(_cols(arg2, cols), sp.minmoment, sp.maxmoment)
-            ax, ay = _kick_xy(_cols(ppx, cols), _cols(ppy, cols), pbody, _cols(bpx, cols),
-                              _cols(bpy, cols), _cols(bvx, cols), _cols(bvy, cols), power,
+            power = np.clip(c(arg1), sp.minpower, sp.maxpower)
+            direction = np.clip(c(arg2), sp.minmoment, sp.maxmoment)
+            kx, ky = _kick_xy(c(ppx), c(ppy), pbody, c(bpx), c(bpy), c(bvx), c(bvy), power,
                               direction, f(ptype.player_size, dtype=float),
                               f(ptype.kickable_margin, dtype=float),
                               f(ptype.kick_power_rate, dtype=float),
                               f(ptype.kick_rand, dtype=float), sp, None)
-            if cols is None:
-                bax[...], bay[...] = ax, ay
-            else:
-                bax[..., cols], bay[..., cols] = ax, ay
+            _put(bax, cols, ax, kx)
+            _put(bay, cols, ax, ky)
 
     # the cycle (step_players for one player): _inc, collisions, stamina
     bx, by, bvx, bvy = _inc(bpx, bpy, bvx, bvy, bax, bay, sp.ball_accel_max, sp.ball_speed_max,
@@ -946,7 +962,7 @@ def apply_commands(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1:
     kind = np.asarray(kind)
     arg1 = np.asarray(arg1, dtype=float)
     arg2 = np.asarray(arg2, dtype=float)
-    if rng is None and (kind.ndim == 0 or kind.size == kind.shape[-1]) and _scalar_type(ptype):
+    if rng is None and _candidate_axis(kind) is not None and _scalar_type(ptype):
         fast = _apply_commands_noiseless(player, ball, kind, arg1, arg2, sp, ptype)
         if fast is not None:
             return fast

@@ -18,7 +18,7 @@ import plans
 from agent import physics
 from agent.params import DEFAULT_PLAYER_TYPE, TRANSCRIPT_PLAYER_TYPES, stack_player_types
 from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN, BallState, PlayerState
-from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill, DribbleState
+from agent.skills.dribble import _CHUNK, DribbleBatch, DribbleParams, DribbleSkill, DribbleState
 
 REF = os.path.join(os.path.dirname(__file__), "data", "dribble_reference.npz")
 CASES = ("seed", "library", "bary", "hetero", "tables")
@@ -143,13 +143,34 @@ def test_plain_float_evaluation_equals_the_batch_bit_for_bit(lib_name, setup):
     for i, s in enumerate(states):
         kinds, a1, a2, costs = skill._evaluate_one(s, skill.player_type)
         one = skill._evaluate(DribbleBatch.of([s]), None, None, skill.player_type, None)
-        for ev, row in ((one, 0), (many, i)):
+        for ev, row in ((one, 0), (many, i)):       # (C, B) arrays
             assert bitwise_equal(kinds, ev.constants.kind)
-            assert bitwise_equal(a1, ev.arg1[row]), (i, np.subtract(a1, ev.arg1[row]))
-            assert bitwise_equal(a2, ev.arg2[row]), (i, np.subtract(a2, ev.arg2[row]))
-            assert bitwise_equal(costs, ev.cost[row]), (i, np.subtract(costs, ev.cost[row]))
+            assert bitwise_equal(a1, ev.arg1[:, row]), (i, np.subtract(a1, ev.arg1[:, row]))
+            assert bitwise_equal(a2, ev.arg2[:, row]), (i, np.subtract(a2, ev.arg2[:, row]))
+            assert bitwise_equal(costs, ev.cost[:, row]), (i, np.subtract(costs, ev.cost[:, row]))
         types.update(kinds[int(np.argmin(costs))] for _ in [0])
     assert types >= {KIND_DASH, KIND_TURN, KIND_KICK}      # the states exercise every kind
+
+
+def test_decide_batch_in_chunks_equals_one_evaluation(setup):
+    """decide_batch works in chunks of states; the decisions are those of evaluating the whole
+    batch at once (the control test's reach uses the whole batch's mean effort)."""
+    params, _, lib, _, _ = setup
+    skill = DribbleSkill(lib, params)
+    rng = np.random.default_rng(9)
+    states = random_dribble_states(2 * _CHUNK + 300, rng)
+    batch = DribbleBatch.of(states)
+    effort = rng.uniform(0.6, 1.0, len(states))
+    d = skill.decide_batch(batch, effort=effort)
+    ev = skill._evaluate(batch, None, None, skill.player_type, effort)
+    best = ev.cost.argmin(axis=0)
+    cols = np.arange(len(states))
+    np.testing.assert_array_equal(d.kind, ev.constants.kind[best])
+    assert bitwise_equal(d.arg1, ev.arg1[best, cols]) and bitwise_equal(d.arg2, ev.arg2[best, cols])
+    assert bitwise_equal(d.cost, ev.cost[best, cols])
+    assert bitwise_equal(d.next_self_pos, ev.next_player.pos[best, cols])
+    assert bitwise_equal(d.next_ball_pos, ev.next_ball.pos[best, cols])
+    np.testing.assert_array_equal(d.kick_cycles, ev.constants.ahead[best])
 
 
 def test_plain_float_decide_equals_decide_batch_with_player_types(setup):
@@ -189,11 +210,15 @@ def random_physics_batch(rng, B, C, pshape_full=False):
     return player, BallState(ball, rng.uniform(-3, 3, (B, 1, 2)))
 
 
-@pytest.mark.parametrize("layout", ["sorted", "mixed", "player_full", "single_kind"])
+@pytest.mark.parametrize("layout", ["sorted", "mixed", "player_full", "single_kind",
+                                    "candidates_first"])
 def test_apply_commands_noiseless_fast_path_equals_general_path(layout):
     """One kind row for all states (the fast path) == the same kinds as a full (B, C) array
-    (the general, gathering path), bit for bit, collisions included."""
-    seeds = {"sorted": 1, "mixed": 2, "player_full": 3, "single_kind": 4}
+    (the general, gathering path), bit for bit, collisions included. "candidates_first", the
+    skill's layout (kinds (C, 1), states (1, B)), is compared with the transposed (B, C) fast
+    path: the general path loses turns and dash stamina in that layout (its body and stamina
+    copies of a batch broadcast along axis 0 are not C-ordered, so the flat writes miss)."""
+    seeds = {"sorted": 1, "mixed": 2, "player_full": 3, "single_kind": 4, "candidates_first": 5}
     rng = np.random.default_rng(seeds[layout])
     collided = 0
     for trial in range(40):
@@ -207,9 +232,19 @@ def test_apply_commands_noiseless_fast_path_equals_general_path(layout):
             row = np.full(C, trial % 4)
         a1 = rng.uniform(-150, 150, (B, C)) * rng.choice([0.0, 1e-6, 1.0], (B, C))
         a2 = rng.uniform(-4, 4, (B, C))
-        fast = physics.apply_commands(player, ball, row, a1, a2, physics.DEFAULT_SERVER_PARAMS, pt)
-        general = physics.apply_commands(player, ball, np.broadcast_to(row, (B, C)).copy(), a1, a2,
-                                         physics.DEFAULT_SERVER_PARAMS, pt)
+        sp = physics.DEFAULT_SERVER_PARAMS
+        if layout == "candidates_first":     # transposed: (C, B) commands, (1, B) states
+            fast = physics.apply_commands(player[:, 0][None], ball[:, 0][None], row[:, None],
+                                          a1.T.copy(), a2.T.copy(), sp, pt)
+            fast = (PlayerState(*(np.swapaxes(getattr(fast[0], f), 0, 1)
+                                  for f in ("pos", "vel", "body", "stamina", "effort",
+                                            "recovery", "capacity"))),
+                    BallState(np.swapaxes(fast[1].pos, 0, 1), np.swapaxes(fast[1].vel, 0, 1)))
+            general = physics.apply_commands(player, ball, row, a1, a2, sp, pt)
+        else:
+            fast = physics.apply_commands(player, ball, row, a1, a2, sp, pt)
+            general = physics.apply_commands(player, ball, np.broadcast_to(row, (B, C)).copy(),
+                                             a1, a2, sp, pt)
         for f in ("pos", "vel", "body", "stamina", "effort", "recovery", "capacity"):
             assert bitwise_equal(getattr(fast[0], f), getattr(general[0], f)), f
         assert bitwise_equal(fast[1].pos, general[1].pos)

@@ -228,29 +228,44 @@ class DribbleSkill:
                      effort: np.ndarray | float | None = None) -> Decision:
         """Decisions for B states (see the module docstring for the logic)."""
         pt = player_type or self.player_type
-        ev = self._evaluate(batch, tables, table_index, pt, effort)
-        B, tc, cost = len(ev.accel_frac), ev.constants, ev.cost
-        best = cost.argmin(axis=1)
-        flat = np.arange(B) * tc.n_candidates + best
-        return Decision(tc.kind[best], ev.arg1.reshape(-1)[flat], ev.arg2.reshape(-1)[flat],
-                        ev.accel_frac, ev.body_goal, ev.ball_goal, cost.reshape(-1)[flat],
-                        ev.next_player.pos.reshape(-1, 2)[flat],
-                        ev.next_ball.pos.reshape(-1, 2)[flat], tc.ahead[best])
+        plan = self._prepare(batch, tables, table_index, pt, effort)
+        B, tc = len(plan.body), plan.constants
+        kind, arg1, arg2, cost = np.empty(B, np.int64), np.empty(B), np.empty(B), np.empty(B)
+        ahead = np.empty(B, dtype=tc.ahead.dtype)
+        self_next, ball_next = np.empty((B, 2)), np.empty((B, 2))
+        # in chunks of states: the (C, n) temporaries stay small (cache; no fresh pages)
+        for lo in range(0, B, _CHUNK):
+            part = slice(lo, min(lo + _CHUNK, B))
+            ev = self._evaluate_part(plan, part)
+            n = part.stop - part.start
+            best = ev.cost.argmin(axis=0)                  # candidates along axis 0
+            flat = best * n + np.arange(n)
+            kind[part], ahead[part] = tc.kind[best], tc.ahead[best]
+            for out, a in ((arg1, ev.arg1), (arg2, ev.arg2), (cost, ev.cost)):
+                out[part] = np.take(a.reshape(-1), flat)
+            self_next[part] = np.take(ev.next_player.pos.reshape(-1, 2), flat, axis=0)
+            ball_next[part] = np.take(ev.next_ball.pos.reshape(-1, 2), flat, axis=0)
+        return Decision(kind, arg1, arg2, plan.accel_frac, plan.body_goal, plan.ball_goal, cost,
+                        self_next, ball_next, ahead)
 
     def _evaluate(self, batch: DribbleBatch, tables: np.ndarray | None,
                   table_index: np.ndarray | None, pt: PlayerType,
                   effort: np.ndarray | float | None) -> "_Evaluation":
-        """Every candidate of every state: commands, predicted next states, costs (B, C)."""
-        sp = self.server
+        """Every candidate of every state: commands, predicted next states, costs, (C, B)
+        arrays (candidates first: numpy then broadcasts the per-state (B,) values along
+        contiguous rows)."""
+        return self._evaluate_part(self._prepare(batch, tables, table_index, pt, effort),
+                                   slice(None))
+
+    def _prepare(self, batch: DribbleBatch, tables: np.ndarray | None,
+                 table_index: np.ndarray | None, pt: PlayerType,
+                 effort: np.ndarray | float | None) -> "_Prepared":
+        """The checked states, the plan at each of them and what the whole batch shares."""
         tc = self._constants(pt)
         me, me_vel, body, stamina, ball_pos, ball_vel, ob, ob_vel = _checked(batch)
         B = len(body)
         frame = frame_angle(ob)
         pv = self._plan_values(me, ob, frame, tables, table_index)
-        accel_frac = pv.accel.clip(0.0, 1.0)
-        body_goal = wrap_angle(pv.body_dir + frame)   # field frame
-        ball_goal = pv.ball_dir
-
         eff = pt.effort_max if effort is None else effort
         effort_b = np.empty(B)                          # as PlayerState.create broadcasts it
         try:
@@ -258,17 +273,30 @@ class DribbleSkill:
         except ValueError:
             raise ValueError(f"decide_batch: effort must be a number or have shape ({B},), "
                              f"got shape {np.shape(eff)}") from None
+        # the reachability bound of the control test takes the batch's mean effort
+        reach = self._reach(pt, effort_b, self.params.control_cycles - 1)
+        return _Prepared(tc, pt, me, me_vel, body, stamina, effort_b, ball_pos, ball_vel, ob,
+                         ob_vel, pv.accel.clip(0.0, 1.0),
+                         wrap_angle(pv.body_dir + frame), pv.ball_dir, reach)
+
+    def _evaluate_part(self, plan: "_Prepared", part: slice) -> "_Evaluation":
+        """`_evaluate` for the states ``part`` of a prepared batch."""
+        sp, tc, pt = self.server, plan.constants, plan.player_type
+        me, me_vel, body = plan.me[part], plan.me_vel[part], plan.body[part]
+        stamina, effort_b = plan.stamina[part], plan.effort[part]
+        ball_pos, ball_vel = plan.ball_pos[part], plan.ball_vel[part]
+        accel_frac, body_goal = plan.accel_frac[part], plan.body_goal[part]
+        ball_goal = plan.ball_goal[part]
         player = _Player(me, me_vel, body, stamina, effort_b)
         kick_rate, can_kick = self._kick_terms(player, ball_pos, pt)
         a1, a2 = self._candidates(player, ball_pos, ball_vel, accel_frac, body_goal, ball_goal,
                                   kick_rate, tc, pt)
-        col = (slice(None), None)
-        state = PlayerState(me[:, None], me_vel[:, None], body[col], stamina[col],
-                            effort_b[col], tc.recover_init, tc.stamina_capacity)
-        ball = BallState(ball_pos[:, None], ball_vel[:, None])
-        nxt_p, nxt_b = physics.apply_commands(state, ball, tc.kind, a1, a2, sp, pt)
+        state = PlayerState(me[None], me_vel[None], body[None], stamina[None], effort_b[None],
+                            tc.recover_init, tc.stamina_capacity)             # (1, B)
+        ball = BallState(ball_pos[None], ball_vel[None])
+        nxt_p, nxt_b = physics.apply_commands(state, ball, tc.kind[:, None], a1, a2, sp, pt)
         cost = self._score(player, nxt_p, nxt_b, accel_frac, body_goal, ball_goal, can_kick,
-                           ob, ob_vel, tc, pt)
+                           plan.ob[part], plan.ob_vel[part], plan.reach, tc, pt)
         return _Evaluation(tc, accel_frac, body_goal, ball_goal, a1, a2, nxt_p, nxt_b, cost)
 
     # ------------------------------------------------------------------ one state, plain floats
@@ -520,18 +548,17 @@ class DribbleSkill:
     def _kick_terms(self, player: "_Player", ball_pos: np.ndarray,
                     pt: PlayerType) -> tuple[np.ndarray, np.ndarray]:
         """The kick power rate (B,) of `physics.kick_power_rate` and whether the ball is
-        kickable now (B, 1) (`physics.kickable`), for the ball at ``ball_pos``."""
+        kickable now (B,) (`physics.kickable`), for the ball at ``ball_pos``."""
         sp = self.server
         p = PlayerState(player.pos, player.vel, player.body, player.stamina, player.effort,
                         sp.recover_init, sp.stamina_capacity)
         b = BallState(ball_pos, np.zeros(2))
-        return (physics.kick_power_rate(p, b, sp, pt),
-                physics.kickable(p, b, sp, pt)[:, None])
+        return physics.kick_power_rate(p, b, sp, pt), physics.kickable(p, b, sp, pt)
 
     def _candidates(self, player: "_Player", ball_pos: np.ndarray, ball_vel: np.ndarray,
                     accel_frac, body_goal, ball_goal, kick_rate,
                     tc: "_TypeConstants", pt: PlayerType) -> tuple[np.ndarray, np.ndarray]:
-        """Candidate commands (B, C): arg1, arg2 in the layout of ``tc.kind`` (none, dashes,
+        """Candidate commands (C, B): arg1, arg2 in the layout of ``tc.kind`` (none, dashes,
         turns, kicks); ``tc.ahead`` (C,) is each kick's cycles ahead."""
         sp, prm = self.server, self.params
         B = len(player.body)
@@ -548,53 +575,55 @@ class DribbleSkill:
 
         # dashes: full and plan power along the body, full power towards the plan's direction
         # and towards the ball (v19 omni-directional dash); turns to both directions
-        a1 = np.empty((B, tc.n_candidates))
-        a1[:] = tc.arg1_row
-        a2 = np.zeros((B, tc.n_candidates))
-        a1[:, tc.dash_plan] = 100.0 * accel_frac
-        a2[:, tc.dash_dirs] = d_goal_ball
-        a1[:, tc.turns] = d_goal_ball * inertia[:, None]
+        a1 = np.empty((tc.n_candidates, B))
+        a1[:] = tc.arg1_row[:, None]
+        a2 = np.zeros((tc.n_candidates, B))
+        a1[tc.dash_plan] = 100.0 * accel_frac
+        a2[tc.dash_dirs] = d_goal_ball.T
+        a1[tc.turns] = (d_goal_ball * inertia[:, None]).T
 
         # kicks: meet the ball n cycles later, catch_distance off the body at ball_goal (or 0)
-        kick_dirs = np.zeros((B, 2))
-        kick_dirs[:, 0] = ball_goal
-        ang = body[:, None] + kick_dirs                                 # (B, 2)
-        trig = np.empty((B, 2, 2))                                       # [b, dir, (cos, sin)]
-        np.cos(ang, out=trig[..., 0])
-        np.sin(ang, out=trig[..., 1])
-        pos_n = self._dash_path(player, accel_frac, trig[:, 1], tc, pt)  # (B, N, 2)
-        tgt = pos_n[:, :, None, :] + prm.catch_distance * trig[:, None]  # (B, N, 2, 2)
-        need = ((tgt - ball_pos[:, None, None, :]) * tc.kick_scale
-                - ball_vel[:, None, None, :])                            # (B, N, 2, 2)
-        nx, ny = need[..., 0], need[..., 1]
-        mag = np.hypot(nx, ny).reshape(B, -1)
-        a1[:, tc.kicks] = np.minimum(mag / np.maximum(kick_rate, 1e-9)[:, None], sp.maxpower)
-        a2[:, tc.kicks] = wrap_angle(np.arctan2(ny, nx).reshape(B, -1) - body[:, None])
+        ang = np.empty((2, B))
+        ang[0] = body + ball_goal
+        ang[1] = body + 0.0
+        cos_d, sin_d = np.cos(ang), np.sin(ang)                          # (2, B) per direction
+        pnx, pny = self._dash_path(player, accel_frac, cos_d[1], sin_d[1], tc, pt)  # (N, B)
+        cd = prm.catch_distance
+        scale = tc.kick_scale                                             # (N, 1, 1)
+        nx = (pnx[:, None] + cd * cos_d - ball_pos[:, 0]) * scale - ball_vel[:, 0]  # (N, 2, B)
+        ny = (pny[:, None] + cd * sin_d - ball_pos[:, 1]) * scale - ball_vel[:, 1]
+        mag = np.hypot(nx, ny).reshape(-1, B)                             # (2N, B)
+        a1[tc.kicks] = np.minimum(mag / np.maximum(kick_rate, 1e-9), sp.maxpower)
+        a2[tc.kicks] = wrap_angle(np.arctan2(ny, nx).reshape(-1, B) - body)
         return a1, a2
 
-    def _dash_path(self, player: "_Player", accel_frac, body_dir: np.ndarray,
-                   tc: "_TypeConstants", pt: PlayerType) -> np.ndarray:
-        """Player positions (B, N, 2) n cycles from now if it kicks now and then dashes along its
-        body at the plan's acceleration (no noise, speed capped as the server caps it).
-        ``body_dir`` (B, 2): cos and sin of the body direction."""
+    def _dash_path(self, player: "_Player", accel_frac, cos_body: np.ndarray,
+                   sin_body: np.ndarray, tc: "_TypeConstants",
+                   pt: PlayerType) -> tuple[np.ndarray, np.ndarray]:
+        """Player positions x, y (N, B) n cycles from now if it kicks now and then dashes along
+        its body at the plan's acceleration (no noise, speed capped as the server caps it)."""
         sp = self.server
         B = len(player.body)
         a = np.minimum(accel_frac * 100.0 * pt.dash_power_rate * player.effort, sp.player_accel_max)
-        acc = a[:, None] * body_dir
+        ax, ay = a * cos_body, a * sin_body
         decay, vmax = pt.player_decay, pt.player_speed_max
-        pos = player.pos + player.vel            # cycle 1: the kick cycle, no dash
-        vel = player.vel * decay
-        out = np.empty((B, tc.n_max, 2))
-        out[:, 0] = pos
+        px = player.pos[:, 0] + player.vel[:, 0]         # cycle 1: the kick cycle, no dash
+        py = player.pos[:, 1] + player.vel[:, 1]
+        vx, vy = player.vel[:, 0] * decay, player.vel[:, 1] * decay
+        out_x, out_y = np.empty((tc.n_max, B)), np.empty((tc.n_max, B))
+        out_x[0], out_y[0] = px, py
         for k in range(1, tc.n_max):
-            v = vel + acc
-            sv = np.hypot(v[:, 0], v[:, 1])
+            wx, wy = vx + ax, vy + ay
+            sv = np.hypot(wx, wy)
             if np.count_nonzero(sv > vmax):       # else the cap's factor is 1.0 (v * 1.0 == v)
-                v = v * np.minimum(1.0, vmax / np.maximum(sv, 1e-12))[:, None]
-            pos = pos + v
-            vel = v * decay
-            out[:, k] = pos
-        return out if tc.all_n else out[:, tc.n_index]
+                f = np.minimum(1.0, vmax / np.maximum(sv, 1e-12))
+                wx, wy = wx * f, wy * f
+            px, py = px + wx, py + wy
+            vx, vy = wx * decay, wy * decay
+            out_x[k], out_y[k] = px, py
+        if tc.all_n:
+            return out_x, out_y
+        return out_x[tc.n_index], out_y[tc.n_index]
 
     # ------------------------------------------------------------------ scoring
 
@@ -616,50 +645,98 @@ class DribbleSkill:
         return r
 
     def _score(self, player: "_Player", nxt_p: PlayerState, nxt_b: BallState, accel_frac,
-               body_goal, ball_goal, can_kick, ob, ob_vel, tc: "_TypeConstants",
-               pt: PlayerType) -> np.ndarray:
-        """Cost (B, C) of each candidate's predicted next state against the plan.
+               body_goal, ball_goal, can_kick, ob, ob_vel, reach: np.ndarray,
+               tc: "_TypeConstants", pt: PlayerType) -> np.ndarray:
+        """Cost (C, B) of each candidate's predicted next state against the plan.
 
-        Works on (K, B, C, 2) arrays (x, y last) for the K cycles after the next one."""
+        The control test looks at the K cycles after the next one: cycle 0 for every candidate
+        ((C, B) arrays), cycles 1..K-1 only for the candidates whose ball is not in reach at
+        cycle 0 ((K-1, n) arrays); every later term needs only the cycles up to the first in
+        reach. The values are those of testing all K cycles for all candidates. (x and y are
+        kept apart: numpy is slow on (..., 2) arrays broadcast along their middle axes.)"""
         sp, prm = self.server, self.params
-        B = len(player.body)
+        C, B = nxt_p.body.shape
         body1 = nxt_p.body
-        cb, sb = np.cos(body1), np.sin(body1)
+        # the body direction: as it was except for the turns
+        turns, body = tc.turns, player.body
+        cb, sb, e_body = np.empty((C, B)), np.empty((C, B)), np.empty((C, B))
+        cb[:] = np.cos(body)
+        sb[:] = np.sin(body)
+        e_body[:] = wrap_angle(body - body_goal) / prm.turn_tolerance
+        cb[turns] = np.cos(body1[turns])
+        sb[turns] = np.sin(body1[turns])
+        e_body[turns] = wrap_angle(body1[turns] - body_goal) / prm.turn_tolerance
         # plan terms on the next state: body direction, acceleration
-        e_body = wrap_angle(body1 - body_goal[:, None]) / prm.turn_tolerance
-        want = np.empty((B, 2))
-        np.cos(body_goal, out=want[:, 0])
-        np.sin(body_goal, out=want[:, 1])
-        want *= (accel_frac * tc.max_acc)[:, None]
-        g = nxt_p.vel / pt.player_decay - player.vel[:, None]
-        g -= want[:, None]
-        gx, gy = g[..., 0], g[..., 1]
+        want = accel_frac * tc.max_acc
+        pd = pt.player_decay
+        npx, npy, nvx, nvy = (nxt_p.pos[..., 0], nxt_p.pos[..., 1], nxt_p.vel[..., 0],
+                              nxt_p.vel[..., 1])
+        nbx, nby, nbvx, nbvy = (nxt_b.pos[..., 0], nxt_b.pos[..., 1], nxt_b.vel[..., 0],
+                                nxt_b.vel[..., 1])
+        gx = nvx / pd - player.vel[:, 0] - np.cos(body_goal) * want
+        gy = nvy / pd - player.vel[:, 1] - np.sin(body_goal) * want
         cost = e_body * e_body + (gx * gx + gy * gy) / tc.max_acc ** 2
 
-        # control: first cycle k (1..K) at which the ball is within reach (drift + dash bound)
-        ball_k = nxt_b.pos + nxt_b.vel * tc.ball_drift                      # (K, B, C, 2)
-        rel = ball_k - (nxt_p.pos + nxt_p.vel * tc.player_drift)
-        rx, ry = rel[..., 0], rel[..., 1]
-        dist = np.sqrt(rx * rx + ry * ry)
-        # dash direction rate towards the ball, linear in the cosine (a bound, not the server's
-        # exact rate): 1 ahead, side_dash_rate abeam, back_dash_rate behind
-        c = (rx * cb + ry * sb) / np.maximum(dist, 1e-9)
-        side, back = sp.side_dash_rate, sp.back_dash_rate
-        rate = side + (1 - side) * np.maximum(c, 0.0) + (back - side) * np.maximum(-c, 0.0)
-        reach = self._reach(pt, player.effort, prm.control_cycles - 1)[:, None, None]
-        ok = dist <= tc.control_radius + reach * rate
-        first = ok.argmax(axis=0)                                            # (B, C), 0-based
-        controlled = ok.any(axis=0)          # == ok at first (argmax is 0 where none is true)
-        before = tc.k <= first                                               # (K, B, C)
-        out = np.abs(ball_k) > tc.pitch_half                                 # (K, B, C, 2)
-        lost = ~controlled | ((out[..., 0] | out[..., 1]) & before).any(axis=0)
+        # control: first cycle k (0..K-1 after the next) at which the ball is within reach
+        # (drift + dash bound); cycle 0 for all candidates
+        test = _ControlTest(sp, tc.control_radius, reach)
+        fb, fp, fo = tc.ball_drift.ravel(), tc.player_drift.ravel(), tc.obstacle_drift.ravel()
+        o_reach = tc.obstacle_reach.ravel()
+        hl, hw = sp.pitch_half_length, sp.pitch_half_width
+        bx0, by0 = nbx + nbvx * fb[0], nby + nbvy * fb[0]                    # (C, B)
+        rx0, ry0 = bx0 - (npx + nvx * fp[0]), by0 - (npy + nvy * fp[0])
+        ok0 = test.ok(0, np.sqrt(rx0 * rx0 + ry0 * ry0), rx0, ry0, cb, sb)
+        lost = (np.abs(bx0) > hl) | (np.abs(by0) > hw)  # out of the field before the next touch
+        dx = bx0 - (ob[:, 0] + ob_vel[:, 0] * fo[0])
+        dy = by0 - (ob[:, 1] + ob_vel[:, 1] * fo[0])
+        intrude = np.maximum(o_reach[0] - np.sqrt(dx * dx + dy * dy), 0.0)
+        danger = intrude * intrude
+        first = np.zeros((C, B), dtype=np.intp)
+        fx, fy = rx0, ry0                           # the ball relative to the player then
+        controlled = ok0
+        # cycles 1..K-1 for the candidates not yet in reach
+        later = np.flatnonzero(~ok0)
+        K = len(reach)
+        if later.size and K > 1:
+            controlled, fx, fy = ok0.copy(), rx0.copy(), ry0.copy()
+
+            def take(a):
+                return np.take(a.reshape(-1), later)
+
+            fbk, fpk, fok = fb[1:, None], fp[1:, None], fo[1:, None]
+            bx, by = take(nbx) + take(nbvx) * fbk, take(nby) + take(nbvy) * fbk   # (K-1, n)
+            rx, ry = bx - (take(npx) + take(nvx) * fpk), by - (take(npy) + take(nvy) * fpk)
+            dist = np.sqrt(rx * rx + ry * ry)
+            cbl, sbl = take(cb), take(sb)
+            ok = np.stack([test.ok(k, dist[k - 1], rx[k - 1], ry[k - 1], cbl, sbl)
+                           for k in range(1, K)])                            # (K-1, n)
+            k_first = np.zeros(later.size, dtype=np.intp)                    # 0: none
+            for k in range(K - 1, 0, -1):           # the first cycle in reach wins
+                k_first = np.where(ok[k - 1], k, k_first)
+            found = k_first > 0
+            hit, cols = later[found], np.flatnonzero(found)
+            controlled.reshape(-1)[hit] = True
+            first.reshape(-1)[later] = k_first
+            pick = (k_first[found] - 1) * later.size + cols                  # flat in (K-1, n)
+            fx.reshape(-1)[hit] = np.take(rx.reshape(-1), pick)
+            fy.reshape(-1)[hit] = np.take(ry.reshape(-1), pick)
+            before = np.arange(1, K)[:, None] <= k_first                     # (K-1, n)
+            out = (np.abs(bx) > hl) | (np.abs(by) > hw)
+            lost.reshape(-1)[later] |= (out & before).any(axis=0)
+            state = later % B
+            ox = np.take(ob[:, 0] + ob_vel[:, 0] * fok, state, axis=1)       # (K-1, n)
+            oy = np.take(ob[:, 1] + ob_vel[:, 1] * fok, state, axis=1)
+            dx, dy = bx - ox, by - oy
+            intrude = np.maximum(o_reach[1:, None] - np.sqrt(dx * dx + dy * dy), 0.0) * before
+            dl = take(danger)
+            for k in range(K - 1):                  # the sum over cycles, in cycle order
+                dl = dl + intrude[k] * intrude[k]
+            danger.reshape(-1)[later] = dl
+        lost = ~controlled | lost
         cost = cost + prm.lost_cost * lost
 
         # ball direction at the next touch, relative to the body
-        n = first.size
-        at_first = rel.reshape(-1, 2)[first.reshape(-1) * n + np.arange(n)]  # (B*C, 2)
-        e_ball = wrap_angle(np.arctan2(at_first[:, 1], at_first[:, 0]).reshape(first.shape)
-                            - body1 - ball_goal[:, None]) / prm.ball_tolerance
+        e_ball = wrap_angle(np.arctan2(fy, fx) - body1 - ball_goal) / prm.ball_tolerance
         cost = cost + prm.w_ball * e_ball * e_ball
 
         # with the ball at the feet: tempo reward per cycle until the next touch (so a kick
@@ -667,15 +744,41 @@ class DribbleSkill:
         cost = cost - prm.w_tempo * can_kick * (first + 1)
         # chasing the ball (not kickable now): the sooner the next touch, the better
         cost = cost + prm.w_chase * ~can_kick * first
-        cost = cost + prm.lost_cost * (tc.is_kick & ~can_kick)
+        cost = cost + prm.lost_cost * (tc.is_kick[:, None] & ~can_kick)
 
         # danger: the obstacle's reach into the ball's path until the next touch
-        o_k = ob[None, :, None, :] + ob_vel[None, :, None, :] * tc.obstacle_drift  # (K, B, 1, 2)
-        d = ball_k - o_k
-        dx, dy = d[..., 0], d[..., 1]
-        intrude = np.maximum(tc.obstacle_reach - np.sqrt(dx * dx + dy * dy), 0.0) * before
-        cost = cost + prm.w_danger * (intrude * intrude).sum(axis=0)
+        cost = cost + prm.w_danger * danger
         return cost
+
+
+class _ControlTest:
+    """``dist <= control_radius + reach[k] * rate`` with the dash direction rate towards the
+    ball linear in the cosine (a bound, not the server's exact rate): 1 ahead, side_dash_rate
+    abeam, back_dash_rate behind. The rate lies between the least and the greatest of (back,
+    side, 1), so far enough from the threshold the answer is known without it (rounding is
+    monotonic); the rate is computed only in between."""
+
+    def __init__(self, sp: ServerParams, control_radius: float, reach: np.ndarray) -> None:
+        self.side, self.back = sp.side_dash_rate, sp.back_dash_rate
+        self.radius, self.reach = control_radius, reach.tolist()
+        r_lo = min(self.back, self.side, 1.0) - 1e-9
+        r_hi = max(self.back, self.side, 1.0) + 1e-9
+        self.sure_in = [control_radius + q * r_lo for q in self.reach]
+        self.sure_out = [control_radius + q * r_hi for q in self.reach]
+
+    def ok(self, k: int, dist, rx, ry, cb, sb) -> np.ndarray:
+        """The test at cycle k for arrays of one shape (the ball at (rx, ry) from the player,
+        at distance dist; cos and sin of the body)."""
+        ok = dist <= self.sure_in[k]
+        band = np.flatnonzero(~ok & (dist <= self.sure_out[k]))
+        if band.size:
+            d = dist.reshape(-1)[band]
+            c = ((rx.reshape(-1)[band] * cb.reshape(-1)[band]
+                  + ry.reshape(-1)[band] * sb.reshape(-1)[band]) / np.maximum(d, 1e-9))
+            side, back = self.side, self.back
+            rate = side + (1 - side) * np.maximum(c, 0.0) + (back - side) * np.maximum(-c, 0.0)
+            ok.reshape(-1)[band] = d <= self.radius + self.reach[k] * rate
+        return ok
 
 
 class _Evaluation(NamedTuple):
@@ -685,11 +788,34 @@ class _Evaluation(NamedTuple):
     accel_frac: np.ndarray      # (B,) the plan's values
     body_goal: np.ndarray
     ball_goal: np.ndarray
-    arg1: np.ndarray            # (B, C) candidate commands (kinds: constants.kind)
+    arg1: np.ndarray            # (C, B) candidate commands (kinds: constants.kind)
     arg2: np.ndarray
-    next_player: PlayerState    # (B, C) predicted next states
+    next_player: PlayerState    # (C, B) predicted next states
     next_ball: BallState
-    cost: np.ndarray            # (B, C)
+    cost: np.ndarray            # (C, B)
+
+
+class _Prepared(NamedTuple):
+    """`DribbleSkill._prepare`: a checked batch, the plan at each state, the batch's reach."""
+
+    constants: "_TypeConstants"
+    player_type: PlayerType
+    me: np.ndarray              # (B, 2) self position, velocity
+    me_vel: np.ndarray
+    body: np.ndarray            # (B,)
+    stamina: np.ndarray
+    effort: np.ndarray
+    ball_pos: np.ndarray        # (B, 2)
+    ball_vel: np.ndarray
+    ob: np.ndarray              # (B, 2) obstacle position, velocity
+    ob_vel: np.ndarray
+    accel_frac: np.ndarray      # (B,) the plan's values (body_goal in the field frame)
+    body_goal: np.ndarray
+    ball_goal: np.ndarray
+    reach: np.ndarray           # (K,) the control test's reach bound (mean effort of the batch)
+
+
+_CHUNK = 1024   # states per chunk in decide_batch
 
 
 class _Player(NamedTuple):
