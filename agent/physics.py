@@ -751,12 +751,13 @@ def _check_kind(kind: _Array) -> None:
 
 # ------------------------------------------------------- apply_commands: noiseless fast path
 #
-# The online skill evaluates one candidate set (C commands) for each of B states: ``kind`` is
-# the same row for every state, the player type is one scalar type and there is no noise. The
-# fast path below computes each command kind on its columns of the (..., C) batch by plain
-# broadcasting (the states stay (..., 1)), runs ``_inc`` and resolves the only possible
-# collision, ball-player, on the overlapping elements. Per element it does the same floating
-# point operations, in the same order, as the general path (tested equal in
+# The online skill evaluates one candidate set (C commands) for each of B states: ``kind``
+# varies along one axis only (the candidate axis: (C,) against states (B, 1), or (C, 1)
+# against states (1, B)), the player type is one scalar type and there is no noise. The fast
+# path below computes each command kind on its slice of the candidate axis by plain
+# broadcasting (the states keep their size-1 axis), runs ``_inc`` and resolves the only
+# possible collision, ball-player, on the overlapping elements. Per element it does the same
+# floating point operations, in the same order, as the general path (tested equal in
 # tests/test_dribble_speedpath.py), so results are identical.
 
 _SCALAR_TYPES: dict[int, tuple[PlayerType, bool]] = {}

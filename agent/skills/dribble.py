@@ -409,7 +409,8 @@ class DribbleSkill:
                 need_x.append((pnx + cd * cj - bx) * scale - bvx)
                 need_y.append((pny + cd * sj - by) * scale - bvy)
         # numpy's hypot (libm), for the speed and the kicks' needed velocities, in one call
-        speed, *mags = np.hypot([svx, *need_x], [svy, *need_y]).tolist()
+        both = np.array(([svx, *need_x], [svy, *need_y]))
+        speed, *mags = np.hypot(both[0], both[1]).tolist()
         inertia = 1.0 + pt.inertia_moment * speed
         a1 = [0.0, 100.0, 100.0 * accel_frac, 100.0, 100.0, d_goal * inertia, d_ball * inertia]
         a2 = [0.0, 0.0, 0.0, d_goal, d_ball, 0.0, 0.0]
@@ -462,24 +463,33 @@ class DribbleSkill:
             x = o_reach[k] - sqrt(ex * ex + ey * ey)
             x = x if x > 0.0 else 0.0
             free_path.append((bkx, bky, abs(bkx) > hl or abs(bky) > hw, x * x))
-        # pruning: every later term is >= 0 except the tempo reward, >= -tempo * K
+        # the first terms: body direction and acceleration against the plan
+        heads, firsts = [], []
+        e0 = body_terms[2]
+        for j, cand in enumerate(nxt):
+            if kinds[j] == KIND_TURN:
+                nbody = cand[4]
+                cb, sb, e = cos(nbody), sin(nbody), ((nbody - body_goal + pi) % two_pi - pi) / tt
+                heads.append((cb, sb))
+            else:                                   # the body as it was
+                e = e0
+                heads.append(body_terms)
+            gx = cand[2] / decay - svx - wx
+            gy = cand[3] / decay - svy - wy
+            firsts.append(e * e + (gx * gx + gy * gy) / ma2)
+        # pruning: every later term is >= 0 except the tempo reward, >= -tempo * K; with the
+        # candidates in order of their first terms, the cheapest is usually met early
         prune = prune and tc.weights_non_negative
         tempo_max = tempo * K
         best = math.inf
-        costs = []
-        for j, cand in enumerate(nxt):
-            npx, npy, npvx, npvy, nbody, _, _, _, _, nbx, nby, nbvx, nbvy = cand
+        costs = [math.inf] * len(nxt)
+        order = sorted(range(len(nxt)), key=firsts.__getitem__) if prune else range(len(nxt))
+        for j in order:
+            npx, npy, npvx, npvy, nbody, _, _, _, _, nbx, nby, nbvx, nbvy = nxt[j]
+            cost, (cb, sb) = firsts[j], heads[j][:2]
             kind = kinds[j]
-            if kind == KIND_TURN:
-                cb, sb, e = cos(nbody), sin(nbody), ((nbody - body_goal + pi) % two_pi - pi) / tt
-            else:                                   # the body as it was
-                cb, sb, e = body_terms
-            gx = npvx / decay - svx - wx
-            gy = npvy / decay - svy - wy
-            cost = e * e + (gx * gx + gy * gy) / ma2
             if prune and cost - tempo_max > best:   # monotonic rounding: final cost > best
-                costs.append(math.inf)
-                continue
+                continue                            # (stays inf)
             path = free_path if (nbx, nby, nbvx, nbvy) == free_ball else None
             # control: the first of the K cycles at which the ball is within reach
             first = 0
@@ -526,7 +536,7 @@ class DribbleSkill:
             cost = cost + chase * first
             cost = cost + (kick_lost if kind == KIND_KICK else 0.0)
             cost = cost + w_danger * danger
-            costs.append(cost)
+            costs[j] = cost
             if cost < best:
                 best = cost
         return kinds, a1, a2, costs
@@ -680,8 +690,7 @@ class DribbleSkill:
         # control: first cycle k (0..K-1 after the next) at which the ball is within reach
         # (drift + dash bound); cycle 0 for all candidates
         test = _ControlTest(sp, tc.control_radius, reach)
-        fb, fp, fo = tc.ball_drift.ravel(), tc.player_drift.ravel(), tc.obstacle_drift.ravel()
-        o_reach = tc.obstacle_reach.ravel()
+        fb, fp, fo, o_reach = tc.ball_drift, tc.player_drift, tc.obstacle_drift, tc.obstacle_reach
         hl, hw = sp.pitch_half_length, sp.pitch_half_width
         bx0, by0 = nbx + nbvx * fb[0], nby + nbvy * fb[0]                    # (C, B)
         rx0, ry0 = bx0 - (npx + nvx * fp[0]), by0 - (npy + nvy * fp[0])
@@ -848,16 +857,14 @@ class _TypeConstants:
     kick_scale: np.ndarray      # (N, 1, 1): velocity needed per metre to travel in n cycles
     max_acc: float
     control_radius: float       # kickable area minus the control margin (m)
-    k: np.ndarray               # (K, 1, 1) cycles after the next one, 0..K-1
-    ball_drift: np.ndarray      # (K, 1, 1, 1) distance factors of a free ball, player, obstacle
-    player_drift: np.ndarray
+    ball_drift: np.ndarray      # (K,) distance factors of a free ball, player, obstacle over
+    player_drift: np.ndarray    # the K cycles after the next one (0..K-1)
     obstacle_drift: np.ndarray
-    obstacle_reach: np.ndarray  # (K, 1, 1)
-    pitch_half: np.ndarray      # (2,) half length, half width
+    obstacle_reach: np.ndarray  # (K,) the obstacle's reach then (m)
     recover_init: np.ndarray    # 0-d: the physics look-ahead's recovery and capacity
     stamina_capacity: np.ndarray
-    # the same as plain Python values, for `DribbleSkill._decide_one`
     weights_non_negative: bool  # the cost weights allow pruning (_evaluate_one)
+    # the same as plain Python values, for `DribbleSkill._evaluate_one`
     kind_py: list
     kick_ahead: tuple
     kick_scale_py: list
@@ -867,7 +874,10 @@ class _TypeConstants:
     obstacle_reach_py: list
 
     @classmethod
-    def build(cls, prm: DribbleParams, sp: ServerParams, pt: PlayerType, reach) -> "_TypeConstants":
+    def build(cls, prm: DribbleParams, sp: ServerParams, pt: PlayerType,
+              reach) -> "_TypeConstants":
+        """The constants for params ``prm``, server ``sp``, type ``pt``; ``reach`` is
+        `DribbleSkill._reach`."""
         ns = np.asarray(prm.kick_ahead)
         n_dash, n_turn, n_kick = 4, 2, 2 * len(ns)
         kind = np.array([KIND_NONE] + [KIND_DASH] * n_dash + [KIND_TURN] * n_turn
@@ -879,12 +889,12 @@ class _TypeConstants:
         d = sp.ball_decay
         scale = (1.0 - d) / (1.0 - d ** ns)                                             # (N,)
         K = prm.control_cycles
-        k = np.arange(K, dtype=float)[:, None, None]                   # cycles after next
+        k = np.arange(K, dtype=float)                                  # cycles after next
         db, dp, do = sp.ball_decay, pt.player_decay, pt.player_decay
         fb, fp = (1 - db ** k) / (1 - db), (1 - dp ** k) / (1 - dp)
         fo = (1 - do ** (k + 1.0)) / (1 - do)
         kick_area = pt.player_size + pt.kickable_margin + sp.ball_size
-        o_reach = prm.obstacle_reach + reach(pt, pt.effort_max, K)[1:][:, None, None]
+        o_reach = prm.obstacle_reach + reach(pt, pt.effort_max, K)[1:]
         return cls(
             kind=kind, is_kick=kind == KIND_KICK, ahead=ahead, arg1_row=arg1,
             n_candidates=len(kind), dash_plan=2, dash_dirs=slice(3, 5),
@@ -894,18 +904,14 @@ class _TypeConstants:
             kick_scale=scale[:, None, None],
             max_acc=min(100.0 * pt.dash_power_rate * pt.effort_max, sp.player_accel_max),
             control_radius=kick_area - prm.control_margin,
-            k=k, ball_drift=fb[..., None], player_drift=fp[..., None],
-            obstacle_drift=fo[..., None],
-            obstacle_reach=o_reach,
-            pitch_half=np.array([sp.pitch_half_length, sp.pitch_half_width]),
+            ball_drift=fb, player_drift=fp, obstacle_drift=fo, obstacle_reach=o_reach,
             recover_init=np.asarray(float(sp.recover_init)),
             stamina_capacity=np.asarray(float(sp.stamina_capacity)),
             weights_non_negative=min(prm.lost_cost, prm.w_ball, prm.w_tempo, prm.w_chase,
                                      prm.w_danger) >= 0.0,
             kind_py=kind.tolist(), kick_ahead=tuple(int(n) for n in ns),
-            kick_scale_py=scale.tolist(), ball_drift_py=fb.ravel().tolist(),
-            player_drift_py=fp.ravel().tolist(), obstacle_drift_py=fo.ravel().tolist(),
-            obstacle_reach_py=o_reach.ravel().tolist())
+            kick_scale_py=scale.tolist(), ball_drift_py=fb.tolist(), player_drift_py=fp.tolist(),
+            obstacle_drift_py=fo.tolist(), obstacle_reach_py=o_reach.tolist())
 
 
 def _clip1(x: float, lo: float, hi: float) -> float:

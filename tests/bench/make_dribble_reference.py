@@ -2,7 +2,8 @@
 
 Run once, from the repository root, with the code whose behaviour is to be kept:
 ``python tests/bench/make_dribble_reference.py``. `tests/test_dribble_speedpath.py` then checks
-that optimised code still decides the same. Everything the decisions depend on is stored with
+that optimised code still decides the same. Regenerate it only when the skill's behaviour is
+meant to change (new scoring logic), never to make a performance change pass. Everything the decisions depend on is stored with
 them, so later changes elsewhere do not invalidate the file: the ``DribbleParams`` values (as
 JSON), the plan libraries (node positions, obstacle positions, node values) and the states.
 Server parameters are the rcssserver 19 defaults; player types are ``TRANSCRIPT_PLAYER_TYPES``
