@@ -3,12 +3,17 @@
 ``tests/data/dribble_reference.npz`` holds the decisions of the pre-optimisation code on 500
 random states in five configurations (made by ``tests/bench/make_dribble_reference.py``, which
 stores the DribbleParams values and plan libraries it used, so tuning the defaults later does
-not invalidate it). Also: the physics fast path of ``apply_commands`` equals the general path.
+not invalidate it). And every fast path equals the code it stands for, bit for bit: the
+plain-float single-state evaluation (`DribbleSkill._evaluate_one`, `physics.apply_commands_one`,
+`PlanLibrary.query_one`, one-point `Triangulation.weights`) against the array code, the
+noiseless fast path of `physics.apply_commands` against its general path, chunked
+`decide_batch` against one evaluation of the whole batch.
 """
 from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 
 import numpy as np
@@ -124,9 +129,30 @@ def random_dribble_states(n, rng, types=()):
     return out
 
 
+def _numpy_math_is_libm() -> bool:
+    """Whether numpy's float64 cos, sin, arctan2 and fmod give libm's (Python math's) values.
+    The fast paths are bit-identical to the array code where they do (e.g. x86-64 without
+    AVX-512); where numpy uses its own SIMD routines (AVX-512 SVML) they differ in the last
+    bit, and the comparisons below allow 1e-12."""
+    x = np.random.default_rng(0).uniform(-10, 10, 4096)
+    y = x[::-1].copy()
+    return (np.array_equal(np.cos(x), [math.cos(v) for v in x])
+            and np.array_equal(np.sin(x), [math.sin(v) for v in x])
+            and np.array_equal(np.arctan2(y, x), [math.atan2(b, a) for a, b in zip(x, y)])
+            and np.array_equal(np.fmod(x, 2 * np.pi), [math.fmod(v, 2 * np.pi) for v in x]))
+
+
+EXACT_MATH = _numpy_math_is_libm()
+
+
 def bitwise_equal(a, b) -> bool:
+    """Equal bit for bit (within 1e-12 where numpy's math is not libm's, see above)."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    return a.shape == b.shape and np.array_equal(a, b, equal_nan=True)
+    if a.shape != b.shape:
+        return False
+    if EXACT_MATH:
+        return np.array_equal(a, b, equal_nan=True)
+    return np.allclose(a, b, rtol=1e-12, atol=1e-12, equal_nan=True)
 
 
 @pytest.mark.parametrize("lib_name", ["seed", "library"])
@@ -295,7 +321,7 @@ def test_single_point_weights_and_query_equal_the_batch(method, setup):
             for k in range(len(q)):
                 si, sw = tri.weights(q[k:k + 1], method)
                 assert bitwise_equal(si[0], bi[k]) and bitwise_equal(sw[0], bw[k]), k
-                assert np.array_equal(np.signbit(sw[0]), np.signbit(bw[k]))
+                assert not EXACT_MATH or np.array_equal(np.signbit(sw[0]), np.signbit(bw[k]))
         batch = L.query(obs, pts, method)
         for k in range(len(pts)):
             one = L.query_one(*obs[k], *pts[k], method)
