@@ -4,8 +4,8 @@
 random states in five configurations (made by ``tests/bench/make_dribble_reference.py``, which
 stores the DribbleParams values and plan libraries it used, so tuning the defaults later does
 not invalidate it). And every fast path equals the code it stands for, bit for bit: the
-plain-float single-state evaluation (`DribbleSkill._evaluate_one`, `physics.apply_commands_one`,
-`PlanLibrary.query_one`, one-point `Triangulation.weights`) against the array code, the
+single-point interpolation (`PlanLibrary.query_one`, one-point `Triangulation.weights`)
+against the array code, the
 noiseless fast path of `physics.apply_commands` against its general path, chunked
 `decide_batch` against one evaluation of the whole batch.
 """
@@ -155,29 +155,6 @@ def bitwise_equal(a, b) -> bool:
     return np.allclose(a, b, rtol=1e-12, atol=1e-12, equal_nan=True)
 
 
-@pytest.mark.parametrize("lib_name", ["seed", "library"])
-def test_plain_float_evaluation_equals_the_batch_bit_for_bit(lib_name, setup):
-    """`_evaluate_one` (decide's path) gives exactly the arg1, arg2 and costs of `_evaluate`, on
-    a batch of one and as a row of a batch of many."""
-    params, seed_lib, lib, _, _ = setup
-    skill = DribbleSkill(seed_lib if lib_name == "seed" else lib, params)
-    rng = np.random.default_rng(7)
-    states = random_dribble_states(300, rng)
-    batch = DribbleBatch.of(states)
-    many = skill._evaluate(batch, None, None, skill.player_type, None)
-    types = set()
-    for i, s in enumerate(states):
-        kinds, a1, a2, costs = skill._evaluate_one(s, skill.player_type)
-        one = skill._evaluate(DribbleBatch.of([s]), None, None, skill.player_type, None)
-        for ev, row in ((one, 0), (many, i)):       # (C, B) arrays
-            assert bitwise_equal(kinds, ev.constants.kind)
-            assert bitwise_equal(a1, ev.arg1[:, row]), (i, np.subtract(a1, ev.arg1[:, row]))
-            assert bitwise_equal(a2, ev.arg2[:, row]), (i, np.subtract(a2, ev.arg2[:, row]))
-            assert bitwise_equal(costs, ev.cost[:, row]), (i, np.subtract(costs, ev.cost[:, row]))
-        types.update(kinds[int(np.argmin(costs))] for _ in [0])
-    assert types >= {KIND_DASH, KIND_TURN, KIND_KICK}      # the states exercise every kind
-
-
 def test_decide_batch_in_chunks_equals_one_evaluation(setup):
     """decide_batch works in chunks of states; the decisions are those of evaluating the whole
     batch at once (the control test's reach uses the whole batch's mean effort)."""
@@ -197,30 +174,6 @@ def test_decide_batch_in_chunks_equals_one_evaluation(setup):
     assert bitwise_equal(d.next_self_pos, ev.next_player.pos[best, cols])
     assert bitwise_equal(d.next_ball_pos, ev.next_ball.pos[best, cols])
     np.testing.assert_array_equal(d.kick_cycles, ev.constants.ahead[best])
-
-
-def test_plain_float_decide_equals_decide_batch_with_player_types(setup):
-    """`decide` (pruned plain-float path) == `decide_batch` row by row, heterogeneous types."""
-    params, _, lib, _, _ = setup
-    skill = DribbleSkill(lib, params)
-    states = random_dribble_states(400, np.random.default_rng(8), TRANSCRIPT_PLAYER_TYPES)
-    for s in states:
-        pt = s.player_type or skill.player_type
-        assert skill._evaluate_one(s, pt) is not None           # the fast path is taken
-        want = skill.decide_batch(DribbleBatch.of([s]), player_type=pt).command(0)
-        assert skill.decide(s) == want
-
-
-def test_decide_falls_back_to_the_batch_path():
-    """Inputs not finite or a player type with array fields: no plain-float path; `decide`
-    then answers as `decide_batch` does."""
-    skill = DribbleSkill()
-    s = DribbleState((0.0, 0.0), (0.0, 0.0), 0.0, 8000.0, (0.5, 0.0), (0.0, 0.0), (5.0, 0.0))
-    stacked = stack_player_types(TRANSCRIPT_PLAYER_TYPES[:1], np.zeros(1, dtype=int))
-    assert skill._evaluate_one(s, stacked) is None
-    bad = dataclasses.replace(s, ball_vel=(np.nan, 0.0))
-    assert skill._evaluate_one(bad, DEFAULT_PLAYER_TYPE) is None
-    assert skill.decide(bad) == skill.decide_batch(DribbleBatch.of([bad])).command(0)
 
 
 def random_physics_batch(rng, B, C, pshape_full=False):
@@ -278,31 +231,6 @@ def test_apply_commands_noiseless_fast_path_equals_general_path(layout):
         gap = np.hypot(*np.moveaxis(fast[1].pos - fast[0].pos, -1, 0))
         collided += np.count_nonzero(gap < pt.player_size + 0.085 + 1e-6)
     assert collided > 0                                  # ball-player collisions were resolved
-
-
-def test_apply_commands_one_equals_apply_commands():
-    """The plain-float one-state path == apply_commands, every output, bit for bit."""
-    rng = np.random.default_rng(11)
-    sp = physics.DEFAULT_SERVER_PARAMS
-    for trial in range(300):
-        pt = TRANSCRIPT_PLAYER_TYPES[trial % 18]
-        C = int(rng.integers(1, 20))
-        player, ball = random_physics_batch(rng, 1, 1)
-        p, b = player[0, 0], ball[0, 0]
-        kind = rng.integers(0, 4, C)
-        a1 = rng.uniform(-150, 150, C) * rng.choice([0.0, 1e-6, 1.0], C)
-        a2 = rng.uniform(-4, 4, C) * rng.choice([0.0, 1.0], C)
-        got = physics.apply_commands_one(
-            (*p.pos, *p.vel, p.body, p.stamina, p.effort, p.recovery, p.capacity),
-            (*b.pos, *b.vel), kind.tolist(), a1, a2, sp, pt)
-        rp, rb = physics.apply_commands(p, b, kind, a1, a2, sp, pt)     # general path (C,)
-        want = np.column_stack([rp.pos, rp.vel, rp.body, rp.stamina, rp.effort, rp.recovery,
-                                rp.capacity, rb.pos, rb.vel])
-        assert bitwise_equal(got, want), trial
-    with pytest.raises(ValueError, match="kind"):
-        physics.apply_commands_one((0.0,) * 9, (0.0,) * 4, [5], [0.0], [0.0])
-    inf_state = (np.inf,) + (0.0,) * 8
-    assert physics.apply_commands_one(inf_state, (0.0,) * 4, [1], [50.0], [0.0]) is None
 
 
 @pytest.mark.parametrize("method", ["idw", "barycentric"])

@@ -30,13 +30,12 @@ import numpy as np
 
 import plans
 from plans import PlanLibrary, TrajectoryPlan
-from plans.frames import GOAL_CENTRE, frame_angle, wrap_angle
+from plans.frames import frame_angle, wrap_angle
 
 from agent import physics
 from agent.commands import Command, Dash, Kick, Turn, TurnNeck
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN, BallState, PlayerState
-from agent.physics import _normalize_angle1, _scalar_type  # plain-float helpers
 
 _Vec = Sequence[float] | np.ndarray
 
@@ -174,13 +173,10 @@ class DribbleSkill:
     # ------------------------------------------------------------------ public
 
     def decide(self, state: DribbleState) -> Command:
-        """The body command for one state: `decide_batch` on a batch of one (computed by its
-        plain-float twin `_decide_one`, which gives the same command faster)."""
+        """The body command for one state: `decide_batch` on a batch of one (one decision
+        logic for both)."""
         ptype = state.player_type or self.player_type
-        cmd = self._decide_one(state, ptype)
-        if cmd is None:
-            cmd = self.decide_batch(_batch_of_one(state), player_type=ptype).command(0)
-        return cmd
+        return self.decide_batch(_batch_of_one(state), player_type=ptype).command(0)
 
     def turn_neck(self, state: DribbleState) -> TurnNeck:
         """A turn_neck that points the head between the ball and the obstacle (radians moment,
@@ -298,248 +294,6 @@ class DribbleSkill:
         cost = self._score(player, nxt_p, nxt_b, accel_frac, body_goal, ball_goal, can_kick,
                            plan.ob[part], plan.ob_vel[part], plan.reach, tc, pt)
         return _Evaluation(tc, accel_frac, body_goal, ball_goal, a1, a2, nxt_p, nxt_b, cost)
-
-    # ------------------------------------------------------------------ one state, plain floats
-
-    def _decide_one(self, state: DribbleState, pt: PlayerType) -> Command | None:
-        """`decide` without numpy (see `_evaluate_one`): the cheapest candidate as a command,
-        or None where the plain-float path does not apply."""
-        ev = self._evaluate_one(state, pt, prune=True)
-        if ev is None:
-            return None
-        kinds, a1, a2, costs = ev
-        best, best_cost = 0, costs[0]
-        for j in range(1, len(costs)):   # argmin: the first minimum, the first nan
-            c = costs[j]
-            if c < best_cost or (c != c and best_cost == best_cost):
-                best, best_cost = j, c
-        kind = kinds[best]
-        if kind == KIND_DASH:
-            return Dash(_round_power(a1[best]), _round_dir(a2[best]))
-        if kind == KIND_TURN:
-            return Turn(_round_dir(a1[best]))
-        if kind == KIND_KICK:
-            return Kick(_round_power(a1[best]), _round_dir(a2[best]))
-        return Dash(0.0, 0.0)
-
-    def _evaluate_one(self, state: DribbleState, pt: PlayerType,
-                      prune: bool = False) -> tuple[list, list, list, list] | None:
-        """`_evaluate` of one state without numpy: (kinds, arg1, arg2, costs), one entry per
-        candidate. Numpy costs about a microsecond per call whatever the array size, and one
-        state has only C = 15 candidates, so this does the same steps in plain Python floats:
-        the same arithmetic operation by operation, with numpy's rounding rules (see
-        `physics.apply_commands_one`), hence bit-identical values (tested in
-        tests/test_dribble_speedpath.py). Keep it in step with `_candidates`, `_dash_path` and
-        `_score`. None where it does not apply (a player type with array fields, inputs not
-        finite).
-
-        ``prune``: a candidate whose cost is sure to exceed the cheapest so far gets cost inf
-        without the rest of its scoring (its first terms already exceed it and the others
-        cannot lower it by more than the tempo reward; only with non-negative weights), which
-        leaves the argmin unchanged."""
-        if not _scalar_type(pt):
-            return None
-        tc = self._constants(pt)
-        sp, prm = self.server, self.params
-        sx, sy = _pair(state.self_pos)
-        svx, svy = _pair(state.self_vel)
-        bx, by = _pair(state.ball_pos)
-        bvx, bvy = _pair(state.ball_vel)
-        ox, oy = _pair(state.obstacle_pos)
-        ovx, ovy = _pair(state.obstacle_vel)
-        body, stamina = float(state.body_dir), float(state.stamina)
-        if not all(map(math.isfinite, (sx, sy, svx, svy, bx, by, bvx, bvy, ox, oy, ovx, ovy,
-                                       body, stamina))):
-            return None
-
-        # the plan (plan_values, decide_batch)
-        frame = math.atan2(GOAL_CENTRE[1] - oy, GOAL_CENTRE[0] - ox)
-        c, s = math.cos(frame), math.sin(frame)
-        dx, dy = sx - ox, sy - oy
-        pv = self.library.query_one(ox, oy, c * dx + s * dy, -s * dx + c * dy, prm.method)
-        if pv is None:
-            return None
-        accel_frac = _clip1(pv[0], 0.0, 1.0)
-        body_goal = _wrap1(pv[1] + frame)
-        ball_goal = pv[2]
-        effort = float(pt.effort_max)
-
-        # kick power rate and kickable now (physics.kick_power_rate / kickable)
-        ps, km, bs = pt.player_size, pt.kickable_margin, sp.ball_size
-        kx, ky = bx - sx, by - sy
-        d2 = kx * kx + ky * ky
-        can_kick = d2 <= (ps + km + bs) ** 2
-        dir_diff = abs(_normalize_angle1(math.atan2(ky, kx) - body))
-        dist_ball = math.sqrt(d2) - ps - bs
-        kick_rate = (pt.kick_power_rate * (1.0 - 0.25 * dir_diff / math.pi
-                                           - 0.25 * dist_ball / km)) if can_kick else 0.0
-
-        # candidates (_candidates): none, 4 dashes, 2 turns, kicks
-        rnx, rny = (bx + bvx) - (sx + svx), (by + bvy) - (sy + svy)
-        d_goal = _wrap1(body_goal - body)
-        d_ball = _wrap1(math.atan2(rny, rnx) - body)
-        ang0, ang1 = body + ball_goal, body + 0.0
-        dirs = ((math.cos(ang0), math.sin(ang0)), (math.cos(ang1), math.sin(ang1)))
-        # _dash_path: kick now, then dash along the body at the plan's acceleration
-        a = accel_frac * 100.0 * pt.dash_power_rate * effort
-        a = a if a < sp.player_accel_max else sp.player_accel_max
-        accx, accy = a * dirs[1][0], a * dirs[1][1]
-        decay, vmax = pt.player_decay, pt.player_speed_max
-        px, py = sx + svx, sy + svy
-        vx, vy = svx * decay, svy * decay
-        path = [(px, py)]
-        for _ in range(1, tc.n_max):
-            wx, wy = vx + accx, vy + accy
-            # the cap, with numpy's hypot; sqrt is within a few ulp of it, so far below the
-            # cap the speed is surely under (then the factor would be 1.0: nothing to do)
-            if math.sqrt(wx * wx + wy * wy) > vmax * (1.0 - 1e-9):
-                sv = float(np.hypot(wx, wy))
-                if sv > vmax:
-                    f = vmax / (sv if sv > 1e-12 else 1e-12)
-                    f = f if 1.0 > f else 1.0    # np.minimum(1.0, f): second on ties
-                    wx, wy = wx * f, wy * f
-            px, py = px + wx, py + wy
-            vx, vy = wx * decay, wy * decay
-            path.append((px, py))
-        cd = prm.catch_distance
-        need_x, need_y = [], []
-        for n, scale in zip(tc.kick_ahead, tc.kick_scale_py):
-            pnx, pny = path[n - 1]
-            for cj, sj in dirs:
-                need_x.append((pnx + cd * cj - bx) * scale - bvx)
-                need_y.append((pny + cd * sj - by) * scale - bvy)
-        # numpy's hypot (libm), for the speed and the kicks' needed velocities, in one call
-        both = np.array(([svx, *need_x], [svy, *need_y]))
-        speed, *mags = np.hypot(both[0], both[1]).tolist()
-        inertia = 1.0 + pt.inertia_moment * speed
-        a1 = [0.0, 100.0, 100.0 * accel_frac, 100.0, 100.0, d_goal * inertia, d_ball * inertia]
-        a2 = [0.0, 0.0, 0.0, d_goal, d_ball, 0.0, 0.0]
-        rate = kick_rate if kick_rate > 1e-9 else 1e-9
-        maxpower, pi, two_pi = sp.maxpower, math.pi, 2 * math.pi
-        for mag, nx, ny in zip(mags, need_x, need_y):
-            p = mag / rate
-            a1.append(p if p < maxpower else maxpower)
-            a2.append((math.atan2(ny, nx) - body + pi) % two_pi - pi)
-
-        # the physics look-ahead (apply_commands)
-        nxt = physics.apply_commands_one((sx, sy, svx, svy, body, stamina, effort,
-                                          float(sp.recover_init), float(sp.stamina_capacity)),
-                                         (bx, by, bvx, bvy), tc.kind_py, a1, a2, sp, pt)
-        if nxt is None:
-            return None
-
-        # scoring (_score), candidate by candidate; the terms that are the same for every
-        # candidate (the body unless it turns, the free ball's path) are computed once
-        sqrt, cos, sin, atan2 = math.sqrt, math.cos, math.sin, math.atan2
-        tt, bt = prm.turn_tolerance, prm.ball_tolerance
-        want = accel_frac * tc.max_acc
-        wx, wy = cos(body_goal) * want, sin(body_goal) * want
-        ma2 = tc.max_acc ** 2
-        side, back = sp.side_dash_rate, sp.back_dash_rate
-        rate_ahead, rate_behind = 1 - side, back - side
-        ctrl, hl, hw = tc.control_radius, sp.pitch_half_length, sp.pitch_half_width
-        lost_cost, w_ball, w_danger = prm.lost_cost, prm.w_ball, prm.w_danger
-        tempo = prm.w_tempo * can_kick
-        chase = prm.w_chase * (not can_kick)
-        kick_lost = prm.lost_cost * (not can_kick)
-        reach = self._reach(pt, effort, prm.control_cycles - 1).tolist()
-        # the dash rate r lies in [min, max] of (back, side, 1) (its values at cosines -1, 0,
-        # 1; the margin covers rounding), so reach * r is bounded: with the distance below the
-        # lower threshold or above the upper one, ``dist <= ctrl + reach * r`` is already known
-        # (rounding is monotonic), without r
-        r_lo, r_hi = min(back, side, 1.0) - 1e-9, max(back, side, 1.0) + 1e-9
-        sure_in = [ctrl + q * r_lo for q in reach]
-        sure_out = [ctrl + q * r_hi for q in reach]
-        fb, fp = tc.ball_drift_py, tc.player_drift_py
-        fo, o_reach = tc.obstacle_drift_py, tc.obstacle_reach_py
-        K = prm.control_cycles
-        kinds = tc.kind_py
-        body_terms = (cos(body), sin(body), ((body - body_goal + pi) % two_pi - pi) / tt)
-        free_ball = nxt[0][9:]          # the ball's next state unless kicked or collided
-        free_path = []
-        for k in range(K):
-            bkx, bky = free_ball[0] + free_ball[2] * fb[k], free_ball[1] + free_ball[3] * fb[k]
-            ex, ey = bkx - (ox + ovx * fo[k]), bky - (oy + ovy * fo[k])
-            x = o_reach[k] - sqrt(ex * ex + ey * ey)
-            x = x if x > 0.0 else 0.0
-            free_path.append((bkx, bky, abs(bkx) > hl or abs(bky) > hw, x * x))
-        # the first terms: body direction and acceleration against the plan
-        heads, firsts = [], []
-        e0 = body_terms[2]
-        for j, cand in enumerate(nxt):
-            if kinds[j] == KIND_TURN:
-                nbody = cand[4]
-                cb, sb, e = cos(nbody), sin(nbody), ((nbody - body_goal + pi) % two_pi - pi) / tt
-                heads.append((cb, sb))
-            else:                                   # the body as it was
-                e = e0
-                heads.append(body_terms)
-            gx = cand[2] / decay - svx - wx
-            gy = cand[3] / decay - svy - wy
-            firsts.append(e * e + (gx * gx + gy * gy) / ma2)
-        # pruning: every later term is >= 0 except the tempo reward, >= -tempo * K; with the
-        # candidates in order of their first terms, the cheapest is usually met early
-        prune = prune and tc.weights_non_negative
-        tempo_max = tempo * K
-        best = math.inf
-        costs = [math.inf] * len(nxt)
-        order = sorted(range(len(nxt)), key=firsts.__getitem__) if prune else range(len(nxt))
-        for j in order:
-            npx, npy, npvx, npvy, nbody, _, _, _, _, nbx, nby, nbvx, nbvy = nxt[j]
-            cost, (cb, sb) = firsts[j], heads[j][:2]
-            kind = kinds[j]
-            if prune and cost - tempo_max > best:   # monotonic rounding: final cost > best
-                continue                            # (stays inf)
-            path = free_path if (nbx, nby, nbvx, nbvy) == free_ball else None
-            # control: the first of the K cycles at which the ball is within reach
-            first = 0
-            controlled = False
-            for k in range(K):
-                if path is None:
-                    bkx, bky = nbx + nbvx * fb[k], nby + nbvy * fb[k]
-                else:
-                    bkx, bky = path[k][0], path[k][1]
-                rx, ry = bkx - (npx + npvx * fp[k]), bky - (npy + npvy * fp[k])
-                if k == 0:
-                    fx, fy = rx, ry
-                dist = sqrt(rx * rx + ry * ry)
-                if dist <= sure_in[k]:
-                    ok = True
-                elif dist > sure_out[k]:
-                    ok = False
-                else:
-                    cc = (rx * cb + ry * sb) / (dist if dist > 1e-9 else 1e-9)
-                    r = (side + rate_ahead * (cc if cc > 0.0 else 0.0)
-                         + rate_behind * (-cc if -cc > 0.0 else 0.0))
-                    ok = dist <= ctrl + reach[k] * r
-                if ok:
-                    first, controlled, fx, fy = k, True, rx, ry
-                    break
-            # the cycles up to the next touch (as argmax: the first one if never in reach)
-            lost = not controlled
-            danger = 0.0
-            for k in range(first + 1):
-                if path is None:
-                    bkx, bky = nbx + nbvx * fb[k], nby + nbvy * fb[k]
-                    ex, ey = bkx - (ox + ovx * fo[k]), bky - (oy + ovy * fo[k])
-                    x = o_reach[k] - sqrt(ex * ex + ey * ey)
-                    x = x if x > 0.0 else 0.0
-                    off, d2 = abs(bkx) > hl or abs(bky) > hw, x * x
-                else:
-                    _, _, off, d2 = path[k]
-                lost = lost or off
-                danger = d2 if k == 0 else danger + d2
-            cost = cost + lost_cost * lost
-            e = ((atan2(fy, fx) - nbody - ball_goal + pi) % two_pi - pi) / bt
-            cost = cost + w_ball * e * e
-            cost = cost - tempo * (first + 1)
-            cost = cost + chase * first
-            cost = cost + (kick_lost if kind == KIND_KICK else 0.0)
-            cost = cost + w_danger * danger
-            costs[j] = cost
-            if cost < best:
-                best = cost
-        return kinds, a1, a2, costs
 
     # ------------------------------------------------------------------ constants
 
@@ -863,15 +617,6 @@ class _TypeConstants:
     obstacle_reach: np.ndarray  # (K,) the obstacle's reach then (m)
     recover_init: np.ndarray    # 0-d: the physics look-ahead's recovery and capacity
     stamina_capacity: np.ndarray
-    weights_non_negative: bool  # the cost weights allow pruning (_evaluate_one)
-    # the same as plain Python values, for `DribbleSkill._evaluate_one`
-    kind_py: list
-    kick_ahead: tuple
-    kick_scale_py: list
-    ball_drift_py: list
-    player_drift_py: list
-    obstacle_drift_py: list
-    obstacle_reach_py: list
 
     @classmethod
     def build(cls, prm: DribbleParams, sp: ServerParams, pt: PlayerType,
@@ -906,33 +651,7 @@ class _TypeConstants:
             control_radius=kick_area - prm.control_margin,
             ball_drift=fb, player_drift=fp, obstacle_drift=fo, obstacle_reach=o_reach,
             recover_init=np.asarray(float(sp.recover_init)),
-            stamina_capacity=np.asarray(float(sp.stamina_capacity)),
-            weights_non_negative=min(prm.lost_cost, prm.w_ball, prm.w_tempo, prm.w_chase,
-                                     prm.w_danger) >= 0.0,
-            kind_py=kind.tolist(), kick_ahead=tuple(int(n) for n in ns),
-            kick_scale_py=scale.tolist(), ball_drift_py=fb.tolist(), player_drift_py=fp.tolist(),
-            obstacle_drift_py=fo.tolist(), obstacle_reach_py=o_reach.tolist())
-
-
-def _clip1(x: float, lo: float, hi: float) -> float:
-    """np.clip of one float (x kept unless outside, so -0.0 and nan stay)."""
-    return lo if x < lo else (hi if x > hi else x)
-
-
-def _pair(v) -> tuple[float, float]:
-    """A 2-vector (tuple, list or array) as two Python floats."""
-    if isinstance(v, np.ndarray) and v.shape == (2,):
-        x, y = v.tolist()
-    elif isinstance(v, (tuple, list)) and len(v) == 2:
-        x, y = v
-    else:
-        x, y = np.asarray(v, dtype=float).reshape(2).tolist()
-    return float(x), float(y)
-
-
-def _wrap1(a: float) -> float:
-    """`plans.frames.wrap_angle` of one float: into [-pi, pi)."""
-    return (a + math.pi) % (2 * math.pi) - math.pi
+            stamina_capacity=np.asarray(float(sp.stamina_capacity)))
 
 
 def _checked(batch: DribbleBatch) -> tuple[np.ndarray, ...]:
