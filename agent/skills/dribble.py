@@ -36,6 +36,7 @@ from agent import physics
 from agent.commands import Command, Dash, Kick, Turn, TurnNeck
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN, BallState, PlayerState
+from agent.skills.intercept import reach_table
 
 _Vec = Sequence[float] | np.ndarray
 
@@ -166,7 +167,6 @@ class DribbleSkill:
         self.params = params
         self.server = server
         self.player_type = player_type
-        self._reach_cache: dict[tuple, np.ndarray] = {}
         self._type_cache: dict[int, tuple[PlayerType, _TypeConstants]] = {}
         self._constants(player_type)
 
@@ -391,22 +391,12 @@ class DribbleSkill:
 
     # ------------------------------------------------------------------ scoring
 
-    def _reach(self, pt: PlayerType, effort: float, n: int) -> np.ndarray:
+    def _reach(self, pt: PlayerType, effort, n: int) -> np.ndarray:
         """Distance (n+1,) a player of type pt covers from rest dashing at full power for
-        0..n cycles (speed capped): the reachability bound of the control test."""
+        0..n cycles (speed capped): the reachability bound of the control test
+        (`agent.skills.intercept.reach_table` at the mean ``effort``)."""
         e = effort if isinstance(effort, float) else float(np.mean(effort))
-        key = (pt.dash_power_rate, pt.player_decay, pt.player_speed_max, e, n)
-        r = self._reach_cache.get(key)
-        if r is None:
-            a = min(100.0 * pt.dash_power_rate * e, self.server.player_accel_max)
-            v, s, out = 0.0, 0.0, [0.0]
-            for _ in range(n):
-                step = min(v + a, pt.player_speed_max)
-                s += step
-                v = step * pt.player_decay
-                out.append(s)
-            r = self._reach_cache[key] = np.array(out)
-        return r
+        return reach_table(pt, n, e, self.server)
 
     def _score(self, player: "_Player", nxt_p: PlayerState, nxt_b: BallState, accel_frac,
                body_goal, ball_goal, can_kick, ob, ob_vel, reach: np.ndarray,
