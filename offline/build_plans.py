@@ -462,9 +462,15 @@ class BuildError(RuntimeError):
 # ---------------------------------------------------------------- command line
 
 #: The build's default generation count. Table I's 1000 generations with the rollout fitness
-#: (about 0.2 s a generation) would take an hour for the 7x5 grid on 2 cores; this keeps the
-#: default build within 10 minutes. `offline.ga.GAConfig` keeps Table I's 1000.
-BUILD_GENERATIONS = 60
+#: (about 0.25 s a generation) would take over an hour for the 7x5 grid on 2 cores; this keeps
+#: the default build within 10 minutes. `offline.ga.GAConfig` keeps Table I's 1000.
+BUILD_GENERATIONS = 100
+
+#: The build's default rollout options: 16 random start states (drawn like the evaluation's
+#: held-out set, from another seed) with the server's noise on (the same noise for every plan of
+#: a generation). Trained on the paper's 8 noise-free starts, plans overfit them (held-out
+#: success 9% against 11% this way, on a 2x2 grid). A config file's ``rollout`` replaces it.
+BUILD_ROLLOUT = {"starts": "random", "n_starts": 16, "noise": True}
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -514,6 +520,7 @@ def settings_from_args(args: argparse.Namespace) -> BuildConfig:
              "fitness": args.fitness, "seed": args.seed}
     values.update({k: v for k, v in flags.items() if v is not None})
     values.setdefault("generations", BUILD_GENERATIONS)
+    values.setdefault("rollout", dict(BUILD_ROLLOUT))
     return build_config(values)
 
 

@@ -308,15 +308,26 @@ class RolloutFitness:
         return rollout_score(res, len(g), len(self.starts), self.sim.config.cycles)
 
 
+TRAINING_STARTS_SEED = 1009   # "random" training starts: never the held-out set's seed
+
+
 def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles: int = 80,
-                         starts: str = "paper", noise: bool = False, **params) -> RolloutFitness:
+                         starts: str = "paper", n_starts: int = 16, noise: bool = False,
+                         **params) -> RolloutFitness:
     """The factory `offline.fitness.make_fitness` calls for ``rollout`` and ``mixed``.
 
-    ``cycles``: rollout length; ``starts``: ``"paper"`` (8 starts at x = -12) or ``"held_out"``;
-    ``noise``: server noise on with ``seed`` (off by default: a pure, comparable fitness);
-    other keywords are `DribbleParams` fields."""
-    st = paper_starts() if starts == "paper" else held_out_starts()
-    if starts not in ("paper", "held_out"):
-        raise ValueError(f"rollout starts must be 'paper' or 'held_out', not {starts!r}")
+    ``cycles``: rollout length; ``starts``: ``"paper"`` (the paper's 8 starts at x = -12),
+    ``"random"`` (``n_starts`` drawn like the held-out set but from another seed, so the GA
+    never sees the evaluation's starts) or ``"held_out"`` (the evaluation's own, for tests);
+    ``noise``: the server's noise on, with ``seed`` (the same noise for every plan of a call:
+    comparable; off by default); other keywords are `DribbleParams` fields."""
+    if starts == "paper":
+        st = paper_starts()
+    elif starts == "random":
+        st = held_out_starts(n_starts, seed=TRAINING_STARTS_SEED)
+    elif starts == "held_out":
+        st = held_out_starts()
+    else:
+        raise ValueError(f"rollout starts must be 'paper', 'random' or 'held_out', not {starts!r}")
     return RolloutFitness(nodes, obstacle_xy, st, RolloutConfig(cycles=cycles), DribbleParams(**params),
                           seed=(seed if noise else None))
