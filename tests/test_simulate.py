@@ -90,3 +90,14 @@ def test_rollout_fitness_factory():
     assert s.shape == (3,) and np.all(s == s[0]) and np.isfinite(s).all()
     with pytest.raises(ValueError, match="starts"):
         make_rollout_fitness(seed.positions, (0.0, 0.0), starts="weird")
+
+
+def test_random_training_starts_are_not_the_held_out_ones():
+    seed = plans.seed_plan()
+    f = make_rollout_fitness(seed.positions, (0.0, 0.0), starts="random", n_starts=16, noise=True,
+                             seed=3)
+    held = held_out_starts(16)
+    assert len(f.starts) == 16 and f.seed == 3
+    assert not np.allclose(f.starts.self_pos, held.self_pos)
+    g = np.stack([seed.accel, seed.body_dir, seed.ball_dir], -1)[None]
+    np.testing.assert_array_equal(f(g), f(g))        # the same noise for every call
