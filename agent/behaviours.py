@@ -98,7 +98,7 @@ class Brain:
         unum = world.unum or 1
         if mode in STOP_MODES or mode.startswith("goal_l") or mode.startswith("goal_r"):
             key = (mode, world.score_ours + world.score_theirs)
-            home = FORMATION.get(unum, FORMATION[11])
+            home = FORMATION[1] if self.goalie else FORMATION.get(unum, FORMATION[11])
             if self._moved_for != key or np.hypot(*(world.me.pos - home)) > 1.0:
                 self._moved_for = key
                 self.last_action = "move"

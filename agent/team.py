@@ -77,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         for i in range(args.players):
             procs.append(subprocess.Popen(player_command(args, i)))
-            time.sleep(0.15)          # connect in order: the goalie is number 1
+            time.sleep(1.0 if i == 0 else 0.15)   # connect in order: the goalie is number 1
             if procs[-1].poll() not in (None, 0):
                 code = procs[-1].returncode
                 break

@@ -11,7 +11,8 @@ Plan file::
 Library file: ``kind: library``, ``metadata``, and ``cells``, each ``{obstacle: [x, y],
 metadata: {...}, nodes: [...]}`` with the node list of a plan file; every cell has the same
 node positions. Angles are degrees (rounded to 1e-4 deg), accel a fraction (1e-6): saving what
-was loaded gives the same bytes. Reads use ``yaml.safe_load`` only; writes are atomic.
+was loaded gives the same bytes. Reads use the safe loader only (``yaml.safe_load``'s
+SafeLoader, or its C build CSafeLoader); writes are atomic.
 """
 from __future__ import annotations
 
@@ -30,6 +31,9 @@ from .library import PlanLibrary
 from .model import TrajectoryPlan
 
 FORMAT = 1
+#: yaml.safe_load's loader (SafeLoader), libyaml's C build of it when PyYAML has one: a
+#: library file loads in 0.2 s instead of 2 s (11 players start at once).
+_safe_loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 NODE_KEYS = ("x", "y", "accel", "body_dir", "ball_dir")
 _ANGLE_DIGITS = 4
 _ACCEL_DIGITS = 6
@@ -102,7 +106,7 @@ def _read(path) -> dict:
     except (OSError, UnicodeDecodeError) as exc:
         raise PlanError(f"{where}: cannot read: {exc}", path=where) from None
     try:
-        doc = yaml.safe_load(text)
+        doc = yaml.load(text, Loader=_safe_loader)   # = yaml.safe_load, in C when available
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
