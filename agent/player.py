@@ -48,6 +48,7 @@ class Player:
         self.trace = trace
         self.server_timeout = server_timeout
         self.synch = False
+        self.stopped = False            # set (from another thread) to leave run() cleanly
         self.stats = PlayerStats()
         self._acted_time: int | None = None
         self._cycle_start: float | None = None
@@ -56,7 +57,7 @@ class Player:
     def run(self, until_time: int | None = None) -> PlayerStats:
         """Play until the server goes away (nothing heard for ``server_timeout`` s) or, with
         ``until_time``, the server's clock reaches that cycle."""
-        while until_time is None or self.world.time < until_time:
+        while not self.stopped and (until_time is None or self.world.time < until_time):
             if not self.poll(timeout=0.5):
                 log.warning("no message from the server for %.0f s: stopping", self.server_timeout)
                 break
@@ -123,3 +124,34 @@ class Player:
                "action": self.brain.last_action,
                "commands": [c.to_wire() for c in commands]}
         self.trace.write(json.dumps(rec) + "\n")
+
+
+class PlayerThread:
+    """A full player (connection, world model, brain) playing in a background thread: for
+    trials and tests that drive the server from the same process. ``stop()`` says bye."""
+
+    def __init__(self, team: str, port: int, host: str = "127.0.0.1", brain: Brain | None = None,
+                 goalie: bool = False, trace: IO[str] | None = None,
+                 server_timeout: float = 3.0) -> None:
+        import threading
+        from agent.skills.dribble import DribbleSkill
+        self.conn = PlayerConnection(team, host, port, goalie=goalie)
+        self.conn.connect()
+        self.world = WorldModel(team)
+        self.player = Player(self.conn, self.world, brain or Brain(DribbleSkill(), goalie=goalie),
+                             trace, server_timeout=server_timeout)
+        self.error: BaseException | None = None
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.thread.start()
+
+    def _run(self) -> None:
+        try:
+            self.player.run()
+        except BaseException as exc:  # reported through .error
+            self.error = exc
+
+    def stop(self) -> None:
+        """Leave the game: end the loop (within one receive wait), then say bye."""
+        self.player.stopped = True
+        self.thread.join(5)
+        self.conn.close()

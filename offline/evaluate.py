@@ -10,6 +10,11 @@ a fixed set the GA never sees), with the server's noise on:
 
 Writes a Markdown table and a CSV: success rate with its 95% Wilson interval, mean cycles of
 the successful dribbles with a 95% t interval, and the causes of the failures.
+
+With ``--real-server HOST:PORT:COACH_PORT`` the same controllers also play trials on that
+running rcssserver 19 (started with ``server::coach=true``, synch mode advised), placed and
+watched through its trainer port (`offline.real_trials`), from ``--real-starts`` held-out starts
+at a few obstacle positions: a second table, ``real_results.md`` / ``.csv``.
 """
 from __future__ import annotations
 
@@ -32,6 +37,7 @@ from .simulate import (LOSS_CAUSES, LOST, SUCCESS, TIMEOUT, RolloutConfig, Rollo
 from .stats import mean_interval, wilson_interval
 
 DEFAULT_OBSTACLES = [(x, y) for x in (-30.0, -10.0, 10.0, 30.0) for y in (-20.0, 0.0, 20.0)]
+REAL_OBSTACLES = [(-20.0, -10.0), (0.0, 0.0), (20.0, 10.0)]
 
 
 @dataclass
@@ -86,6 +92,24 @@ def evaluate(controllers: dict[str, DribbleSkill], obstacles, n_starts: int = 24
     return rows
 
 
+def evaluate_real(controllers: dict[str, DribbleSkill], obstacles, n_starts: int, host: str,
+                  port: int, coach_port: int) -> list[Row]:
+    """The same comparison as trials on a running rcssserver (see `offline.real_trials`)."""
+    from .real_trials import run_trials
+    starts = held_out_starts(n_starts)
+    return [summarise(name, run_trials(skill, obstacles, starts, port, coach_port, host))
+            for name, skill in controllers.items()]
+
+
+def parse_server(text: str) -> tuple[str, int, int]:
+    """``HOST:PORT:COACH_PORT`` -> (host, port, coach_port); ValueError naming the fault."""
+    parts = text.rsplit(":", 2)
+    if len(parts) != 3 or not parts[1].isdigit() or not parts[2].isdigit():
+        raise ValueError(f"--real-server must be HOST:PORT:COACH_PORT (e.g. 127.0.0.1:6000:6001), "
+                         f"got {text!r}")
+    return parts[0], int(parts[1]), int(parts[2])
+
+
 def _fmt(v: float, spec: str = ".1f") -> str:
     return "-" if v != v else format(v, spec)
 
@@ -124,9 +148,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--starts", type=int, default=24, help="held-out start states per obstacle (default 24)")
     ap.add_argument("--seed", type=int, default=7, help="noise seed (default 7)")
     ap.add_argument("--out", default=None, help="folder for results.md and results.csv (default: print)")
+    ap.add_argument("--real-server", metavar="HOST:PORT:COACH_PORT", default=None,
+                    help="also run trials on this running rcssserver (server::coach=true)")
+    ap.add_argument("--real-starts", type=int, default=8,
+                    help="held-out starts per obstacle for the real-server trials (default 8)")
     args = ap.parse_args(argv)
-    if args.starts < 1:
-        ap.error("--starts must be at least 1")
+    if args.starts < 1 or args.real_starts < 1:
+        ap.error("--starts and --real-starts must be at least 1")
+    real = None
+    if args.real_server:
+        try:
+            real = parse_server(args.real_server)
+        except ValueError as exc:
+            ap.error(str(exc))
     try:
         lib = plans.load_library(args.library) if args.library else plans.default_library()
     except PlanError as exc:
@@ -135,15 +169,24 @@ def main(argv: list[str] | None = None) -> int:
     obstacles = [tuple(o) for o in lib.obstacle_positions] if len(lib) > 1 else DEFAULT_OBSTACLES
     controllers = {"seed plan": DribbleSkill(plans.seed_plan()), "evolved library": DribbleSkill(lib),
                    "straight (no plan)": straight_skill()}
-    rows = evaluate(controllers, obstacles, args.starts, args.seed)
-    md, text = markdown(rows), to_csv(rows)
-    if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "results.md").write_text(md)
-        (out / "results.csv").write_text(text)
-        print(f"wrote {out / 'results.md'} and {out / 'results.csv'}")
-    print(md, end="")
+    tables = {"results": evaluate(controllers, obstacles, args.starts, args.seed)}
+    if real is not None:
+        try:
+            tables["real_results"] = evaluate_real(controllers, REAL_OBSTACLES, args.real_starts, *real)
+        except (OSError, RuntimeError) as exc:
+            print(f"error: real-server trials on {args.real_server}: {exc}", file=sys.stderr)
+            return 1
+    for name, rows in tables.items():
+        md, text = markdown(rows), to_csv(rows)
+        if args.out:
+            out = Path(args.out)
+            out.mkdir(parents=True, exist_ok=True)
+            (out / f"{name}.md").write_text(md)
+            (out / f"{name}.csv").write_text(text)
+            print(f"wrote {out / (name + '.md')} and {out / (name + '.csv')}")
+        if name == "real_results":
+            print("\nreal rcssserver trials:")
+        print(md, end="")
     return 0
 
 

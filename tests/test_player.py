@@ -13,33 +13,14 @@ import pytest
 
 from agent.behaviours import FORMATION, Brain
 from agent.connection import PlayerConnection
-from agent.player import Player
+from agent.player import PlayerThread
 from agent.skills.dribble import DribbleSkill
 from agent.world import WorldModel
 
 
-class ThreadPlayer:
-    """A full player (connection, world model, brain) running in a thread."""
-
-    def __init__(self, port: int, team: str = "Dribblers", goalie: bool = False, trace=None):
-        self.conn = PlayerConnection(team, "127.0.0.1", port, goalie=goalie)
-        self.conn.connect()
-        self.world = WorldModel(team)
-        self.player = Player(self.conn, self.world, Brain(DribbleSkill(), goalie=goalie), trace,
-                             server_timeout=3.0)
-        self.error: BaseException | None = None
-        self.thread = threading.Thread(target=self._run, daemon=True)
-        self.thread.start()
-
-    def _run(self):
-        try:
-            self.player.run()
-        except BaseException as exc:  # pragma: no cover - reported by the test
-            self.error = exc
-
-    def stop(self):
-        self.conn.close()
-        self.thread.join(5)
+def ThreadPlayer(port: int, team: str = "Dribblers", goalie: bool = False, trace=None) -> PlayerThread:
+    """A full player in a thread against the server at ``port``."""
+    return PlayerThread(team, port, goalie=goalie, trace=trace)
 
 
 @pytest.mark.mock_server(manual=True)

@@ -12,10 +12,10 @@ import time
 
 import pytest
 
-pytest.register_assert_rewrite("realserver", "trainer")
+pytest.register_assert_rewrite("realserver")
 
 from test_player import ThreadPlayer  # noqa: E402
-from trainer import Trainer, find  # noqa: E402
+from agent.trainer import Trainer, find  # noqa: E402
 
 pytest_plugins = ["realserver"]
 

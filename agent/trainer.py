@@ -1,5 +1,6 @@
-"""A trainer (offline coach) driver for scenario tests: the same code drives the mock's
-trainer port and a real rcssserver's (``server::coach=true``).
+"""A trainer (offline coach) client: places the ball and players, changes the play mode and
+watches the exact state; the same code drives the mock's trainer port and a real rcssserver's
+(``server::coach=true``). Used by the scenario tests and `offline.evaluate --real-server`.
 
 Synch mode: once its eye is on, the trainer gets ``(think)`` every cycle and must answer
 ``(done)``; `Trainer.step` does that and returns the cycle's ``see_global`` (exact state).
@@ -48,10 +49,13 @@ class Trainer:
         self.send(f"(change_mode {mode})")
 
     def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
-        self.send(f"(move (ball) {x} {y} {vx} {vy} 0)" if (vx or vy) else f"(move (ball) {x} {y})")
+        """``(move (ball) x y 0 vx vy)``: global frame, m, m/cycle."""
+        self.send(f"(move (ball) {x:.4f} {y:.4f} 0 {vx:.4f} {vy:.4f})")
 
-    def move_player(self, team: str, unum: int, x: float, y: float, body_deg: float = 0.0) -> None:
-        self.send(f"(move (player {team} {unum}) {x} {y} {body_deg} 0 0)")
+    def move_player(self, team: str, unum: int, x: float, y: float, body_deg: float = 0.0,
+                    vx: float = 0.0, vy: float = 0.0) -> None:
+        """``(move (player T U) x y dir vx vy)``: global frame, m, degrees, m/cycle."""
+        self.send(f"(move (player {team} {unum}) {x:.4f} {y:.4f} {body_deg:.2f} {vx:.4f} {vy:.4f})")
 
     def close(self) -> None:
         try:

@@ -1,0 +1,90 @@
+"""Dribble trials on a running rcssserver 19, placed and watched through its trainer port.
+
+The server must run with ``server::coach=true`` (the trainer may place players and change the
+play mode); synch mode keeps it fast. For every start state the trainer puts our dribbler
+(team ``Dribblers``, driven by the controller's `DribbleSkill` in a full player: connection,
+world model, behaviours) and a defender (team ``Defenders``: our own player, which intercepts
+the ball and tackles it) where the simulator would (`offline.simulate.start_arrays`), starts
+play and reads the exact state every cycle (see_global). Outcomes use the simulator's rules:
+success when dribbler and ball are ``pass_distance`` past the defender along the plan axis with
+the ball within ``control_distance``; lost when the defender has the ball within its kickable
+area or tackles, or the ball leaves the field; otherwise a timeout.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from agent.behaviours import Brain
+from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
+from agent.player import PlayerThread
+from agent.skills.dribble import DribbleSkill
+from agent.trainer import Trainer, find
+from plans.frames import frame_angle
+
+from .simulate import (LOST, LOST_KICK, LOST_OUT, LOST_TACKLE, SUCCESS, TIMEOUT, RolloutConfig,
+                       RolloutResult, StartStates, start_arrays)
+
+DRIBBLERS, DEFENDERS = "Dribblers", "Defenders"
+
+
+def run_trials(skill: DribbleSkill, obstacles, starts: StartStates, port: int, coach_port: int,
+               host: str = "127.0.0.1", config: RolloutConfig = RolloutConfig(),
+               settle_cycles: int = 2) -> list[RolloutResult]:
+    """One RolloutResult per obstacle position, one trial per start state (S,)."""
+    sp = DEFAULT_SERVER_PARAMS
+    area = DEFAULT_PLAYER_TYPE.player_size + DEFAULT_PLAYER_TYPE.kickable_margin + sp.ball_size
+    trainer = Trainer(coach_port, host)
+    me = PlayerThread(DRIBBLERS, port, host, Brain(skill))
+    de = PlayerThread(DEFENDERS, port, host)
+    results = []
+    mu, du = me.conn.unum, de.conn.unum   # a server keeps a departed player's number
+    try:
+        trainer.step(3)
+        trainer.change_mode("play_on")
+        for ob in obstacles:
+            ob = np.asarray(ob, float)
+            pos, vel, body, ball = start_arrays(starts, ob, sp)
+            th = float(frame_angle(ob))
+            axis = np.array([math.cos(th), math.sin(th)])
+            S = len(starts)
+            outcome, cause = np.full(S, TIMEOUT), np.zeros(S, dtype=int)
+            cycles, progress = np.full(S, config.cycles), np.zeros(S)
+            for i in range(S):
+                to_me = math.degrees(math.atan2(pos[i, 1] - ob[1], pos[i, 0] - ob[0]))
+                for _ in range(2):      # place, let both see, place again: an exact start
+                    trainer.move_player(DRIBBLERS, mu, *pos[i], math.degrees(body[i]), *vel[i])
+                    trainer.move_player(DEFENDERS, du, *ob, to_me)
+                    trainer.move_ball(*ball[i], *vel[i])
+                    seen = trainer.step(settle_cycles)
+                x0 = np.array([seen.ball.x, seen.ball.y]) @ axis
+                for t in range(1, config.cycles + 1):
+                    seen = trainer.step(1)
+                    a, d, b = find(seen, DRIBBLERS, mu), find(seen, DEFENDERS, du), seen.ball
+                    bp, ap, dp = np.array([b.x, b.y]), np.array([a.x, a.y]), np.array([d.x, d.y])
+                    progress[i] = bp @ axis - x0
+                    if abs(b.x) > sp.pitch_half_length + sp.ball_size or \
+                            abs(b.y) > sp.pitch_half_width + sp.ball_size:
+                        outcome[i], cause[i], cycles[i] = LOST, LOST_OUT, t
+                        break
+                    if np.hypot(*(bp - dp)) <= area:
+                        outcome[i], cause[i], cycles[i] = LOST, LOST_KICK, t
+                        break
+                    if "t" in d.markers and np.hypot(*(bp - dp)) <= sp.tackle_dist:
+                        outcome[i], cause[i], cycles[i] = LOST, LOST_TACKLE, t
+                        break
+                    if ((bp - dp) @ axis >= config.pass_distance
+                            and (ap - dp) @ axis >= config.pass_distance
+                            and np.hypot(*(bp - ap)) <= config.control_distance):
+                        outcome[i], cycles[i] = SUCCESS, t
+                        break
+            results.append(RolloutResult(outcome, cause, cycles, np.zeros(S), progress))
+    finally:
+        me.stop()
+        de.stop()
+        trainer.close()
+    errors = [p.error for p in (me, de) if p.error is not None]
+    if errors:
+        raise RuntimeError(f"a trial player failed: {errors[0]!r}")
+    return results
