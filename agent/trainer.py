@@ -21,10 +21,15 @@ class Trainer:
         self.sock.bind(("127.0.0.1", 0))
         self.sock.settimeout(timeout)
         self.timeout = timeout
-        self.sock.sendto(b"(init (version 19))\0", (host, port))
-        data, self.addr = self.sock.recvfrom(65536)
-        if not data.startswith(b"(init ok)"):
-            raise RuntimeError(f"trainer init refused: {data[:80]!r}")
+        deadline = time.monotonic() + timeout
+        while True:     # a trainer that just left may still hold the port for a moment
+            self.sock.sendto(b"(init (version 19))\0", (host, port))
+            data, self.addr = self.sock.recvfrom(65536)
+            if data.startswith(b"(init ok)"):
+                break
+            if b"already_have_offline_coach" not in data or time.monotonic() > deadline:
+                raise RuntimeError(f"trainer init refused: {data[:80]!r}")
+            time.sleep(0.2)
         self.seen: SeeGlobal | None = None
         self.send("(eye on)")
 
@@ -58,8 +63,10 @@ class Trainer:
         self.send(f"(move (player {team} {unum}) {x:.4f} {y:.4f} {body_deg:.2f} {vx:.4f} {vy:.4f})")
 
     def close(self) -> None:
+        """Eye off and bye (the server then accepts another trainer)."""
         try:
             self.send("(eye off)")
+            self.send("(bye)")
         finally:
             self.sock.close()
 

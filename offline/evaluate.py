@@ -37,7 +37,7 @@ from .simulate import (LOSS_CAUSES, LOST, SUCCESS, TIMEOUT, RolloutConfig, Rollo
 from .stats import mean_interval, wilson_interval
 
 DEFAULT_OBSTACLES = [(x, y) for x in (-30.0, -10.0, 10.0, 30.0) for y in (-20.0, 0.0, 20.0)]
-REAL_OBSTACLES = [(-20.0, -10.0), (0.0, 0.0), (20.0, 10.0)]
+REAL_OBSTACLES = [(-30.0, 10.0), (-10.0, -10.0), (0.0, 0.0), (10.0, 10.0), (30.0, 0.0)]
 
 
 @dataclass

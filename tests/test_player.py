@@ -5,17 +5,12 @@ import json
 import math
 import subprocess
 import sys
-import threading
-import time
 
 import numpy as np
 import pytest
 
-from agent.behaviours import FORMATION, Brain
-from agent.connection import PlayerConnection
+from agent.behaviours import FORMATION
 from agent.player import PlayerThread
-from agent.skills.dribble import DribbleSkill
-from agent.world import WorldModel
 
 
 def ThreadPlayer(port: int, team: str = "Dribblers", goalie: bool = False, trace=None) -> PlayerThread:
