@@ -54,6 +54,7 @@ class BrainParams:
     formation_ball_shift: float = 0.5   # formation x follows the ball by this fraction
     low_stamina: float = 3500.0      # below: holding players dash at half power
     tackle_probability: float = 0.8  # tackle an opponent's ball when at least this likely
+    dribble_view: str = "narrow"     # view width while dribbling (narrow: a see every cycle)
 
 
 def ball_owner_is_us(world: WorldModel) -> bool | None:
@@ -86,7 +87,7 @@ class Brain:
         neck = self._neck(world)
         if neck is not None:
             out.append(neck)
-        want = "narrow" if self.last_action in ("dribble", "shoot") else "normal"
+        want = self.params.dribble_view if self.last_action in ("dribble", "shoot") else "normal"
         if world.me.view_width != want and world.sense is not None:
             out.append(ChangeView(want))
         return out

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from agent.behaviours import Brain
+from agent.behaviours import Brain, BrainParams
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
 from agent.player import PlayerThread
 from agent.skills.dribble import DribbleSkill
@@ -31,12 +31,12 @@ DRIBBLERS, DEFENDERS = "Dribblers", "Defenders"
 
 def run_trials(skill: DribbleSkill, obstacles, starts: StartStates, port: int, coach_port: int,
                host: str = "127.0.0.1", config: RolloutConfig = RolloutConfig(),
-               settle_cycles: int = 2) -> list[RolloutResult]:
+               settle_cycles: int = 2, brain_params: BrainParams = BrainParams()) -> list[RolloutResult]:
     """One RolloutResult per obstacle position, one trial per start state (S,)."""
     sp = DEFAULT_SERVER_PARAMS
     area = DEFAULT_PLAYER_TYPE.player_size + DEFAULT_PLAYER_TYPE.kickable_margin + sp.ball_size
     trainer = Trainer(coach_port, host)
-    me = PlayerThread(DRIBBLERS, port, host, Brain(skill))
+    me = PlayerThread(DRIBBLERS, port, host, Brain(skill, brain_params))
     de = PlayerThread(DEFENDERS, port, host)
     results = []
     mu, du = me.conn.unum, de.conn.unum   # a server keeps a departed player's number
