@@ -76,6 +76,7 @@ class Brain:
         self.params = params
         self.goalie = goalie
         self._moved_for: tuple[str, int] | None = None
+        self._dribbled: DribbleState | None = None
         self.last_action = ""
 
     # ------------------------------------------------------------------ entry
@@ -135,7 +136,8 @@ class Brain:
                 self.last_action = "shoot"
                 return self._shoot(world)
             self.last_action = "dribble"
-            return self.skill.decide(self._dribble_state(world))
+            self._dribbled = self._dribble_state(world)   # the neck looks by the same state
+            return self.skill.decide(self._dribbled)
         if not set_play and self._should_tackle(world):
             self.last_action = "tackle"
             to_goal = GOAL - me.pos
@@ -267,7 +269,7 @@ class Brain:
             target = 0.0 if me.neck < 0 else -1.0   # sweep
             return TurnNeck(_clip(target * sp.maxneckang, sp) - me.neck)
         if self.last_action == "dribble":
-            return self.skill.turn_neck(self._dribble_state(world))
+            return self.skill.turn_neck(self._dribbled)
         ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - me.body)
         return TurnNeck(_clip(ang, sp) - me.neck)
 

@@ -38,7 +38,7 @@ __all__ = [
     "PlayerState", "BallState", "DashEffect",
     "normalize_angle", "dash_dir_rate", "normalize_dash", "dash_accel", "turn_angle",
     "kickable", "kick_power_rate", "kick_accel", "tackle_probability", "tackle_accel",
-    "update_stamina", "step", "step_players", "apply_commands",
+    "update_stamina", "step", "step_players", "apply_commands", "command_effects",
     "ball_trajectory",
     "in_field", "goal_crossed",
 ]
@@ -967,19 +967,37 @@ def apply_commands(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1:
         fast = _apply_commands_noiseless(player, ball, kind, arg1, arg2, sp, ptype)
         if fast is not None:
             return fast
+    moved, paccel, baccel = command_effects(player, ball, kind, arg1, arg2, sp, ptype, rng)
+    return step(moved, ball, paccel, baccel, sp, ptype, rng)
+
+
+def command_effects(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1: _ArrayLike,
+                    arg2: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                    ptype: PlayerType = DEFAULT_PLAYER_TYPE,
+                    rng: np.random.Generator | None = None
+                    ) -> tuple[PlayerState, _Array, _Array]:
+    """What one body command per state does before the cycle's movement, as the server
+    applies it (``Player::dash`` / ``turn`` / ``kick``): the player after a turn (body) and a
+    dash (stamina), its dash acceleration (..., 2) and the kick's ball acceleration (..., 2).
+    ``kind``, ``arg1``, ``arg2`` as in `apply_commands` (which is this plus `step`); each
+    command is computed only for the states that chose it."""
+    kind = np.asarray(kind)
+    arg1 = np.asarray(arg1, dtype=float)
+    arg2 = np.asarray(arg2, dtype=float)
     _check_kind(kind)
     try:
         shape = np.broadcast_shapes(player.batch_shape, ball.batch_shape, kind.shape,
                                     arg1.shape, arg2.shape,
                                     *(np.shape(v) for v in vars(ptype).values()))
     except ValueError as exc:
-        raise ValueError(f"apply_commands: shapes do not broadcast: {exc}") from None
+        raise ValueError(f"command_effects: shapes do not broadcast: {exc}") from None
     work = shape if shape else (1,)
     kinds = np.broadcast_to(kind, work).reshape(-1)
     paccel = np.zeros(work + (2,))
     baccel = np.zeros(work + (2,))
-    body = np.array(np.broadcast_to(player.body, work), dtype=float)
-    stamina = np.array(np.broadcast_to(player.stamina, work), dtype=float)
+    # C order: reshape(-1) below must be a view of these (a broadcast copy may not be C order)
+    body = np.array(np.broadcast_to(player.body, work), dtype=float, order="C")
+    stamina = np.array(np.broadcast_to(player.stamina, work), dtype=float, order="C")
     flat_pacc, flat_bacc = paccel.reshape(-1, 2), baccel.reshape(-1, 2)
     flat_body, flat_stamina = body.reshape(-1), stamina.reshape(-1)
 
@@ -1014,7 +1032,7 @@ def apply_commands(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1:
         paccel, baccel, body, stamina = paccel[0], baccel[0], body[0], stamina[0]
     moved = _new_player(player.pos, player.vel, body, stamina, player.effort, player.recovery,
                         player.capacity)
-    return step(moved, ball, paccel, baccel, sp, ptype, rng)
+    return moved, paccel, baccel
 
 
 def ball_trajectory(ball: BallState, n_cycles: int,

@@ -226,7 +226,8 @@ class Simulator:
                                  de.pos, de.vel)
             dec = self.skill.decide_batch(batch, tables, table_index[active] if tables is not None
                                           else None, effort=me.effort)
-            me, m_acc, b_acc = command_effects(me, ball, dec.kind, dec.arg1, dec.arg2, sp, pt, rng)
+            me, m_acc, b_acc = physics.command_effects(me, ball, dec.kind, dec.arg1, dec.arg2, sp, pt,
+                                                      rng)
             # --- defender
             de, d_acc = self._defender(de, seen[0], ball, frozen, rng)
             (me, de), ball = physics.step_players([me, de], [pt, dt], ball, [m_acc, d_acc], b_acc,
@@ -246,28 +247,8 @@ class Simulator:
         _, target = intercept(de.pos, now, dt, cfg.intercept_horizon, sp)
         kind, a1, a2 = go_to(de.pos, de.vel, de.body, target, dt, cfg.turn_threshold, arrive=0.0)
         kind = np.where(frozen > 0, 0, kind)
-        de, acc, _ = command_effects(de, ball, kind, a1, a2, sp, dt, rng)
+        de, acc, _ = physics.command_effects(de, ball, kind, a1, a2, sp, dt, rng)
         return de, acc
-
-
-def command_effects(player: PlayerState, ball: BallState, kind, arg1, arg2,
-                    sp: ServerParams = DEFAULT_SERVER_PARAMS, ptype: PlayerType = DEFAULT_PLAYER_TYPE,
-                    rng: np.random.Generator | None = None) -> tuple[PlayerState, np.ndarray, np.ndarray]:
-    """What one body command per state does before the cycle's movement, as the server
-    applies it: the player after a turn (body) and dash (stamina), its dash acceleration
-    (B, 2) and the kick's ball acceleration (B, 2). ``kind`` as in `physics.apply_commands`."""
-    kind = np.asarray(kind)
-    is_dash, is_turn, is_kick = kind == KIND_DASH, kind == KIND_TURN, kind == KIND_KICK
-    dash = physics.dash_accel(player, np.where(is_dash, arg1, 0.0), np.where(is_dash, arg2, 0.0),
-                              sp, ptype)
-    turn = physics.turn_angle(np.where(is_turn, arg1, 0.0), player.speed, sp, ptype,
-                              rng if is_turn.any() else None)
-    body = np.where(is_turn, physics.normalize_angle(player.body + turn), player.body)
-    kick = physics.kick_accel(player, ball, np.where(is_kick, arg1, 0.0), np.where(is_kick, arg2, 0.0),
-                              sp, ptype, rng if is_kick.any() else None)
-    kick = np.where(is_kick[:, None], kick, 0.0)
-    acc = np.where(is_dash[:, None], dash.accel, 0.0)
-    return player.replace(body=body, stamina=np.where(is_dash, dash.stamina, player.stamina)), acc, kick
 
 
 def rollout_score(result: RolloutResult, n_plans: int, n_starts: int, cycles: int) -> np.ndarray:
