@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 import plans
-from plans import PlanError, PlanLibrary
+from plans import PlanError
 
 from agent.skills.dribble import DribbleParams, DribbleSkill
 

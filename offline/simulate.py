@@ -36,7 +36,7 @@ from plans.frames import frame_angle, plan_to_field
 
 from agent import physics
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
-from agent.physics import KIND_DASH, KIND_KICK, KIND_TURN, BallState, PlayerState
+from agent.physics import BallState, PlayerState
 from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill
 from agent.skills.intercept import go_to, intercept
 

@@ -6,7 +6,6 @@ plan); ``check`` validates and exits 1 with the error on a bad file, 0 otherwise
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 
 import numpy as np

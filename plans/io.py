@@ -25,7 +25,6 @@ from typing import Any
 import numpy as np
 import yaml
 
-from . import __version__
 from .errors import PlanError
 from .library import PlanLibrary
 from .model import TrajectoryPlan

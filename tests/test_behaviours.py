@@ -1,12 +1,8 @@
 """Behaviours by play mode, on a world model fed with hand-made facts."""
 from __future__ import annotations
 
-import math
-
-import numpy as np
-
 from agent.behaviours import FORMATION, Brain, ball_owner_is_us
-from agent.commands import Catch, Dash, Kick, Move, Tackle, Turn
+from agent.commands import Catch, Kick, Move, Tackle
 from agent.skills.dribble import DribbleSkill
 from agent.world import ObjectState, WorldModel
 

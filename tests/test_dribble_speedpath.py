@@ -21,8 +21,8 @@ import pytest
 
 import plans
 from agent import physics
-from agent.params import DEFAULT_PLAYER_TYPE, TRANSCRIPT_PLAYER_TYPES, stack_player_types
-from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN, BallState, PlayerState
+from agent.params import TRANSCRIPT_PLAYER_TYPES
+from agent.physics import BallState, PlayerState
 from agent.skills.dribble import _CHUNK, DribbleBatch, DribbleParams, DribbleSkill, DribbleState
 
 REF = os.path.join(os.path.dirname(__file__), "data", "dribble_reference.npz")

@@ -6,16 +6,20 @@ import math
 import subprocess
 import sys
 
-import numpy as np
 import pytest
 
-from agent.behaviours import FORMATION
+import plans
+from agent.behaviours import FORMATION, Brain
+from agent.skills.dribble import DribbleSkill
 from agent.player import PlayerThread
 
 
-def ThreadPlayer(port: int, team: str = "Dribblers", goalie: bool = False, trace=None) -> PlayerThread:
-    """A full player in a thread against the server at ``port``."""
-    return PlayerThread(team, port, goalie=goalie, trace=trace)
+def ThreadPlayer(port: int, team: str = "Dribblers", goalie: bool = False, trace=None,
+                 plan=None) -> PlayerThread:
+    """A full player in a thread against the server at ``port`` (``plan``: its dribble plan or
+    library; default the shipped library)."""
+    brain = None if plan is None else Brain(DribbleSkill(plan), goalie=goalie)
+    return PlayerThread(team, port, brain=brain, goalie=goalie, trace=trace)
 
 
 @pytest.mark.mock_server(manual=True)
@@ -73,12 +77,13 @@ def _duel(port_server, y0: float) -> tuple[int, bool]:
 
 def test_player_dribbles_past_a_chasing_defender():
     """From three starts 12 m before a chasing, tackling defender, the player keeps the ball
-    at least 12 cycles every time and gets past the defender with it at least twice."""
+    at least 12 cycles every time and gets past the defender with it at least twice. It plays
+    the seed plan: the test is of the player, not of whichever library is shipped."""
     from tests.mock import MockServer
     results = []
     for y0 in (0.0, 2.0, 4.0):
         with MockServer(manual=True) as m:
-            p = ThreadPlayer(m.player_port)
+            p = ThreadPlayer(m.player_port, plan=plans.seed_plan())
             try:
                 m.wait_for_players(1)
                 results.append(_duel(m, y0))

@@ -2,7 +2,6 @@
 ``rcssserver`` is on PATH (skipped with a message otherwise)."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 pytest.register_assert_rewrite("realserver")

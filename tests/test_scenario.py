@@ -8,7 +8,6 @@ starts play and watches the exact state (see_global).
 from __future__ import annotations
 
 import math
-import time
 
 import pytest
 

@@ -23,7 +23,7 @@ same code on a batch of one. Field frame, metres, metres per cycle, radians.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import NamedTuple, Sequence
 
 import numpy as np
