@@ -32,6 +32,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
+from agent.xp import ARRAYS
 
 __all__ = [
     "KIND_NONE", "KIND_DASH", "KIND_TURN", "KIND_KICK",
@@ -215,16 +216,20 @@ def _xy(x: _Array, y: _Array) -> _Array:
 
 def normalize_angle(a: _ArrayLike) -> _Array:
     """utility.h ``normalize_angle``: fmod by 2*pi when |a| > 2*pi, then into [-pi, pi]."""
-    a = np.asarray(a, dtype=float)
-    big = np.abs(a) > TWO_PI
-    if np.count_nonzero(big):
-        a = np.where(big, np.fmod(a, TWO_PI), a)
+    return _normalize_angle(np.asarray(a, dtype=float), ARRAYS)
+
+
+def _normalize_angle(a, xp):
+    """Core of ``normalize_angle`` (``xp``: `agent.xp` namespace of ``a``)."""
+    big = abs(a) > TWO_PI
+    if xp.any(big):
+        a = xp.where(big, xp.fmod(a, TWO_PI), a)
     # the same values as the server's two ifs; an add of 0.0 where none applies keeps the
     # arithmetic of the unconditional form (-0.0 + 0.0 == 0.0; x - 0.0 == x)
     low = a < -math.pi
-    a = a + TWO_PI * low if np.count_nonzero(low) else a + 0.0
+    a = a + TWO_PI * low if xp.any(low) else a + 0.0
     high = a > math.pi
-    return a - TWO_PI * high if np.count_nonzero(high) else a
+    return a - TWO_PI * high if xp.any(high) else a
 
 
 def _th(x: _Array, y: _Array) -> _Array:
@@ -244,10 +249,16 @@ def normalize_dash(power: _ArrayLike, direction: _ArrayLike,
     ``normalize_dash_angle``): power clipped to [min_dash_power, max_dash_power], direction
     (radians, relative to the body) clipped to [min_dash_angle, max_dash_angle] and rounded to
     a multiple of dash_angle_step (``rint``, half to even)."""
-    power = np.asarray(power, dtype=float).clip(sp.min_dash_power, sp.max_dash_power)
-    d = np.asarray(direction, dtype=float).clip(sp.min_dash_angle, sp.max_dash_angle)
+    return _normalize_dash(np.asarray(power, dtype=float), np.asarray(direction, dtype=float),
+                           sp, ARRAYS)
+
+
+def _normalize_dash(power, d, sp, xp):
+    """Core of ``normalize_dash`` (``xp``: `agent.xp` namespace of the arguments)."""
+    power = xp.clip(power, sp.min_dash_power, sp.max_dash_power)
+    d = xp.clip(d, sp.min_dash_angle, sp.max_dash_angle)
     if sp.dash_angle_step >= EPS:
-        d = sp.dash_angle_step * np.rint(d / sp.dash_angle_step)
+        d = sp.dash_angle_step * xp.rint(d / sp.dash_angle_step)
     return power, d
 
 
@@ -255,14 +266,19 @@ def dash_dir_rate(direction: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAM
     """The dash direction rate (``Leg::calcDashAccel``) for an already normalised direction
     (radians): |d| <= 90 deg: side + (1 - side) * (1 - |d|/90);
     |d| > 90 deg: back - (back - side) * (1 - (|d| - 90)/90); clipped to [0, 1]."""
-    ad = np.abs(np.asarray(direction, dtype=float))
+    return _dash_dir_rate(np.asarray(direction, dtype=float), sp, ARRAYS)
+
+
+def _dash_dir_rate(direction, sp, xp):
+    """Core of ``dash_dir_rate`` (``xp``: `agent.xp` namespace of ``direction``)."""
+    ad = abs(direction)
     half = 0.5 * math.pi
     side, back = sp.side_dash_rate, sp.back_dash_rate
     rate = side + (1.0 - side) * (1.0 - ad / half)
     behind = ad > half
-    if np.count_nonzero(behind):
-        rate = np.where(behind, back - (back - side) * (1.0 - (ad - half) / half), rate)
-    return rate.clip(0.0, 1.0)
+    if xp.any(behind):
+        rate = xp.where(behind, back - (back - side) * (1.0 - (ad - half) / half), rate)
+    return xp.clip(rate, 0.0, 1.0)
 
 
 class DashEffect(NamedTuple):
@@ -291,23 +307,22 @@ def dash_accel(player: PlayerState, power: _ArrayLike, direction: _ArrayLike,
     return DashEffect(_xy(ax, ay), stamina)
 
 
-def _dash_xy(body, stamina, effort, p, d, extra_stamina, dash_power_rate, sp):
-    """Core of ``dash_accel`` on normalised arguments: (accel x, accel y, new stamina)."""
+def _dash_xy(body, stamina, effort, p, d, extra_stamina, dash_power_rate, sp, xp=ARRAYS):
+    """Core of ``dash_accel`` on normalised arguments: (accel x, accel y, new stamina)
+    (``xp``: `agent.xp` namespace of the arguments)."""
     back = p < 0.0
-    any_back = bool(np.count_nonzero(back))
-    consumed = np.where(back, -2.0 * p, p) if any_back else p
+    any_back = xp.any(back)
+    consumed = xp.where(back, -2.0 * p, p) if any_back else p
     active = consumed >= 1.0e-5
-    consumed = np.minimum(consumed, stamina + extra_stamina)
-    if np.count_nonzero(active) != active.size:  # x * True == x: multiply only if needed
-        consumed = consumed * active
+    consumed = xp.minimum(consumed, stamina + extra_stamina) * active   # x * True == x
     # each leg consumes half; its power is 2 * half (forward) or -half (backward)
-    eff_power = np.where(back, -0.5 * consumed, consumed) if any_back else consumed
-    eff_power = np.asarray(eff_power).clip(sp.min_dash_power, sp.max_dash_power)
-    mag = np.abs(effort * eff_power * dash_dir_rate(d, sp) * dash_power_rate)
+    eff_power = xp.where(back, -0.5 * consumed, consumed) if any_back else consumed
+    eff_power = xp.clip(eff_power, sp.min_dash_power, sp.max_dash_power)
+    mag = abs(effort * eff_power * _dash_dir_rate(d, sp, xp) * dash_power_rate)
     if any_back:
-        mag = np.where(eff_power < 0.0, -mag, mag)
+        mag = xp.where(eff_power < 0.0, -mag, mag)
     ang = body + d
-    return mag * np.cos(ang), mag * np.sin(ang), np.maximum(0.0, stamina - consumed)
+    return mag * xp.cos(ang), mag * xp.sin(ang), xp.maximum(0.0, stamina - consumed)
 
 
 # ----------------------------------------------------------------------------- turn
@@ -343,13 +358,14 @@ def kickable(player: PlayerState, ball: BallState,
     return dx * dx + dy * dy <= (ptype.player_size + ptype.kickable_margin + sp.ball_size) ** 2
 
 
-def _kick_terms(dx, dy, body, player_size, kickable_margin, sp):
+def _kick_terms(dx, dy, body, player_size, kickable_margin, sp, xp=ARRAYS):
     """``Player::kick`` geometry for the ball at (dx, dy) from the player: (kickable,
-    dir_diff = |ball angle from the body|, dist_ball = distance - player_size - ball_size)."""
+    dir_diff = |ball angle from the body|, dist_ball = distance - player_size - ball_size)
+    (``xp``: `agent.xp` namespace of the arguments)."""
     d2 = dx * dx + dy * dy
     ok = d2 <= (player_size + kickable_margin + sp.ball_size) ** 2
-    dir_diff = np.abs(normalize_angle(_th(dx, dy) - body))
-    dist_ball = np.sqrt(d2) - player_size - sp.ball_size
+    dir_diff = abs(_normalize_angle(xp.arctan2(dy, dx) - body, xp))
+    dist_ball = xp.sqrt(d2) - player_size - sp.ball_size
     return ok, dir_diff, dist_ball
 
 
@@ -363,8 +379,7 @@ def kick_power_rate(player: PlayerState, ball: BallState,
     ok, dir_diff, dist_ball = _kick_terms(ball.pos[..., 0] - player.pos[..., 0],
                                           ball.pos[..., 1] - player.pos[..., 1], player.body,
                                           ptype.player_size, ptype.kickable_margin, sp)
-    rate = ptype.kick_power_rate * (1.0 - 0.25 * dir_diff / math.pi
-                                    - 0.25 * dist_ball / ptype.kickable_margin)
+    rate = ptype.kick_power_rate * _kick_factor(dir_diff, dist_ball, ptype.kickable_margin)
     return np.where(ok, rate, 0.0)
 
 
@@ -388,18 +403,29 @@ def kick_accel(player: PlayerState, ball: BallState, power: _ArrayLike, directio
     return _xy(ax, ay)
 
 
-def _kick_xy(px, py, body, bx, by, bvx, bvy, power, direction, player_size, kickable_margin,
-             kick_power_rate, kick_rand, sp, rng):
-    """Core of ``kick_accel`` on clipped arguments: (accel x, accel y)."""
-    ok, dir_diff, dist_ball = _kick_terms(bx - px, by - py, body, player_size,
-                                          kickable_margin, sp)
-    eff = power * kick_power_rate * (1.0 - 0.25 * dir_diff / math.pi
-                                     - 0.25 * dist_ball / kickable_margin)
-    if np.count_nonzero(ok) != np.size(ok) or np.shape(ok) != np.shape(eff):
-        eff = eff * ok  # x * True == x: multiply only where it changes something
+def _kick_factor(dir_diff, dist_ball, kickable_margin):
+    """``Player::kick``'s factor of kick_power_rate: 1 - 0.25 * dir_diff / pi - 0.25 *
+    dist_ball / kickable_margin (`_kick_terms`)."""
+    return 1.0 - 0.25 * dir_diff / math.pi - 0.25 * dist_ball / kickable_margin
+
+
+def _kick_push(power, direction, body, ok, factor, kick_power_rate, xp=ARRAYS):
+    """The noiseless ball acceleration (x, y) of a kick of clipped ``power`` and
+    ``direction`` (radians, relative to ``body``) with the ball kickable where ``ok`` and the
+    power factor ``factor`` (`_kick_factor`)."""
+    eff = power * kick_power_rate * factor * ok      # x * True == x
     ang = direction + body
-    ax = eff * np.cos(ang)
-    ay = eff * np.sin(ang)
+    return eff * xp.cos(ang), eff * xp.sin(ang)
+
+
+def _kick_xy(px, py, body, bx, by, bvx, bvy, power, direction, player_size, kickable_margin,
+             kick_power_rate, kick_rand, sp, rng, xp=ARRAYS):
+    """Core of ``kick_accel`` on clipped arguments: (accel x, accel y) (``xp``: `agent.xp`
+    namespace of the arguments; noise, ``rng``, with arrays only)."""
+    ok, dir_diff, dist_ball = _kick_terms(bx - px, by - py, body, player_size,
+                                          kickable_margin, sp, xp)
+    ax, ay = _kick_push(power, direction, body, ok,
+                        _kick_factor(dir_diff, dist_ball, kickable_margin), kick_power_rate, xp)
     if rng is not None:
         pos_rate = 0.5 + 0.25 * (dir_diff / math.pi + dist_ball / kickable_margin)
         speed_rate = 0.5 + 0.5 * np.sqrt(bvx * bvx + bvy * bvy) / (sp.ball_speed_max
@@ -492,46 +518,48 @@ def update_stamina(player: PlayerState, sp: ServerParams = DEFAULT_SERVER_PARAMS
     return _new_player(player.pos, player.vel, player.body, st, eff, rec, cap)
 
 
-def _update_stamina(st, rec, eff, cap, sp, ptype):
+def _update_stamina(st, rec, eff, cap, sp, ptype, xp=ARRAYS):
+    """Core of ``update_stamina`` (``xp``: `agent.xp` namespace of the arguments)."""
     smax = sp.stamina_max
     low = st <= sp.recover_dec_thr * smax
-    if np.count_nonzero(low):
-        rec = np.where(low & (rec > sp.recover_min), rec - sp.recover_dec, rec)
-        rec = np.where(low & (rec < sp.recover_min), sp.recover_min, rec)
+    if xp.any(low):
+        rec = xp.where(low & (rec > sp.recover_min), rec - sp.recover_dec, rec)
+        rec = xp.where(low & (rec < sp.recover_min), sp.recover_min, rec)
     emin, emax = ptype.effort_min, ptype.effort_max
     low = st <= sp.effort_dec_thr * smax
-    if np.count_nonzero(low):
-        eff = np.where(low & (eff > emin), eff - sp.effort_dec, eff)
-        eff = np.where(low & (eff < emin), emin, eff)
+    if xp.any(low):
+        eff = xp.where(low & (eff > emin), eff - sp.effort_dec, eff)
+        eff = xp.where(low & (eff < emin), emin, eff)
     high = (st >= sp.effort_inc_thr * smax) & (eff < emax)
-    if np.count_nonzero(high):
-        eff = np.where(high, np.minimum(eff + sp.effort_inc, emax), eff)
-    inc = np.minimum(rec * ptype.stamina_inc_max, smax - st)
+    if xp.any(high):
+        eff = xp.where(high, xp.minimum(eff + sp.effort_inc, emax), eff)
+    inc = xp.minimum(rec * ptype.stamina_inc_max, smax - st)
     if sp.stamina_capacity >= 0.0:
-        inc = np.minimum(inc, cap)
-    st = np.minimum(st + inc, smax)
+        inc = xp.minimum(inc, cap)
+    st = xp.minimum(st + inc, smax)
     if sp.stamina_capacity >= 0.0:
-        cap = np.maximum(cap - inc, 0.0)
+        cap = xp.maximum(cap - inc, 0.0)
     return st, rec, eff, cap
 
 
 # ----------------------------------------------------------------------------- movement
 
-def _inc(px, py, vx, vy, ax, ay, max_accel, max_speed, rand, decay, rng):
-    """``MPObject::_inc`` without posts and wind. Returns px, py, vx, vy (new arrays)."""
+def _inc(px, py, vx, vy, ax, ay, max_accel, max_speed, rand, decay, rng, xp=ARRAYS):
+    """``MPObject::_inc`` without posts and wind. Returns px, py, vx, vy (new values)
+    (``xp``: `agent.xp` namespace of the arguments; noise, ``rng``, with arrays only)."""
     a2 = ax * ax + ay * ay
     over = a2 > max_accel * max_accel
-    if np.count_nonzero(over):  # where over, a2 > max_accel^2 >= 0: the maximum() changes nothing
-        scale = np.where(over, max_accel / np.sqrt(np.maximum(a2, 1e-300)), 1.0)
+    if xp.any(over):  # where over, a2 > max_accel^2 >= 0: the maximum() changes nothing
+        scale = xp.where(over, max_accel / xp.sqrt(xp.maximum(a2, 1e-300)), 1.0)
         ax, ay = ax * scale, ay * scale
     vx = vx + ax
     vy = vy + ay
     s2 = vx * vx + vy * vy
     over = s2 > max_speed * max_speed
-    if np.count_nonzero(over):
-        over &= a2 > 0.0  # capped only when accelerated
-        if np.count_nonzero(over):
-            scale = np.where(over, max_speed / np.sqrt(np.maximum(s2, 1e-300)), 1.0)
+    if xp.any(over):
+        over = over & (a2 > 0.0)  # capped only when accelerated
+        if xp.any(over):
+            scale = xp.where(over, max_speed / xp.sqrt(xp.maximum(s2, 1e-300)), 1.0)
             vx, vy = vx * scale, vy * scale
             s2 = vx * vx + vy * vy
     if rng is not None and rand > 0.0:
@@ -542,36 +570,36 @@ def _inc(px, py, vx, vy, ax, ay, max_accel, max_speed, rand, decay, rng):
     return px + vx, py + vy, vx * decay, vy * decay
 
 
-def _collision_pos(ax, ay, bx, by, half, rng):
+def _collision_pos(ax, ay, bx, by, half, rng, xp=ARRAYS):
     """``Stadium::calcCollisionPos``: both objects moved apart from their midpoint to
-    (size_a + size_b)/2 + EPS each (then grown by 0.01 % while still overlapping)."""
+    (size_a + size_b)/2 + EPS each (then grown by 0.01 % while still overlapping)
+    (``xp``: `agent.xp` namespace of the arguments; ``rng`` with arrays only)."""
     mx = (ax + bx) / 2.0
     my = (ay + by) / 2.0
     max_, may = ax - mx, ay - my
     mbx, mby = bx - mx, by - my
-    ra = np.sqrt(max_ * max_ + may * may)
-    rb = np.sqrt(mbx * mbx + mby * mby)
+    ra = xp.sqrt(max_ * max_ + may * may)
+    rb = xp.sqrt(mbx * mbx + mby * mby)
     same = ((ax == bx) & (ay == by)) | ((ra < EPS) & (rb < EPS))
     length = half + EPS
-    fa = length / np.maximum(ra, EPS)
-    fb = length / np.maximum(rb, EPS)
+    fa = length / xp.maximum(ra, EPS)
+    fb = length / xp.maximum(rb, EPS)
     max_, may, mbx, mby = max_ * fa, may * fa, mbx * fb, mby * fb
-    if np.count_nonzero(same):
-        ang = (math.pi * (2.0 * _uniform(rng, same.shape) - 1.0) if rng is not None
-               else np.zeros(same.shape))
-        ca, sa = length * np.cos(ang), length * np.sin(ang)
-        max_, may = np.where(same, ca, max_), np.where(same, sa, may)
-        mbx, mby = np.where(same, -ca, mbx), np.where(same, -sa, mby)
+    if xp.any(same):
+        ang = (math.pi * (2.0 * _uniform(rng, same.shape) - 1.0) if rng is not None else 0.0)
+        ca, sa = length * xp.cos(ang), length * xp.sin(ang)
+        max_, may = xp.where(same, ca, max_), xp.where(same, sa, may)
+        mbx, mby = xp.where(same, -ca, mbx), xp.where(same, -sa, mby)
     pax, pay, pbx, pby = mx + max_, my + may, mx + mbx, my + mby
     dist2 = (2.0 * half) ** 2
     for _ in range(10):
         close = (pax - pbx) ** 2 + (pay - pby) ** 2 < dist2
-        if not np.count_nonzero(close):
+        if not xp.any(close):
             break
-        ra = np.sqrt(max_ * max_ + may * may)
-        rb = np.sqrt(mbx * mbx + mby * mby)
-        fa = np.where(close, ra * 1.0001 / np.maximum(ra, EPS), 1.0)
-        fb = np.where(close, rb * 1.0001 / np.maximum(rb, EPS), 1.0)
+        ra = xp.sqrt(max_ * max_ + may * may)
+        rb = xp.sqrt(mbx * mbx + mby * mby)
+        fa = xp.where(close, ra * 1.0001 / xp.maximum(ra, EPS), 1.0)
+        fb = xp.where(close, rb * 1.0001 / xp.maximum(rb, EPS), 1.0)
         max_, may, mbx, mby = max_ * fa, may * fa, mbx * fb, mby * fb
         pax, pay, pbx, pby = mx + max_, my + may, mx + mbx, my + mby
     return pax, pay, pbx, pby
@@ -855,20 +883,44 @@ def _pack(x: _Array, y: _Array) -> _Array:
     return out
 
 
-def _collide_ball_player(bx, by, bvx, bvy, px, py, pvx, pvy, limit):
-    """``_collisions`` for the two objects ball (0) and one player (1), 1-D arrays, in place;
-    ``limit`` = ball_size + player_size. The same operations as the general loop for M = 2:
-    every sum there has a single term, so the positions are simply replaced."""
-    collided = np.zeros(bx.shape, dtype=bool)
+def _collide_ball_player(bx, by, bvx, bvy, px, py, pvx, pvy, limit, xp=ARRAYS):
+    """``_collisions`` for the two objects ball (0) and one player (1): the 8 values after it
+    (``xp``: `agent.xp` namespace of the arguments); ``limit`` = ball_size + player_size. The
+    same operations as the general loop for M = 2: every sum there has a single term, so the
+    positions are simply replaced."""
+    collided = False
     for _ in range(10):  # max_loop
         col = (bx - px) ** 2 + (by - py) ** 2 < limit * limit
-        if not np.count_nonzero(col):
+        if not xp.any(col):
             break
-        pax, pay, pbx, pby = _collision_pos(bx, by, px, py, 0.5 * limit, None)
-        bx[col], by[col], px[col], py[col] = pax[col], pay[col], pbx[col], pby[col]
-        collided |= col
-    for v in (bvx, bvy, pvx, pvy):  # MPObject::updateCollisionVel
-        v[collided] *= -0.1
+        pax, pay, pbx, pby = _collision_pos(bx, by, px, py, 0.5 * limit, None, xp)
+        bx, by = xp.where(col, pax, bx), xp.where(col, pay, by)
+        px, py = xp.where(col, pbx, px), xp.where(col, pby, py)
+        collided = collided | col
+    if xp.any(collided):  # MPObject::updateCollisionVel
+        bvx, bvy = xp.where(collided, bvx * -0.1, bvx), xp.where(collided, bvy * -0.1, bvy)
+        pvx, pvy = xp.where(collided, pvx * -0.1, pvx), xp.where(collided, pvy * -0.1, pvy)
+    return bx, by, bvx, bvy, px, py, pvx, pvy
+
+
+def _ball_player_collision(bx, by, bvx, bvy, px, py, pvx, pvy, limit, xp=ARRAYS):
+    """``Stadium::collisions`` in play_on for the ball and one player after their ``_inc``:
+    the 8 values (ball x, y, vx, vy, player x, y, vx, vy) with the overlapping elements
+    resolved by ``_collide_ball_player``. ``limit`` = ball_size + player_size. Arrays
+    (``xp`` = ARRAYS) must all have one shape and are modified in place (the collision is
+    computed on the overlapping elements only)."""
+    hit = (bx - px) ** 2 + (by - py) ** 2 < limit * limit
+    if not xp.any(hit):
+        return bx, by, bvx, bvy, px, py, pvx, pvy
+    values = (bx, by, bvx, bvy, px, py, pvx, pvy)
+    if xp is not ARRAYS:
+        return _collide_ball_player(*values, limit, xp)
+    idx = np.flatnonzero(hit)
+    arrays = [a.reshape(-1) for a in values]
+    sub = _collide_ball_player(*(a[idx] for a in arrays), limit)
+    for a, s in zip(arrays, sub):
+        a[idx] = s
+    return values
 
 
 def _apply_commands_noiseless(player: PlayerState, ball: BallState, kind: _Array, arg1: _Array,
@@ -929,15 +981,8 @@ def _apply_commands_noiseless(player: PlayerState, ball: BallState, kind: _Array
                             sp.ball_rand, sp.ball_decay, None)
     px, py, vx, vy = _inc(ppx, ppy, pvx, pvy, pax, pay, sp.player_accel_max,
                           ptype.player_speed_max, sp.player_rand, ptype.player_decay, None)
-    limit = sp.ball_size + ptype.player_size
-    hit = (bx - px) ** 2 + (by - py) ** 2 < limit * limit
-    if np.count_nonzero(hit):
-        idx = np.flatnonzero(hit)
-        arrays = [a.reshape(-1) for a in (bx, by, bvx, bvy, px, py, vx, vy)]
-        sub = [a[idx] for a in arrays]
-        _collide_ball_player(*sub, np.full(idx.shape, limit))
-        for a, s in zip(arrays, sub):
-            a[idx] = s
+    bx, by, bvx, bvy, px, py, vx, vy = _ball_player_collision(
+        bx, by, bvx, bvy, px, py, vx, vy, sp.ball_size + ptype.player_size)
     st, rec, eff, cap = _update_stamina(stamina, player.recovery, player.effort,
                                         player.capacity, sp, ptype)
     return (_new_player(_pack(px, py), _pack(vx, vy), body, _own_fast(st, shape),

@@ -171,8 +171,9 @@ def test_decide_batch_in_chunks_equals_one_evaluation(setup):
     np.testing.assert_array_equal(d.kind, ev.constants.kind[best])
     assert bitwise_equal(d.arg1, ev.arg1[best, cols]) and bitwise_equal(d.arg2, ev.arg2[best, cols])
     assert bitwise_equal(d.cost, ev.cost[best, cols])
-    assert bitwise_equal(d.next_self_pos, ev.next_player.pos[best, cols])
-    assert bitwise_equal(d.next_ball_pos, ev.next_ball.pos[best, cols])
+    npx, npy, _, _, nbx, nby, _, _ = ev.next_state
+    assert bitwise_equal(d.next_self_pos, np.stack([npx, npy], -1)[best, cols])
+    assert bitwise_equal(d.next_ball_pos, np.stack([nbx, nby], -1)[best, cols])
     np.testing.assert_array_equal(d.kick_cycles, ev.constants.ahead[best])
 
 

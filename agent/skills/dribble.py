@@ -17,8 +17,14 @@ Importable by a team code base; it opens no socket. Each cycle (Section IV of th
    one (the obstacle's reach to the ball before the next touch);
 4. return the cheapest candidate.
 
-`decide_batch` does this for B states at once (the offline simulator uses it); `decide` is the
-same code on a batch of one. Field frame, metres, metres per cycle, radians.
+`decide_batch` does this for B states at once (the offline simulator uses it); `decide` does it
+for one state. Both run the same functions (`_candidates`, `_dash_effect`, `_turn_effect`,
+`_kick_effect`, `_inc_player`, `_inc_ball`, `_move`, `_plan_cost`, `_ball_path`,
+`_control_cost`, and the physics cores they call), written once against an
+`agent.xp` namespace: numpy arrays (C candidates x B states) for a batch, Python floats (one
+candidate at a time) for one state, where numpy's per-call cost would dominate. The drivers
+differ only in how they lay the candidates out; the values are the same (tested). Field frame,
+metres, metres per cycle, radians.
 """
 from __future__ import annotations
 
@@ -30,13 +36,14 @@ import numpy as np
 
 import plans
 from plans import PlanLibrary, TrajectoryPlan
-from plans.frames import frame_angle, wrap_angle
+from plans.frames import GOAL_CENTRE, frame_angle, wrap_angle
 
 from agent import physics
 from agent.commands import Command, Dash, Kick, Turn, TurnNeck
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
-from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN, BallState, PlayerState
+from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN
 from agent.skills.intercept import reach_table
+from agent.xp import ARRAYS, FLOATS
 
 _Vec = Sequence[float] | np.ndarray
 
@@ -132,14 +139,7 @@ class Decision:
 
     def command(self, i: int = 0) -> Command:
         """The i-th decision as a wire command."""
-        k = int(self.kind[i])
-        if k == KIND_DASH:
-            return Dash(_round_power(self.arg1[i]), _round_dir(self.arg2[i]))
-        if k == KIND_TURN:
-            return Turn(_round_dir(self.arg1[i]))
-        if k == KIND_KICK:
-            return Kick(_round_power(self.arg1[i]), _round_dir(self.arg2[i]))
-        return Dash(0.0, 0.0)
+        return _command(int(self.kind[i]), float(self.arg1[i]), float(self.arg2[i]))
 
 
 def _round_power(p: float) -> float:
@@ -168,15 +168,107 @@ class DribbleSkill:
         self.server = server
         self.player_type = player_type
         self._type_cache: dict[int, tuple[PlayerType, _TypeConstants]] = {}
+        self._control_cache: dict[tuple, tuple[PlayerType, _ControlTest]] = {}
         self._constants(player_type)
 
     # ------------------------------------------------------------------ public
 
     def decide(self, state: DribbleState) -> Command:
-        """The body command for one state: `decide_batch` on a batch of one (one decision
-        logic for both)."""
-        ptype = state.player_type or self.player_type
-        return self.decide_batch(_batch_of_one(state), player_type=ptype).command(0)
+        """The body command for one state: the logic of `decide_batch` on plain floats, one
+        candidate at a time (falls back to a batch of one where floats cannot serve: a player
+        type with array fields, or a plan point the single-point interpolation leaves to the
+        batch path)."""
+        pt = state.player_type or self.player_type
+        s = self._situation_one(state, pt) if physics._scalar_type(pt) else None
+        if s is None:
+            return self.decide_batch(_batch_of_one(state), player_type=pt).command(0)
+        tc = self._constants(pt)
+        a1, a2 = _candidates(FLOATS, s, tc, self.params, self.server, pt)
+        costs = self._evaluate_one(s, a1, a2, tc, pt)
+        best = costs.index(min(costs))           # the first of equal costs, as argmin
+        return _command(tc.kinds[best], a1[best], a2[best])
+
+    def _evaluate_one(self, s: "_Situation", a1: list, a2: list, tc: "_TypeConstants",
+                      pt: PlayerType, prune: bool = True) -> list[float]:
+        """The cost of every candidate of one state (floats), candidate by candidate. What
+        several candidates share (the ball without a kick, the player without a dash, the
+        free ball's path) is computed once. ``prune`` (branch and bound): the control terms
+        are scored in the order of a lower bound of the cost (the plan terms, less the
+        largest reward of the control terms; every other weight is non-negative,
+        `_TypeConstants.can_prune`), and candidates whose bound exceeds the cheapest cost so
+        far get inf without them: the argmin is unchanged."""
+        sp, prm = self.server, self.params
+        free = _inc_ball(FLOATS, s, 0.0, 0.0, sp)            # no kick
+        drift = _inc_player(FLOATS, s, 0.0, 0.0, sp, pt)      # no dash
+        still = _move(FLOATS, drift, free, sp, pt)            # neither (none, turns)
+        nexts, bodies, plan = [], [], []
+        for j, kind in enumerate(tc.kinds):
+            nbody = s.body
+            if kind == KIND_DASH:
+                player = _inc_player(FLOATS, s, *_dash_effect(FLOATS, s, a1[j], a2[j], sp, pt),
+                                     sp, pt)
+                nxt = _move(FLOATS, player, free, sp, pt)
+            elif kind == KIND_KICK and s.can_kick:       # out of reach a kick does nothing
+                ball = _inc_ball(FLOATS, s, *_kick_effect(FLOATS, s, a1[j], a2[j], sp, pt), sp)
+                nxt = _move(FLOATS, drift, ball, sp, pt)
+            else:
+                nxt = still
+                if kind == KIND_TURN:
+                    nbody = _turn_effect(FLOATS, s, a1[j], sp, pt)
+            nexts.append(nxt)
+            bodies.append(nbody)
+            plan.append(_plan_cost(FLOATS, s, nxt, nbody, tc, prm, pt))
+        prune = prune and tc.can_prune
+        if prune:
+            # a lower bound of each cost: the plan terms, less the tempo reward of K cycles
+            # (only with the ball kickable now), plus the cost of a kick out of reach
+            lower = [c - tc.tempo_max for c in plan] if s.can_kick else \
+                [c + prm.lost_cost if k == KIND_KICK else c for c, k in zip(plan, tc.kinds)]
+            order = sorted(range(len(plan)), key=lower.__getitem__)
+        else:
+            order = range(len(plan))
+        free_path = None
+        best = math.inf
+        costs = [math.inf] * len(plan)
+        for j in order:
+            if prune and lower[j] > best + 1e-9 * (1.0 + abs(best)):
+                break        # (the margin covers rounding) so are all later ones in this order
+            nxt = nexts[j]
+            if nxt[4:] == free:
+                if free_path is None:
+                    free_path = _ball_path(FLOATS, free, s, tc, sp)
+                path = free_path
+            else:
+                path = _ball_path(FLOATS, nxt[4:], s, tc, sp)
+            cost = costs[j] = _control_cost(FLOATS, s, nxt, bodies[j], path,
+                                            tc.kinds[j] == KIND_KICK, plan[j], tc, prm)
+            best = cost if cost < best else best
+        return costs
+
+    def _situation_one(self, state: DribbleState, pt: PlayerType) -> "_Situation | None":
+        """`_prepare` for one state, as floats (None: not finite, or the plan point needs the
+        batch interpolation)."""
+        sp, prm = self.server, self.params
+        x, y = _pair(state.self_pos)
+        vx, vy = _pair(state.self_vel)
+        bx, by = _pair(state.ball_pos)
+        bvx, bvy = _pair(state.ball_vel)
+        ox, oy = _pair(state.obstacle_pos)
+        ovx, ovy = _pair(state.obstacle_vel)
+        body, stamina = float(state.body_dir), float(state.stamina)
+        if not all(map(math.isfinite, (x, y, vx, vy, bx, by, bvx, bvy, ox, oy, ovx, ovy,
+                                       body, stamina))):
+            return None
+        frame = math.atan2(GOAL_CENTRE[1] - oy, GOAL_CENTRE[0] - ox)      # frame_angle
+        c, sn = math.cos(frame), math.sin(frame)
+        dx, dy = x - ox, y - oy
+        pv = self.library.query_one(ox, oy, c * dx + sn * dy, -sn * dx + c * dy, prm.method)
+        if pv is None:
+            return None
+        effort = float(pt.effort_max)
+        return _situation(FLOATS, x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy,
+                          ovx, ovy, FLOATS.clip(pv[0], 0.0, 1.0), _wrap(pv[1] + frame), pv[2],
+                          self._control(pt, effort), self._constants(pt), sp, pt)
 
     def turn_neck(self, state: DribbleState) -> TurnNeck:
         """A turn_neck that points the head between the ball and the obstacle (radians moment,
@@ -239,8 +331,9 @@ class DribbleSkill:
             kind[part], ahead[part] = tc.kind[best], tc.ahead[best]
             for out, a in ((arg1, ev.arg1), (arg2, ev.arg2), (cost, ev.cost)):
                 out[part] = np.take(a.reshape(-1), flat)
-            self_next[part] = np.take(ev.next_player.pos.reshape(-1, 2), flat, axis=0)
-            ball_next[part] = np.take(ev.next_ball.pos.reshape(-1, 2), flat, axis=0)
+            npx, npy, _, _, nbx, nby, _, _ = ev.next_state
+            self_next[part, 0], self_next[part, 1] = npx.take(flat), npy.take(flat)
+            ball_next[part, 0], ball_next[part, 1] = nbx.take(flat), nby.take(flat)
         return Decision(kind, arg1, arg2, plan.accel_frac, plan.body_goal, plan.ball_goal, cost,
                         self_next, ball_next, ahead)
 
@@ -270,30 +363,41 @@ class DribbleSkill:
             raise ValueError(f"decide_batch: effort must be a number or have shape ({B},), "
                              f"got shape {np.shape(eff)}") from None
         # the reachability bound of the control test takes the batch's mean effort
-        reach = self._reach(pt, effort_b, self.params.control_cycles - 1)
+        mean_effort = eff if isinstance(eff, float) else float(np.mean(effort_b))
         return _Prepared(tc, pt, me, me_vel, body, stamina, effort_b, ball_pos, ball_vel, ob,
                          ob_vel, pv.accel.clip(0.0, 1.0),
-                         wrap_angle(pv.body_dir + frame), pv.ball_dir, reach)
+                         wrap_angle(pv.body_dir + frame), pv.ball_dir,
+                         self._control(pt, mean_effort))
 
     def _evaluate_part(self, plan: "_Prepared", part: slice) -> "_Evaluation":
-        """`_evaluate` for the states ``part`` of a prepared batch."""
+        """`_evaluate` for the states ``part`` of a prepared batch: the candidates laid out as
+        (C, n) arrays, each command kind computed on its rows."""
         sp, tc, pt = self.server, plan.constants, plan.player_type
-        me, me_vel, body = plan.me[part], plan.me_vel[part], plan.body[part]
-        stamina, effort_b = plan.stamina[part], plan.effort[part]
-        ball_pos, ball_vel = plan.ball_pos[part], plan.ball_vel[part]
-        accel_frac, body_goal = plan.accel_frac[part], plan.body_goal[part]
-        ball_goal = plan.ball_goal[part]
-        player = _Player(me, me_vel, body, stamina, effort_b)
-        kick_rate, can_kick = self._kick_terms(player, ball_pos, pt)
-        a1, a2 = self._candidates(player, ball_pos, ball_vel, accel_frac, body_goal, ball_goal,
-                                  kick_rate, tc, pt)
-        state = PlayerState(me[None], me_vel[None], body[None], stamina[None], effort_b[None],
-                            tc.recover_init, tc.stamina_capacity)             # (1, B)
-        ball = BallState(ball_pos[None], ball_vel[None])
-        nxt_p, nxt_b = physics.apply_commands(state, ball, tc.kind[:, None], a1, a2, sp, pt)
-        cost = self._score(player, nxt_p, nxt_b, accel_frac, body_goal, ball_goal, can_kick,
-                           plan.ob[part], plan.ob_vel[part], plan.reach, tc, pt)
-        return _Evaluation(tc, accel_frac, body_goal, ball_goal, a1, a2, nxt_p, nxt_b, cost)
+        me, vel, ball, bvel = plan.me[part], plan.me_vel[part], plan.ball_pos[part], plan.ball_vel[part]
+        ob, ovel, body = plan.ob[part], plan.ob_vel[part], plan.body[part]
+        s = _situation(ARRAYS, me[:, 0], me[:, 1], vel[:, 0], vel[:, 1], body, plan.stamina[part],
+                       plan.effort[part], ball[:, 0], ball[:, 1], bvel[:, 0], bvel[:, 1],
+                       ob[:, 0], ob[:, 1], ovel[:, 0], ovel[:, 1], plan.accel_frac[part],
+                       plan.body_goal[part], plan.ball_goal[part], plan.control, tc, sp, pt)
+        n = len(body)
+        rows1, rows2 = _candidates(ARRAYS, s, tc, self.params, sp, pt)
+        shape = (tc.n_candidates, n)
+        a1, a2 = np.empty(shape), np.empty(shape)
+        for j in range(tc.n_candidates):
+            a1[j], a2[j] = rows1[j], rows2[j]
+        pax, pay, bax, bay = (np.zeros(shape) for _ in range(4))
+        nbody = np.empty(shape)
+        nbody[...] = body
+        d, t, k = tc.dashes, tc.turns, tc.kicks
+        pax[d], pay[d] = _dash_effect(ARRAYS, s, a1[d], a2[d], sp, pt)
+        nbody[t] = _turn_effect(ARRAYS, s, a1[t], sp, pt)
+        bax[k], bay[k] = _kick_effect(ARRAYS, s, a1[k], a2[k], sp, pt)
+        nxt = _move(ARRAYS, _inc_player(ARRAYS, s, pax, pay, sp, pt),
+                    _inc_ball(ARRAYS, s, bax, bay, sp), sp, pt)
+        cost = _plan_cost(ARRAYS, s, nxt, nbody, tc, self.params, pt)
+        path = _ball_path(ARRAYS, nxt[4:], s, tc, sp)
+        cost = _control_cost(ARRAYS, s, nxt, nbody, path, tc.is_kick_col, cost, tc, self.params)
+        return _Evaluation(tc, a1, a2, nxt, cost)
 
     # ------------------------------------------------------------------ constants
 
@@ -307,90 +411,6 @@ class DribbleSkill:
         self._type_cache[id(pt)] = (pt, tc)
         return tc
 
-    # ------------------------------------------------------------------ candidates
-
-    def _kick_terms(self, player: "_Player", ball_pos: np.ndarray,
-                    pt: PlayerType) -> tuple[np.ndarray, np.ndarray]:
-        """The kick power rate (B,) of `physics.kick_power_rate` and whether the ball is
-        kickable now (B,) (`physics.kickable`), for the ball at ``ball_pos``."""
-        sp = self.server
-        p = PlayerState(player.pos, player.vel, player.body, player.stamina, player.effort,
-                        sp.recover_init, sp.stamina_capacity)
-        b = BallState(ball_pos, np.zeros(2))
-        return physics.kick_power_rate(p, b, sp, pt), physics.kickable(p, b, sp, pt)
-
-    def _candidates(self, player: "_Player", ball_pos: np.ndarray, ball_vel: np.ndarray,
-                    accel_frac, body_goal, ball_goal, kick_rate,
-                    tc: "_TypeConstants", pt: PlayerType) -> tuple[np.ndarray, np.ndarray]:
-        """Candidate commands (C, B): arg1, arg2 in the layout of ``tc.kind`` (none, dashes,
-        turns, kicks); ``tc.ahead`` (C,) is each kick's cycles ahead."""
-        sp, prm = self.server, self.params
-        B = len(player.body)
-        body = player.body
-        # where the ball is heading relative to where the player drifts (for dash/turn to ball);
-        # goal[:, 0] = body_goal, goal[:, 1] = direction to the ball, both field frame
-        rel_next = (ball_pos + ball_vel) - (player.pos + player.vel)
-        goal = np.empty((B, 2))
-        goal[:, 0] = body_goal
-        np.arctan2(rel_next[:, 1], rel_next[:, 0], out=goal[:, 1])
-        d_goal_ball = wrap_angle(goal - body[:, None])                   # (B, 2) d_goal, d_ball
-        speed = np.hypot(player.vel[:, 0], player.vel[:, 1])
-        inertia = 1.0 + pt.inertia_moment * speed
-
-        # dashes: full and plan power along the body, full power towards the plan's direction
-        # and towards the ball (v19 omni-directional dash); turns to both directions
-        a1 = np.empty((tc.n_candidates, B))
-        a1[:] = tc.arg1_row[:, None]
-        a2 = np.zeros((tc.n_candidates, B))
-        a1[tc.dash_plan] = 100.0 * accel_frac
-        a2[tc.dash_dirs] = d_goal_ball.T
-        a1[tc.turns] = (d_goal_ball * inertia[:, None]).T
-
-        # kicks: meet the ball n cycles later, catch_distance off the body at ball_goal (or 0)
-        ang = np.empty((2, B))
-        ang[0] = body + ball_goal
-        ang[1] = body + 0.0
-        cos_d, sin_d = np.cos(ang), np.sin(ang)                          # (2, B) per direction
-        pnx, pny = self._dash_path(player, accel_frac, cos_d[1], sin_d[1], tc, pt)  # (N, B)
-        cd = prm.catch_distance
-        scale = tc.kick_scale                                             # (N, 1, 1)
-        nx = (pnx[:, None] + cd * cos_d - ball_pos[:, 0]) * scale - ball_vel[:, 0]  # (N, 2, B)
-        ny = (pny[:, None] + cd * sin_d - ball_pos[:, 1]) * scale - ball_vel[:, 1]
-        mag = np.hypot(nx, ny).reshape(-1, B)                             # (2N, B)
-        a1[tc.kicks] = np.minimum(mag / np.maximum(kick_rate, 1e-9), sp.maxpower)
-        a2[tc.kicks] = wrap_angle(np.arctan2(ny, nx).reshape(-1, B) - body)
-        return a1, a2
-
-    def _dash_path(self, player: "_Player", accel_frac, cos_body: np.ndarray,
-                   sin_body: np.ndarray, tc: "_TypeConstants",
-                   pt: PlayerType) -> tuple[np.ndarray, np.ndarray]:
-        """Player positions x, y (N, B) n cycles from now if it kicks now and then dashes along
-        its body at the plan's acceleration (no noise, speed capped as the server caps it)."""
-        sp = self.server
-        B = len(player.body)
-        a = np.minimum(accel_frac * 100.0 * pt.dash_power_rate * player.effort, sp.player_accel_max)
-        ax, ay = a * cos_body, a * sin_body
-        decay, vmax = pt.player_decay, pt.player_speed_max
-        px = player.pos[:, 0] + player.vel[:, 0]         # cycle 1: the kick cycle, no dash
-        py = player.pos[:, 1] + player.vel[:, 1]
-        vx, vy = player.vel[:, 0] * decay, player.vel[:, 1] * decay
-        out_x, out_y = np.empty((tc.n_max, B)), np.empty((tc.n_max, B))
-        out_x[0], out_y[0] = px, py
-        for k in range(1, tc.n_max):
-            wx, wy = vx + ax, vy + ay
-            sv = np.hypot(wx, wy)
-            if np.count_nonzero(sv > vmax):       # else the cap's factor is 1.0 (v * 1.0 == v)
-                f = np.minimum(1.0, vmax / np.maximum(sv, 1e-12))
-                wx, wy = wx * f, wy * f
-            px, py = px + wx, py + wy
-            vx, vy = wx * decay, wy * decay
-            out_x[k], out_y[k] = px, py
-        if tc.all_n:
-            return out_x, out_y
-        return out_x[tc.n_index], out_y[tc.n_index]
-
-    # ------------------------------------------------------------------ scoring
-
     def _reach(self, pt: PlayerType, effort, n: int) -> np.ndarray:
         """Distance (n+1,) a player of type pt covers from rest dashing at full power for
         0..n cycles (speed capped): the reachability bound of the control test
@@ -398,110 +418,257 @@ class DribbleSkill:
         e = effort if isinstance(effort, float) else float(np.mean(effort))
         return reach_table(pt, n, e, self.server)
 
-    def _score(self, player: "_Player", nxt_p: PlayerState, nxt_b: BallState, accel_frac,
-               body_goal, ball_goal, can_kick, ob, ob_vel, reach: np.ndarray,
-               tc: "_TypeConstants", pt: PlayerType) -> np.ndarray:
-        """Cost (C, B) of each candidate's predicted next state against the plan.
-
-        The control test looks at the K cycles after the next one: cycle 0 for every candidate
-        ((C, B) arrays), cycles 1..K-1 only for the candidates whose ball is not in reach at
-        cycle 0 ((K-1, n) arrays); every later term needs only the cycles up to the first in
-        reach. The values are those of testing all K cycles for all candidates. (x and y are
-        kept apart: numpy is slow on (..., 2) arrays broadcast along their middle axes.)"""
+    def _control(self, pt: PlayerType, effort: float) -> "_ControlTest":
+        """The control test of type ``pt`` at ``effort``: the radius is the kickable area
+        minus the control margin, the reach bound `_reach` over the K - 1 cycles after the
+        next one (cached)."""
+        key = (id(pt), effort)
+        hit = self._control_cache.get(key)
+        if hit is not None and hit[0] is pt:
+            return hit[1]
         sp, prm = self.server, self.params
-        C, B = nxt_p.body.shape
-        body1 = nxt_p.body
-        # the body direction: as it was except for the turns
-        turns, body = tc.turns, player.body
-        cb, sb, e_body = np.empty((C, B)), np.empty((C, B)), np.empty((C, B))
-        cb[:] = np.cos(body)
-        sb[:] = np.sin(body)
-        e_body[:] = wrap_angle(body - body_goal) / prm.turn_tolerance
-        cb[turns] = np.cos(body1[turns])
-        sb[turns] = np.sin(body1[turns])
-        e_body[turns] = wrap_angle(body1[turns] - body_goal) / prm.turn_tolerance
-        # plan terms on the next state: body direction, acceleration
-        want = accel_frac * tc.max_acc
-        pd = pt.player_decay
-        npx, npy, nvx, nvy = (nxt_p.pos[..., 0], nxt_p.pos[..., 1], nxt_p.vel[..., 0],
-                              nxt_p.vel[..., 1])
-        nbx, nby, nbvx, nbvy = (nxt_b.pos[..., 0], nxt_b.pos[..., 1], nxt_b.vel[..., 0],
-                                nxt_b.vel[..., 1])
-        gx = nvx / pd - player.vel[:, 0] - np.cos(body_goal) * want
-        gy = nvy / pd - player.vel[:, 1] - np.sin(body_goal) * want
-        cost = e_body * e_body + (gx * gx + gy * gy) / tc.max_acc ** 2
+        radius = pt.player_size + pt.kickable_margin + sp.ball_size - prm.control_margin
+        test = _ControlTest(sp, radius, self._reach(pt, effort, prm.control_cycles - 1))
+        if len(self._control_cache) > 256:
+            self._control_cache.clear()
+        self._control_cache[key] = (pt, test)
+        return test
 
-        # control: first cycle k (0..K-1 after the next) at which the ball is within reach
-        # (drift + dash bound); cycle 0 for all candidates
-        test = _ControlTest(sp, tc.control_radius, reach)
-        fb, fp, fo, o_reach = tc.ball_drift, tc.player_drift, tc.obstacle_drift, tc.obstacle_reach
-        hl, hw = sp.pitch_half_length, sp.pitch_half_width
-        bx0, by0 = nbx + nbvx * fb[0], nby + nbvy * fb[0]                    # (C, B)
-        rx0, ry0 = bx0 - (npx + nvx * fp[0]), by0 - (npy + nvy * fp[0])
-        ok0 = test.ok(0, np.sqrt(rx0 * rx0 + ry0 * ry0), rx0, ry0, cb, sb)
-        lost = (np.abs(bx0) > hl) | (np.abs(by0) > hw)  # out of the field before the next touch
-        dx = bx0 - (ob[:, 0] + ob_vel[:, 0] * fo[0])
-        dy = by0 - (ob[:, 1] + ob_vel[:, 1] * fo[0])
-        intrude = np.maximum(o_reach[0] - np.sqrt(dx * dx + dy * dy), 0.0)
-        danger = intrude * intrude
-        first = np.zeros((C, B), dtype=np.intp)
-        fx, fy = rx0, ry0                           # the ball relative to the player then
-        controlled = ok0
-        # cycles 1..K-1 for the candidates not yet in reach
-        later = np.flatnonzero(~ok0)
-        K = len(reach)
-        if later.size and K > 1:
-            controlled, fx, fy = ok0.copy(), rx0.copy(), ry0.copy()
 
-            def take(a):
-                return np.take(a.reshape(-1), later)
+# ---------------------------------------------------------------------- the shared logic
+#
+# Each function below runs on floats (xp = FLOATS, one state, one candidate) or on arrays
+# (xp = ARRAYS: per-state values (n,), candidate values (c, n)); see `agent.xp`.
 
-            fbk, fpk, fok = fb[1:, None], fp[1:, None], fo[1:, None]
-            bx, by = take(nbx) + take(nbvx) * fbk, take(nby) + take(nbvy) * fbk   # (K-1, n)
-            rx, ry = bx - (take(npx) + take(nvx) * fpk), by - (take(npy) + take(nvy) * fpk)
-            dist = np.sqrt(rx * rx + ry * ry)
-            cbl, sbl = take(cb), take(sb)
-            ok = np.stack([test.ok(k, dist[k - 1], rx[k - 1], ry[k - 1], cbl, sbl)
-                           for k in range(1, K)])                            # (K-1, n)
-            k_first = np.zeros(later.size, dtype=np.intp)                    # 0: none
-            for k in range(K - 1, 0, -1):           # the first cycle in reach wins
-                k_first = np.where(ok[k - 1], k, k_first)
-            found = k_first > 0
-            hit, cols = later[found], np.flatnonzero(found)
-            controlled.reshape(-1)[hit] = True
-            first.reshape(-1)[later] = k_first
-            pick = (k_first[found] - 1) * later.size + cols                  # flat in (K-1, n)
-            fx.reshape(-1)[hit] = np.take(rx.reshape(-1), pick)
-            fy.reshape(-1)[hit] = np.take(ry.reshape(-1), pick)
-            before = np.arange(1, K)[:, None] <= k_first                     # (K-1, n)
-            out = (np.abs(bx) > hl) | (np.abs(by) > hw)
-            lost.reshape(-1)[later] |= (out & before).any(axis=0)
-            state = later % B
-            ox = np.take(ob[:, 0] + ob_vel[:, 0] * fok, state, axis=1)       # (K-1, n)
-            oy = np.take(ob[:, 1] + ob_vel[:, 1] * fok, state, axis=1)
-            dx, dy = bx - ox, by - oy
-            intrude = np.maximum(o_reach[1:, None] - np.sqrt(dx * dx + dy * dy), 0.0) * before
-            dl = take(danger)
-            for k in range(K - 1):                  # the sum over cycles, in cycle order
-                dl = dl + intrude[k] * intrude[k]
-            danger.reshape(-1)[later] = dl
-        lost = ~controlled | lost
-        cost = cost + prm.lost_cost * lost
+_PI, _TWO_PI = math.pi, 2.0 * math.pi
 
-        # ball direction at the next touch, relative to the body
-        e_ball = wrap_angle(np.arctan2(fy, fx) - body1 - ball_goal) / prm.ball_tolerance
-        cost = cost + prm.w_ball * e_ball * e_ball
 
-        # with the ball at the feet: tempo reward per cycle until the next touch (so a kick
-        # ahead beats a dash only when it sends the ball far enough); no kick out of reach
-        cost = cost - prm.w_tempo * can_kick * (first + 1)
-        # chasing the ball (not kickable now): the sooner the next touch, the better
-        cost = cost + prm.w_chase * ~can_kick * first
-        cost = cost + prm.lost_cost * (tc.is_kick[:, None] & ~can_kick)
+def _wrap(a):
+    """`plans.frames.wrap_angle` on floats or arrays: into [-pi, pi)."""
+    return (a + _PI) % _TWO_PI - _PI
 
-        # danger: the obstacle's reach into the ball's path until the next touch
-        cost = cost + prm.w_danger * danger
-        return cost
+
+class _Situation(NamedTuple):
+    """What the decision knows of a state (floats) or of n states ((n,) arrays): the dribbler
+    (x, y, vx, vy, body, stamina, effort), the ball, the obstacle, field frame; the plan there
+    (accel_frac in [0, 1], body_goal field frame, ball_goal relative to the body); the kick
+    power rate, kickability and power factor now; the control test; the plan's acceleration
+    vector (want_x, want_y) and the obstacle's drifted position at each of the K cycles after
+    the next."""
+
+    x: object
+    y: object
+    vx: object
+    vy: object
+    body: object
+    stamina: object
+    effort: object
+    bx: object
+    by: object
+    bvx: object
+    bvy: object
+    ox: object
+    oy: object
+    ovx: object
+    ovy: object
+    accel_frac: object
+    body_goal: object
+    ball_goal: object
+    kick_rate: object
+    can_kick: object
+    kick_factor: object
+    control: "_ControlTest"
+    want_x: object
+    want_y: object
+    obstacle_path: tuple
+
+
+def _situation(xp, x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy,
+               accel_frac, body_goal, ball_goal, control: "_ControlTest", tc: "_TypeConstants",
+               sp: ServerParams, pt: PlayerType) -> _Situation:
+    """A `_Situation` with the values every candidate shares computed once."""
+    kick_rate, can_kick, kick_factor = _kick_now(xp, x, y, body, bx, by, sp, pt)
+    want = accel_frac * tc.max_acc
+    path = tuple((ox + ovx * f, oy + ovy * f) for f in tc.obstacle_drift)
+    return _Situation(x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy,
+                      accel_frac, body_goal, ball_goal, kick_rate, can_kick, kick_factor, control,
+                      xp.cos(body_goal) * want, xp.sin(body_goal) * want, path)
+
+
+def _kick_now(xp, x, y, body, bx, by, sp: ServerParams, pt: PlayerType):
+    """The kick power rate (`physics.kick_power_rate`, 0 out of reach), whether the ball is
+    kickable now (`physics.kickable`) and the kick's power factor (`physics._kick_factor`)."""
+    ok, dir_diff, dist_ball = physics._kick_terms(bx - x, by - y, body, pt.player_size,
+                                                  pt.kickable_margin, sp, xp)
+    factor = physics._kick_factor(dir_diff, dist_ball, pt.kickable_margin)
+    return xp.where(ok, pt.kick_power_rate * factor, 0.0), ok, factor
+
+
+def _candidates(xp, s: _Situation, tc: "_TypeConstants", prm: DribbleParams, sp: ServerParams,
+                pt: PlayerType) -> tuple[list, list]:
+    """The candidate commands (arg1, arg2), one entry per candidate in the layout of
+    ``tc.kinds`` (none, 4 dashes, 2 turns, kicks): full and plan power along the body, full
+    power towards the plan's direction and towards the ball (v19 omni-directional dash); turns
+    to both directions; kicks that meet the ball n cycles later (``tc.ahead``),
+    ``catch_distance`` off the body at the plan's ball direction or straight ahead."""
+    body = s.body
+    # where the ball is heading relative to where the player drifts
+    rnx, rny = (s.bx + s.bvx) - (s.x + s.vx), (s.by + s.bvy) - (s.y + s.vy)
+    d_goal = _wrap(s.body_goal - body)
+    d_ball = _wrap(xp.arctan2(rny, rnx) - body)
+    inertia = 1.0 + pt.inertia_moment * xp.sqrt(s.vx * s.vx + s.vy * s.vy)
+    a1 = [0.0, 100.0, 100.0 * s.accel_frac, 100.0, 100.0, d_goal * inertia, d_ball * inertia]
+    a2 = [0.0, 0.0, 0.0, d_goal, d_ball, 0.0, 0.0]
+    ang = body + s.ball_goal
+    straight = body + 0.0
+    dirs = ((xp.cos(ang), xp.sin(ang)), (xp.cos(straight), xp.sin(straight)))
+    path = _dash_path(xp, s, dirs[1][0], dirs[1][1], tc, sp, pt)
+    cd, maxpower = prm.catch_distance, sp.maxpower
+    rate = xp.maximum(s.kick_rate, 1e-9)
+    for n, scale in zip(tc.kick_ahead, tc.kick_scale):
+        pnx, pny = path[n - 1]
+        for c, sn in dirs:
+            nx = (pnx + cd * c - s.bx) * scale - s.bvx
+            ny = (pny + cd * sn - s.by) * scale - s.bvy
+            a1.append(xp.minimum(xp.sqrt(nx * nx + ny * ny) / rate, maxpower))
+            a2.append(_wrap(xp.arctan2(ny, nx) - body))
+    return a1, a2
+
+
+def _dash_path(xp, s: _Situation, cos_body, sin_body, tc: "_TypeConstants", sp: ServerParams,
+               pt: PlayerType) -> list:
+    """Player positions (x, y), n = 1..n_max cycles from now, if it kicks now and then dashes
+    along its body at the plan's acceleration (no noise, speed capped as the server caps)."""
+    a = xp.minimum(s.accel_frac * 100.0 * pt.dash_power_rate * s.effort, sp.player_accel_max)
+    ax, ay = a * cos_body, a * sin_body
+    decay, vmax = pt.player_decay, pt.player_speed_max
+    px, py = s.x + s.vx, s.y + s.vy                  # cycle 1: the kick cycle, no dash
+    vx, vy = s.vx * decay, s.vy * decay
+    path = [(px, py)]
+    for _ in range(1, tc.n_max):
+        wx, wy = vx + ax, vy + ay
+        sv = xp.sqrt(wx * wx + wy * wy)
+        if xp.any(sv > vmax):            # else the cap's factor is 1.0 (v * 1.0 == v)
+            f = xp.minimum(1.0, vmax / xp.maximum(sv, 1e-12))
+            wx, wy = wx * f, wy * f
+        px, py = px + wx, py + wy
+        vx, vy = wx * decay, wy * decay
+        path.append((px, py))
+    return path
+
+
+def _dash_effect(xp, s: _Situation, power, direction, sp: ServerParams, pt: PlayerType):
+    """A dash's acceleration (x, y) (`physics.dash_accel`)."""
+    p, d = physics._normalize_dash(power, direction, sp, xp)
+    ax, ay, _ = physics._dash_xy(s.body, s.stamina, s.effort, p, d, pt.extra_stamina,
+                                 pt.dash_power_rate, sp, xp)
+    return ax, ay
+
+
+def _turn_effect(xp, s: _Situation, moment, sp: ServerParams, pt: PlayerType):
+    """The body direction after a turn (`physics.turn_angle`, noise off)."""
+    m = xp.clip(moment, sp.minmoment, sp.maxmoment)
+    turn = physics._turn(m, xp.sqrt(s.vx * s.vx + s.vy * s.vy), pt.inertia_moment, sp, None)
+    return physics._normalize_angle(s.body + turn, xp)
+
+
+def _kick_effect(xp, s: _Situation, power, direction, sp: ServerParams, pt: PlayerType):
+    """A kick's ball acceleration (x, y) (`physics.kick_accel`, noise off)."""
+    power = xp.clip(power, sp.minpower, sp.maxpower)
+    direction = xp.clip(direction, sp.minmoment, sp.maxmoment)
+    return physics._kick_push(power, direction, s.body, s.can_kick, s.kick_factor,
+                              pt.kick_power_rate, xp)
+
+
+def _inc_ball(xp, s: _Situation, bax, bay, sp: ServerParams) -> tuple:
+    """The ball moved one cycle with the acceleration (bax, bay) (``MPObject::_inc``, noise
+    off): (x, y, vx, vy) before any collision."""
+    return physics._inc(s.bx, s.by, s.bvx, s.bvy, bax, bay, sp.ball_accel_max,
+                        sp.ball_speed_max, sp.ball_rand, sp.ball_decay, None, xp)
+
+
+def _inc_player(xp, s: _Situation, pax, pay, sp: ServerParams, pt: PlayerType) -> tuple:
+    """The dribbler moved one cycle with the dash acceleration (pax, pay)
+    (``MPObject::_inc``, noise off): (x, y, vx, vy) before any collision."""
+    return physics._inc(s.x, s.y, s.vx, s.vy, pax, pay, sp.player_accel_max,
+                        pt.player_speed_max, sp.player_rand, pt.player_decay, None, xp)
+
+
+def _move(xp, player: tuple, ball: tuple, sp: ServerParams, pt: PlayerType) -> tuple:
+    """The end of the cycle (`physics.step`, noise off): the moved ``player`` (`_inc_player`)
+    and ``ball`` (`_inc_ball`) with their collision resolved. Returns (player x, y, vx, vy,
+    ball x, y, vx, vy). With arrays, all have the full (c, n) shape."""
+    bx, by, bvx, bvy, px, py, vx, vy = physics._ball_player_collision(
+        *ball, *player, sp.ball_size + pt.player_size, xp)
+    return px, py, vx, vy, bx, by, bvx, bvy
+
+
+def _ball_path(xp, ball: tuple, s: _Situation, tc: "_TypeConstants", sp: ServerParams) -> tuple:
+    """The free ball from its next state ``ball`` (x, y, vx, vy) over the K cycles after the
+    next one: per cycle (x, y, out of the field, the obstacle's reach into it squared)."""
+    bx, by, bvx, bvy = ball
+    hl, hw = sp.pitch_half_length, sp.pitch_half_width
+    path = []
+    for f, r, (okx, oky) in zip(tc.ball_drift, tc.obstacle_reach, s.obstacle_path):
+        bkx, bky = bx + bvx * f, by + bvy * f
+        dx, dy = bkx - okx, bky - oky
+        intrude = xp.maximum(r - xp.sqrt(dx * dx + dy * dy), 0.0)
+        path.append((bkx, bky, (abs(bkx) > hl) | (abs(bky) > hw), intrude * intrude))
+    return tuple(path)
+
+
+def _plan_cost(xp, s: _Situation, nxt: tuple, nbody, tc: "_TypeConstants", prm: DribbleParams,
+               pt: PlayerType):
+    """The plan terms of a candidate's cost (lower is better): body direction error and
+    acceleration error of its predicted next state ``nxt`` (`_move`) and body ``nbody``."""
+    e_body = _wrap(nbody - s.body_goal) / prm.turn_tolerance
+    pd = pt.player_decay
+    gx = nxt[2] / pd - s.vx - s.want_x
+    gy = nxt[3] / pd - s.vy - s.want_y
+    return e_body * e_body + (gx * gx + gy * gy) / tc.max_acc ** 2
+
+
+def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: tuple, is_kick, cost,
+                  tc: "_TypeConstants", prm: DribbleParams):
+    """A candidate's whole cost: its plan terms ``cost`` (`_plan_cost`) plus the control terms
+    of its predicted next state ``nxt``, body ``nbody`` and ball path (`_ball_path`).
+
+    Control, a hard constraint: the first of the K cycles after the next one at which the ball
+    is within reach (drift + dash bound, `_ControlTest`), none: lost; the ball out of the field
+    before then: lost. Then the ball direction at that touch, relative to the body; a tempo
+    reward per cycle until it with the ball at the feet (a kick ahead beats a dash only when it
+    sends the ball far enough), a chase cost per cycle without; no kick out of reach; danger,
+    the obstacle's reach into the ball's path until the touch. The K cycles stop early once
+    every candidate has its touch."""
+    npx, npy, nvx, nvy = nxt[:4]
+    cb, sb = xp.cos(nbody), xp.sin(nbody)
+    test, fp = s.control, tc.player_drift
+    for k, (bkx, bky, out, d2) in enumerate(ball_path):
+        rx, ry = bkx - (npx + nvx * fp[k]), bky - (npy + nvy * fp[k])
+        ok = test.ok(xp, k, xp.sqrt(rx * rx + ry * ry), rx, ry, cb, sb)
+        if k == 0:
+            first, fx, fy = 0, rx, ry               # the ball relative to the player then
+            found, off, danger = ok, out, d2
+            danger0 = danger
+        else:
+            pending = xp.logical_not(found)         # the cycles up to the first in reach
+            new = ok & pending
+            first = xp.where(new, k, first)
+            fx, fy = xp.where(new, rx, fx), xp.where(new, ry, fy)
+            off = off | (out & pending)
+            danger = danger + d2 * pending
+            found = found | ok
+        if xp.all(found):
+            break
+    danger = xp.where(found, danger, danger0)       # never in reach: cycle 0 only
+    cost = cost + prm.lost_cost * (xp.logical_not(found) | off)
+
+    e_ball = _wrap(xp.arctan2(fy, fx) - nbody - s.ball_goal) / prm.ball_tolerance
+    cost = cost + prm.w_ball * e_ball * e_ball
+    cost = cost - prm.w_tempo * s.can_kick * (first + 1)
+    cost = cost + prm.w_chase * xp.logical_not(s.can_kick) * first
+    cost = cost + prm.lost_cost * (is_kick & xp.logical_not(s.can_kick))
+    return cost + prm.w_danger * danger
 
 
 class _ControlTest:
@@ -509,7 +676,7 @@ class _ControlTest:
     ball linear in the cosine (a bound, not the server's exact rate): 1 ahead, side_dash_rate
     abeam, back_dash_rate behind. The rate lies between the least and the greatest of (back,
     side, 1), so far enough from the threshold the answer is known without it (rounding is
-    monotonic); the rate is computed only in between."""
+    monotonic); the rate is computed only when some value lies in between."""
 
     def __init__(self, sp: ServerParams, control_radius: float, reach: np.ndarray) -> None:
         self.side, self.back = sp.side_dash_rate, sp.back_dash_rate
@@ -519,33 +686,27 @@ class _ControlTest:
         self.sure_in = [control_radius + q * r_lo for q in self.reach]
         self.sure_out = [control_radius + q * r_hi for q in self.reach]
 
-    def ok(self, k: int, dist, rx, ry, cb, sb) -> np.ndarray:
-        """The test at cycle k for arrays of one shape (the ball at (rx, ry) from the player,
-        at distance dist; cos and sin of the body)."""
+    def ok(self, xp, k: int, dist, rx, ry, cb, sb):
+        """The test at cycle k (the ball at (rx, ry) from the player, at distance dist; cos
+        and sin of the body), floats or arrays."""
         ok = dist <= self.sure_in[k]
-        band = np.flatnonzero(~ok & (dist <= self.sure_out[k]))
-        if band.size:
-            d = dist.reshape(-1)[band]
-            c = ((rx.reshape(-1)[band] * cb.reshape(-1)[band]
-                  + ry.reshape(-1)[band] * sb.reshape(-1)[band]) / np.maximum(d, 1e-9))
+        band = xp.logical_not(ok) & (dist <= self.sure_out[k])
+        if xp.any(band):
+            c = (rx * cb + ry * sb) / xp.maximum(dist, 1e-9)
             side, back = self.side, self.back
-            rate = side + (1 - side) * np.maximum(c, 0.0) + (back - side) * np.maximum(-c, 0.0)
-            ok.reshape(-1)[band] = d <= self.radius + self.reach[k] * rate
+            rate = side + (1 - side) * xp.maximum(c, 0.0) + (back - side) * xp.maximum(-c, 0.0)
+            ok = ok | (band & (dist <= self.radius + self.reach[k] * rate))
         return ok
 
 
 class _Evaluation(NamedTuple):
-    """`DribbleSkill._evaluate`: the candidates of B states and their costs."""
+    """`DribbleSkill._evaluate`: the candidates of n states and their costs, (C, n) arrays."""
 
     constants: "_TypeConstants"
-    accel_frac: np.ndarray      # (B,) the plan's values
-    body_goal: np.ndarray
-    ball_goal: np.ndarray
-    arg1: np.ndarray            # (C, B) candidate commands (kinds: constants.kind)
+    arg1: np.ndarray            # candidate commands (kinds: constants.kind)
     arg2: np.ndarray
-    next_player: PlayerState    # (C, B) predicted next states
-    next_ball: BallState
-    cost: np.ndarray            # (C, B)
+    next_state: tuple           # `_move`'s 8 predicted values
+    cost: np.ndarray
 
 
 class _Prepared(NamedTuple):
@@ -565,48 +726,36 @@ class _Prepared(NamedTuple):
     accel_frac: np.ndarray      # (B,) the plan's values (body_goal in the field frame)
     body_goal: np.ndarray
     ball_goal: np.ndarray
-    reach: np.ndarray           # (K,) the control test's reach bound (mean effort of the batch)
+    control: _ControlTest       # the control test at the batch's mean effort
 
 
 _CHUNK = 1024   # states per chunk in decide_batch
 
 
-class _Player(NamedTuple):
-    """The dribbler's state (B, 2) / (B,) arrays, field frame (the skill's working copy)."""
-
-    pos: np.ndarray
-    vel: np.ndarray
-    body: np.ndarray
-    stamina: np.ndarray
-    effort: np.ndarray
-
-
 @dataclass(frozen=True)
 class _TypeConstants:
     """What `DribbleSkill` precomputes per player type: the candidate layout (C columns: one
-    no-op, dashes, turns, kicks) and the look-ahead factors of the control and danger terms."""
+    no-op, dashes, turns, kicks) and the look-ahead factors of the control and danger terms
+    (Python floats: they multiply floats or arrays alike)."""
 
     kind: np.ndarray            # (C,) KIND_* per candidate column
-    is_kick: np.ndarray         # (C,) bool
+    kinds: tuple                # the same as ints
+    is_kick_col: np.ndarray     # (C, 1) bool
     ahead: np.ndarray           # (C,) a kick's cycles until the next touch, else 0
-    arg1_row: np.ndarray        # (C,) the constant arg1 values (dash powers 100)
     n_candidates: int
-    dash_plan: int              # column of the dash at the plan's power
-    dash_dirs: slice            # columns of the dashes to the plan direction and to the ball
+    dashes: slice               # rows of the dashes, turns, kicks
     turns: slice
     kicks: slice
     n_max: int                  # the longest kick ahead (cycles)
-    n_index: np.ndarray         # kick_ahead - 1
-    all_n: bool                 # kick_ahead is 1..n_max
-    kick_scale: np.ndarray      # (N, 1, 1): velocity needed per metre to travel in n cycles
+    kick_ahead: tuple           # the kicks' cycles ahead, and the velocity needed per metre
+    kick_scale: tuple           # to travel in that many cycles
     max_acc: float
-    control_radius: float       # kickable area minus the control margin (m)
-    ball_drift: np.ndarray      # (K,) distance factors of a free ball, player, obstacle over
-    player_drift: np.ndarray    # the K cycles after the next one (0..K-1)
-    obstacle_drift: np.ndarray
-    obstacle_reach: np.ndarray  # (K,) the obstacle's reach then (m)
-    recover_init: np.ndarray    # 0-d: the physics look-ahead's recovery and capacity
-    stamina_capacity: np.ndarray
+    ball_drift: tuple           # (K,) distance factors of a free ball, player, obstacle over
+    player_drift: tuple         # the K cycles after the next one (0..K-1)
+    obstacle_drift: tuple
+    obstacle_reach: tuple       # (K,) the obstacle's reach then (m)
+    tempo_max: float            # the largest reward of the control terms (w_tempo * K)
+    can_prune: bool             # every other weight non-negative: the lower bound is sound
 
     @classmethod
     def build(cls, prm: DribbleParams, sp: ServerParams, pt: PlayerType,
@@ -618,9 +767,6 @@ class _TypeConstants:
         kind = np.array([KIND_NONE] + [KIND_DASH] * n_dash + [KIND_TURN] * n_turn
                         + [KIND_KICK] * n_kick, dtype=np.int64)
         ahead = np.concatenate([np.zeros(1 + n_dash + n_turn, dtype=int), np.repeat(ns, 2)])
-        arg1 = np.zeros(len(kind))
-        arg1[1:1 + n_dash] = 100.0
-        n_max = int(ns.max())
         d = sp.ball_decay
         scale = (1.0 - d) / (1.0 - d ** ns)                                             # (N,)
         K = prm.control_cycles
@@ -628,20 +774,36 @@ class _TypeConstants:
         db, dp, do = sp.ball_decay, pt.player_decay, pt.player_decay
         fb, fp = (1 - db ** k) / (1 - db), (1 - dp ** k) / (1 - dp)
         fo = (1 - do ** (k + 1.0)) / (1 - do)
-        kick_area = pt.player_size + pt.kickable_margin + sp.ball_size
         o_reach = prm.obstacle_reach + reach(pt, pt.effort_max, K)[1:]
         return cls(
-            kind=kind, is_kick=kind == KIND_KICK, ahead=ahead, arg1_row=arg1,
-            n_candidates=len(kind), dash_plan=2, dash_dirs=slice(3, 5),
+            kind=kind, kinds=tuple(int(v) for v in kind), is_kick_col=(kind == KIND_KICK)[:, None],
+            ahead=ahead, n_candidates=len(kind), dashes=slice(1, 1 + n_dash),
             turns=slice(1 + n_dash, 1 + n_dash + n_turn),
             kicks=slice(1 + n_dash + n_turn, len(kind)),
-            n_max=n_max, n_index=ns - 1, all_n=bool(np.array_equal(ns, np.arange(1, n_max + 1))),
-            kick_scale=scale[:, None, None],
+            n_max=int(ns.max()), kick_ahead=tuple(int(v) for v in ns),
+            kick_scale=tuple(scale.tolist()),
             max_acc=min(100.0 * pt.dash_power_rate * pt.effort_max, sp.player_accel_max),
-            control_radius=kick_area - prm.control_margin,
-            ball_drift=fb, player_drift=fp, obstacle_drift=fo, obstacle_reach=o_reach,
-            recover_init=np.asarray(float(sp.recover_init)),
-            stamina_capacity=np.asarray(float(sp.stamina_capacity)))
+            ball_drift=tuple(fb.tolist()), player_drift=tuple(fp.tolist()),
+            obstacle_drift=tuple(fo.tolist()), obstacle_reach=tuple(o_reach.tolist()),
+            tempo_max=prm.w_tempo * K,
+            can_prune=min(prm.w_ball, prm.w_tempo, prm.w_chase, prm.w_danger,
+                          prm.lost_cost) >= 0.0)
+
+
+def _command(kind: int, arg1: float, arg2: float) -> Command:
+    """A decision as a wire command (arguments rounded as the wire carries them)."""
+    if kind == KIND_DASH:
+        return Dash(_round_power(arg1), _round_dir(arg2))
+    if kind == KIND_TURN:
+        return Turn(_round_dir(arg1))
+    if kind == KIND_KICK:
+        return Kick(_round_power(arg1), _round_dir(arg2))
+    return Dash(0.0, 0.0)
+
+
+def _pair(v) -> tuple[float, float]:
+    """A 2-vector (tuple, list or array) as two floats."""
+    return float(v[0]), float(v[1])
 
 
 def _checked(batch: DribbleBatch) -> tuple[np.ndarray, ...]:
