@@ -20,6 +20,7 @@ work, e.g. a cap that binds nowhere).
 from __future__ import annotations
 
 import math
+import operator
 from types import SimpleNamespace
 
 import numpy as np
@@ -78,5 +79,5 @@ FLOATS = SimpleNamespace(
     name="floats",
     sqrt=math.sqrt, cos=math.cos, sin=math.sin, arctan2=math.atan2, fmod=math.fmod,
     where=_where, minimum=_minimum, maximum=_maximum, rint=_rint,
-    logical_not=lambda a: not a, clip=_clip, any=bool, all=bool, shape=_shape,
+    logical_not=operator.not_, clip=_clip, any=bool, all=bool, shape=_shape,
 )

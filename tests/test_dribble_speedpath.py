@@ -255,3 +255,69 @@ def test_single_point_weights_and_query_equal_the_batch(method, setup):
         for k in range(len(pts)):
             one = L.query_one(*obs[k], *pts[k], method)
             assert bitwise_equal(one, [batch.accel[k], batch.body_dir[k], batch.ball_dir[k]]), k
+
+
+# ------------------------------------------------- one logic: floats (decide) = arrays (batch)
+
+def test_float_costs_equal_the_batch_costs_for_every_candidate(setup):
+    """`decide` runs the batch's functions on Python floats (agent.xp.FLOATS): without
+    pruning, every candidate's command arguments and cost equal the batch's, value for value
+    (not only the chosen one), on varied states and player types."""
+    from agent.xp import FLOATS
+    from agent.skills.dribble import _candidates
+    params, _, lib, _, _ = setup
+    skill = DribbleSkill(lib, params)
+    rng = np.random.default_rng(21)
+    types = TRANSCRIPT_PLAYER_TYPES[1:6]
+    states = random_dribble_states(300, rng, types)
+    checked = 0
+    for st in states:
+        pt = st.player_type or skill.player_type
+        s = skill._situation_one(st, pt)
+        if s is None:
+            continue
+        tc = skill._constants(pt)
+        a1, a2 = _candidates(FLOATS, s, tc, params, skill.server, pt)
+        costs = skill._evaluate_one(s, a1, a2, tc, pt, prune=False)
+        ev = skill._evaluate(DribbleBatch.of([st]), None, None, pt, None)
+        assert bitwise_equal(a1, ev.arg1[:, 0]) and bitwise_equal(a2, ev.arg2[:, 0])
+        assert bitwise_equal(costs, ev.cost[:, 0])
+        checked += 1
+    assert checked > 250
+
+
+def test_pruning_keeps_the_argmin(setup):
+    """Branch and bound in `decide` (candidates scored in the order of a lower bound, the
+    rest skipped once the bound exceeds the best) picks the candidate full scoring picks."""
+    from agent.xp import FLOATS
+    from agent.skills.dribble import _candidates
+    params, seed_lib, lib, _, _ = setup
+    rng = np.random.default_rng(22)
+    pruned_some = 0
+    for library in (seed_lib, lib):
+        skill = DribbleSkill(library, params)
+        for st in random_dribble_states(400, rng, TRANSCRIPT_PLAYER_TYPES[:4]):
+            pt = st.player_type or skill.player_type
+            s = skill._situation_one(st, pt)
+            if s is None:
+                continue
+            tc = skill._constants(pt)
+            a1, a2 = _candidates(FLOATS, s, tc, params, skill.server, pt)
+            full = skill._evaluate_one(s, a1, a2, tc, pt, prune=False)
+            fast = skill._evaluate_one(s, a1, a2, tc, pt, prune=True)
+            assert fast.index(min(fast)) == full.index(min(full))
+            assert min(fast) == min(full)
+            pruned_some += any(math.isinf(c) for c in fast)
+    assert pruned_some > 100        # the bound does prune
+
+
+def test_decide_without_the_float_path_agrees(setup, monkeypatch):
+    """Where floats cannot serve (a player type with array fields), `decide` runs a batch of
+    one: the same command as the float path."""
+    params, _, lib, _, _ = setup
+    skill = DribbleSkill(lib, params)
+    rng = np.random.default_rng(23)
+    states = random_dribble_states(60, rng)
+    fast = [skill.decide(s) for s in states]
+    monkeypatch.setattr(physics, "_scalar_type", lambda pt: False)
+    assert [skill.decide(s) for s in states] == fast

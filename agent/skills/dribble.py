@@ -192,48 +192,58 @@ class DribbleSkill:
                       pt: PlayerType, prune: bool = True) -> list[float]:
         """The cost of every candidate of one state (floats), candidate by candidate. What
         several candidates share (the ball without a kick, the player without a dash, the
-        free ball's path) is computed once. ``prune`` (branch and bound): the control terms
-        are scored in the order of a lower bound of the cost (the plan terms, less the
-        largest reward of the control terms; every other weight is non-negative,
-        `_TypeConstants.can_prune`), and candidates whose bound exceeds the cheapest cost so
-        far get inf without them: the argmin is unchanged."""
+        free ball's path) is computed once. ``prune`` (branch and bound): candidates are
+        scored in the order of a lower bound of their cost (the plan terms, less the largest
+        reward of the control terms; every other weight is non-negative,
+        `_TypeConstants.can_prune`), and those whose bound exceeds the cheapest cost so far
+        get inf without the rest: the argmin is unchanged."""
         sp, prm = self.server, self.params
+        prune = prune and tc.can_prune
         free = _inc_ball(FLOATS, s, 0.0, 0.0, sp)            # no kick
         drift = _inc_player(FLOATS, s, 0.0, 0.0, sp, pt)      # no dash
         still = _move(FLOATS, drift, free, sp, pt)            # neither (none, turns)
-        nexts, bodies, plan = [], [], []
+        # the reward the control terms can give at most: the tempo reward of K cycles, with
+        # the ball kickable now (then a kick's effect waits: its plan terms are at least the
+        # body term, as the kick leaves the body; else a kick does nothing and costs lost_cost)
+        reward = tc.tempo_max if s.can_kick else 0.0
+        kick_body = _body_cost(s, s.body, prm)
+        nexts, bodies, plan, lower = [], [], [], []
         for j, kind in enumerate(tc.kinds):
             nbody = s.body
+            if kind == KIND_KICK and s.can_kick:
+                nexts.append(None)                   # computed when its turn comes
+                bodies.append(nbody)
+                plan.append(None)
+                lower.append(kick_body - reward)
+                continue
             if kind == KIND_DASH:
                 player = _inc_player(FLOATS, s, *_dash_effect(FLOATS, s, a1[j], a2[j], sp, pt),
                                      sp, pt)
                 nxt = _move(FLOATS, player, free, sp, pt)
-            elif kind == KIND_KICK and s.can_kick:       # out of reach a kick does nothing
-                ball = _inc_ball(FLOATS, s, *_kick_effect(FLOATS, s, a1[j], a2[j], sp, pt), sp)
-                nxt = _move(FLOATS, drift, ball, sp, pt)
             else:
                 nxt = still
                 if kind == KIND_TURN:
                     nbody = _turn_effect(FLOATS, s, a1[j], sp, pt)
             nexts.append(nxt)
             bodies.append(nbody)
-            plan.append(_plan_cost(FLOATS, s, nxt, nbody, tc, prm, pt))
-        prune = prune and tc.can_prune
-        if prune:
-            # a lower bound of each cost: the plan terms, less the tempo reward of K cycles
-            # (only with the ball kickable now), plus the cost of a kick out of reach
-            lower = [c - tc.tempo_max for c in plan] if s.can_kick else \
-                [c + prm.lost_cost if k == KIND_KICK else c for c, k in zip(plan, tc.kinds)]
-            order = sorted(range(len(plan)), key=lower.__getitem__)
-        else:
-            order = range(len(plan))
+            c = _plan_cost(FLOATS, s, nxt, nbody, tc, prm, pt)
+            plan.append(c)
+            lower.append(c - reward + (prm.lost_cost if kind == KIND_KICK else 0.0))
+        order = sorted(range(len(plan)), key=lower.__getitem__) if prune else range(len(plan))
         free_path = None
         best = math.inf
         costs = [math.inf] * len(plan)
         for j in order:
-            if prune and lower[j] > best + 1e-9 * (1.0 + abs(best)):
-                break        # (the margin covers rounding) so are all later ones in this order
+            margin = best + 1e-9 * (1.0 + abs(best))      # covers rounding
+            if prune and lower[j] > margin:
+                break                                 # so are all later ones in this order
             nxt = nexts[j]
+            if nxt is None:                            # a kick (the ball kickable)
+                ball = _inc_ball(FLOATS, s, *_kick_effect(FLOATS, s, a1[j], a2[j], sp, pt), sp)
+                nxt = _move(FLOATS, drift, ball, sp, pt)
+                plan[j] = _plan_cost(FLOATS, s, nxt, s.body, tc, prm, pt)
+                if prune and plan[j] - reward > margin:
+                    continue
             if nxt[4:] == free:
                 if free_path is None:
                     free_path = _ball_path(FLOATS, free, s, tc, sp)
@@ -619,13 +629,20 @@ def _ball_path(xp, ball: tuple, s: _Situation, tc: "_TypeConstants", sp: ServerP
 
 def _plan_cost(xp, s: _Situation, nxt: tuple, nbody, tc: "_TypeConstants", prm: DribbleParams,
                pt: PlayerType):
-    """The plan terms of a candidate's cost (lower is better): body direction error and
-    acceleration error of its predicted next state ``nxt`` (`_move`) and body ``nbody``."""
-    e_body = _wrap(nbody - s.body_goal) / prm.turn_tolerance
+    """The plan terms of a candidate's cost (lower is better): body direction error
+    (`_body_cost`) and acceleration error of its predicted next state ``nxt`` (`_move`) and
+    body ``nbody``."""
     pd = pt.player_decay
     gx = nxt[2] / pd - s.vx - s.want_x
     gy = nxt[3] / pd - s.vy - s.want_y
-    return e_body * e_body + (gx * gx + gy * gy) / tc.max_acc ** 2
+    return _body_cost(s, nbody, prm) + (gx * gx + gy * gy) / tc.max_acc ** 2
+
+
+def _body_cost(s: _Situation, nbody, prm: DribbleParams):
+    """The body direction term of the cost: (error to the plan's body direction /
+    turn_tolerance)^2."""
+    e_body = _wrap(nbody - s.body_goal) / prm.turn_tolerance
+    return e_body * e_body
 
 
 def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: tuple, is_kick, cost,
