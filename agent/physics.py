@@ -644,15 +644,18 @@ def _collisions(xs, ys, vxs, vys, sizes, rng):
 
 def _resolve_collisions(bx, by, bvx, bvy, players_xy, sp, ptypes, shape, rng):
     """Find overlapping states cheaply, run the exact collision loop only on those."""
-    limit2 = [(np.broadcast_to(pt.player_size, shape) + sp.ball_size) ** 2 for pt in ptypes]
+    def size(pt):
+        return pt.player_size if isinstance(pt.player_size, float) else \
+            np.broadcast_to(pt.player_size, shape)
+
+    limit2 = [(size(pt) + sp.ball_size) ** 2 for pt in ptypes]
     hit = np.zeros(shape, dtype=bool)
     for (px, py, _, _), l2 in zip(players_xy, limit2):
         hit |= (bx - px) ** 2 + (by - py) ** 2 < l2
     for i in range(len(players_xy)):
         for j in range(i + 1, len(players_xy)):
             pi, pj = players_xy[i], players_xy[j]
-            lim = (np.broadcast_to(ptypes[i].player_size, shape)
-                   + np.broadcast_to(ptypes[j].player_size, shape))
+            lim = size(ptypes[i]) + size(ptypes[j])
             hit |= (pi[0] - pj[0]) ** 2 + (pi[1] - pj[1]) ** 2 < lim * lim
     if not np.count_nonzero(hit):
         return bx, by, bvx, bvy, players_xy
@@ -685,6 +688,21 @@ def _own(a: _ArrayLike, shape: tuple[int, ...]) -> _Array:
     return a if a.shape == shape else np.array(np.broadcast_to(a, shape))
 
 
+def _common_shape(players, ptypes, ball, paccs, bacc) -> tuple[int, ...] | None:
+    """The batch shape when every state, acceleration and the ball already have it and the
+    player types are scalar (no broadcasting needed), else None."""
+    v = ball.pos.shape
+    if ball.vel.shape != v or bacc.shape != v:
+        return None
+    b = v[:-1]
+    for p, pt, a in zip(players, ptypes, paccs):
+        if (a.shape != v or p.pos.shape != v or p.vel.shape != v or p.body.shape != b
+                or p.stamina.shape != b or p.effort.shape != b or p.recovery.shape != b
+                or p.capacity.shape != b or not _scalar_type(pt)):
+            return None
+    return b
+
+
 def step_players(players: Sequence[PlayerState], ptypes: Sequence[PlayerType], ball: BallState,
                  player_accels: Sequence[_ArrayLike], ball_accel: _ArrayLike,
                  sp: ServerParams = DEFAULT_SERVER_PARAMS,
@@ -711,13 +729,16 @@ def step_players(players: Sequence[PlayerState], ptypes: Sequence[PlayerType], b
         raise ValueError("step_players: no players given")
     paccs = [_vec(f"player_accels[{i}]", a) for i, a in enumerate(player_accels)]
     bacc = _vec("ball_accel", ball_accel)
-    shapes = [ball.batch_shape, bacc.shape[:-1]]
-    for p, pt, a in zip(players, ptypes, paccs):
-        shapes += [p.batch_shape, a.shape[:-1], np.shape(pt.player_size), np.shape(pt.player_decay)]
-    try:
-        shape = np.broadcast_shapes(*shapes)
-    except ValueError as exc:
-        raise ValueError(f"step_players: batch shapes do not broadcast: {exc}") from None
+    shape = _common_shape(players, ptypes, ball, paccs, bacc)
+    if shape is None:
+        shapes = [ball.batch_shape, bacc.shape[:-1]]
+        for p, pt, a in zip(players, ptypes, paccs):
+            shapes += [p.batch_shape, a.shape[:-1], np.shape(pt.player_size),
+                       np.shape(pt.player_decay)]
+        try:
+            shape = np.broadcast_shapes(*shapes)
+        except ValueError as exc:
+            raise ValueError(f"step_players: batch shapes do not broadcast: {exc}") from None
 
     def full(a: _Array) -> _Array:  # a read-only broadcast view; nothing is written in place
         return a if a.shape == shape else np.broadcast_to(a, shape)
@@ -767,6 +788,31 @@ class _Gather:
             own = tuple(c if n > 1 else 0 for c, n in zip(own, a.shape))
             flat = self.flat[a.shape] = np.ravel_multi_index(own, a.shape)
         return a.reshape(-1).take(flat)
+
+
+class _Take:
+    """`_Gather` for 1-D batches: the elements ``idx`` of (B,) arrays (scalars as they are)."""
+
+    def __init__(self, idx: _Array) -> None:
+        self.idx = idx
+
+    def __call__(self, a: _ArrayLike) -> _Array:
+        a = np.asarray(a, dtype=float)
+        return a if a.ndim == 0 else a[self.idx]
+
+
+def _one_batch_axis(player: PlayerState, ball: BallState, kind: _Array, arg1: _Array,
+                    arg2: _Array, ptype: PlayerType) -> bool:
+    """Whether every batch array has the one shape (B,) of ``kind`` (vectors (B, 2)), the
+    arguments (B,) or scalars, and the player type is one scalar type: the common case (a
+    simulator's B states), where no broadcasting is needed."""
+    if kind.ndim != 1 or not _scalar_type(ptype):
+        return False
+    b, v = kind.shape, kind.shape + (2,)
+    return (player.pos.shape == v and player.vel.shape == v and ball.pos.shape == v
+            and ball.vel.shape == v and player.body.shape == b and player.stamina.shape == b
+            and player.effort.shape == b and player.recovery.shape == b
+            and player.capacity.shape == b and arg1.shape in (b, ()) and arg2.shape in (b, ()))
 
 
 def _check_kind(kind: _Array) -> None:
@@ -1030,12 +1076,15 @@ def command_effects(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1
     arg1 = np.asarray(arg1, dtype=float)
     arg2 = np.asarray(arg2, dtype=float)
     _check_kind(kind)
-    try:
-        shape = np.broadcast_shapes(player.batch_shape, ball.batch_shape, kind.shape,
-                                    arg1.shape, arg2.shape,
-                                    *(np.shape(v) for v in vars(ptype).values()))
-    except ValueError as exc:
-        raise ValueError(f"command_effects: shapes do not broadcast: {exc}") from None
+    if _one_batch_axis(player, ball, kind, arg1, arg2, ptype):
+        shape = kind.shape                  # (B,) everywhere: plain indexing gathers
+    else:
+        try:
+            shape = np.broadcast_shapes(player.batch_shape, ball.batch_shape, kind.shape,
+                                        arg1.shape, arg2.shape,
+                                        *(np.shape(v) for v in vars(ptype).values()))
+        except ValueError as exc:
+            raise ValueError(f"command_effects: shapes do not broadcast: {exc}") from None
     work = shape if shape else (1,)
     kinds = np.broadcast_to(kind, work).reshape(-1)
     paccel = np.zeros(work + (2,))
@@ -1051,7 +1100,7 @@ def command_effects(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1
         idx = np.flatnonzero(kinds == k)
         if idx.size == 0:
             continue
-        g = _Gather(idx, work)
+        g = _Take(idx) if len(work) == 1 else _Gather(idx, work)
 
         pbody = g(player.body)
         if k == KIND_DASH:
