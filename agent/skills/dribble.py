@@ -393,8 +393,9 @@ class DribbleSkill:
         rows1, rows2 = _candidates(ARRAYS, s, tc, self.params, sp, pt)
         shape = (tc.n_candidates, n)
         a1, a2 = np.empty(shape), np.empty(shape)
-        for j in range(tc.n_candidates):
+        for j in range(tc.kicks.start):
             a1[j], a2[j] = rows1[j], rows2[j]
+        a1[tc.kicks], a2[tc.kicks] = rows1[-1], rows2[-1]
         pax, pay, bax, bay = (np.zeros(shape) for _ in range(4))
         nbody = np.empty(shape)
         nbody[...] = body
@@ -516,11 +517,13 @@ def _kick_now(xp, x, y, body, bx, by, sp: ServerParams, pt: PlayerType):
 
 def _candidates(xp, s: _Situation, tc: "_TypeConstants", prm: DribbleParams, sp: ServerParams,
                 pt: PlayerType) -> tuple[list, list]:
-    """The candidate commands (arg1, arg2), one entry per candidate in the layout of
-    ``tc.kinds`` (none, 4 dashes, 2 turns, kicks): full and plan power along the body, full
-    power towards the plan's direction and towards the ball (v19 omni-directional dash); turns
-    to both directions; kicks that meet the ball n cycles later (``tc.ahead``),
-    ``catch_distance`` off the body at the plan's ball direction or straight ahead."""
+    """The candidate commands (arg1, arg2) in the layout of ``tc.kinds`` (none, 4 dashes, 2
+    turns, kicks): full and plan power along the body, full power towards the plan's
+    direction and towards the ball (v19 omni-directional dash); turns to both directions;
+    kicks that meet the ball n cycles later (``tc.ahead``), ``catch_distance`` off the body at
+    the plan's ball direction or straight ahead (`_kick_command`). Floats: one entry per
+    candidate; arrays: one entry per none/dash/turn candidate, then the kicks as one (kicks,
+    n) array each."""
     body = s.body
     # where the ball is heading relative to where the player drifts
     rnx, rny = (s.bx + s.bvx) - (s.x + s.vx), (s.by + s.bvy) - (s.y + s.vy)
@@ -533,16 +536,37 @@ def _candidates(xp, s: _Situation, tc: "_TypeConstants", prm: DribbleParams, sp:
     straight = body + 0.0
     dirs = ((xp.cos(ang), xp.sin(ang)), (xp.cos(straight), xp.sin(straight)))
     path = _dash_path(xp, s, dirs[1][0], dirs[1][1], tc, sp, pt)
-    cd, maxpower = prm.catch_distance, sp.maxpower
     rate = xp.maximum(s.kick_rate, 1e-9)
-    for n, scale in zip(tc.kick_ahead, tc.kick_scale):
-        pnx, pny = path[n - 1]
-        for c, sn in dirs:
-            nx = (pnx + cd * c - s.bx) * scale - s.bvx
-            ny = (pny + cd * sn - s.by) * scale - s.bvy
-            a1.append(xp.minimum(xp.sqrt(nx * nx + ny * ny) / rate, maxpower))
-            a2.append(_wrap(xp.arctan2(ny, nx) - body))
+    if xp is FLOATS:                        # candidate by candidate
+        for n, scale in zip(tc.kick_ahead, tc.kick_scale):
+            pnx, pny = path[n - 1]
+            for c, sn in dirs:
+                k1, k2 = _kick_command(xp, pnx, pny, c, sn, scale, s, rate, prm, sp)
+                a1.append(k1)
+                a2.append(k2)
+        return a1, a2
+    # arrays: (N, 1, n) meeting points x (1, 2, n) directions -> (N, 2, n), rows n-major
+    pnx = np.stack([path[n - 1][0] for n in tc.kick_ahead])[:, None]
+    pny = np.stack([path[n - 1][1] for n in tc.kick_ahead])[:, None]
+    c = np.stack([np.broadcast_to(dirs[0][0], body.shape), dirs[1][0]])[None]
+    sn = np.stack([np.broadcast_to(dirs[0][1], body.shape), dirs[1][1]])[None]
+    k1, k2 = _kick_command(xp, pnx, pny, c, sn, tc.kick_scale_col, s, rate, prm, sp)
+    a1.append(k1.reshape(-1, k1.shape[-1]))
+    a2.append(k2.reshape(-1, k2.shape[-1]))
     return a1, a2
+
+
+def _kick_command(xp, pnx, pny, c, sn, scale, s: _Situation, rate, prm: DribbleParams,
+                  sp: ServerParams):
+    """A kick (power, direction relative to the body) that sends the ball to meet the player
+    at (pnx, pny) ``catch_distance`` off it in the direction (c, sn), ``scale`` = the velocity
+    per metre of a ball that travels for the cycles until then; ``rate`` the kick power rate
+    (power capped at maxpower)."""
+    cd = prm.catch_distance
+    nx = (pnx + cd * c - s.bx) * scale - s.bvx
+    ny = (pny + cd * sn - s.by) * scale - s.bvy
+    return (xp.minimum(xp.sqrt(nx * nx + ny * ny) / rate, sp.maxpower),
+            _wrap(xp.arctan2(ny, nx) - s.body))
 
 
 def _dash_path(xp, s: _Situation, cos_body, sin_body, tc: "_TypeConstants", sp: ServerParams,
@@ -670,7 +694,7 @@ def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: tuple, is_kic
         else:
             pending = xp.logical_not(found)         # the cycles up to the first in reach
             new = ok & pending
-            first = xp.where(new, k, first)
+            first = first + new * k                 # set once: at the first in reach
             fx, fy = xp.where(new, rx, fx), xp.where(new, ry, fy)
             off = off | (out & pending)
             danger = danger + d2 * pending
@@ -693,7 +717,9 @@ class _ControlTest:
     ball linear in the cosine (a bound, not the server's exact rate): 1 ahead, side_dash_rate
     abeam, back_dash_rate behind. The rate lies between the least and the greatest of (back,
     side, 1), so far enough from the threshold the answer is known without it (rounding is
-    monotonic); the rate is computed only when some value lies in between."""
+    monotonic): a float outside that band is settled at once (arrays compute the rate for
+    all: cheaper than picking the band out). Without dash reach (k = 0) the rate does not
+    matter."""
 
     def __init__(self, sp: ServerParams, control_radius: float, reach: np.ndarray) -> None:
         self.side, self.back = sp.side_dash_rate, sp.back_dash_rate
@@ -706,14 +732,18 @@ class _ControlTest:
     def ok(self, xp, k: int, dist, rx, ry, cb, sb):
         """The test at cycle k (the ball at (rx, ry) from the player, at distance dist; cos
         and sin of the body), floats or arrays."""
-        ok = dist <= self.sure_in[k]
-        band = xp.logical_not(ok) & (dist <= self.sure_out[k])
-        if xp.any(band):
-            c = (rx * cb + ry * sb) / xp.maximum(dist, 1e-9)
-            side, back = self.side, self.back
-            rate = side + (1 - side) * xp.maximum(c, 0.0) + (back - side) * xp.maximum(-c, 0.0)
-            ok = ok | (band & (dist <= self.radius + self.reach[k] * rate))
-        return ok
+        reach = self.reach[k]
+        if reach == 0.0:
+            return dist <= self.radius
+        if xp is FLOATS:
+            if dist <= self.sure_in[k]:
+                return True
+            if dist > self.sure_out[k]:
+                return False
+        c = (rx * cb + ry * sb) / xp.maximum(dist, 1e-9)
+        side, back = self.side, self.back
+        rate = side + (1 - side) * xp.maximum(c, 0.0) + (back - side) * xp.maximum(-c, 0.0)
+        return dist <= self.radius + reach * rate
 
 
 class _Evaluation(NamedTuple):
@@ -765,7 +795,8 @@ class _TypeConstants:
     kicks: slice
     n_max: int                  # the longest kick ahead (cycles)
     kick_ahead: tuple           # the kicks' cycles ahead, and the velocity needed per metre
-    kick_scale: tuple           # to travel in that many cycles
+    kick_scale: tuple           # to travel in that many cycles (and as an (N, 1, 1) array)
+    kick_scale_col: np.ndarray
     max_acc: float
     ball_drift: tuple           # (K,) distance factors of a free ball, player, obstacle over
     player_drift: tuple         # the K cycles after the next one (0..K-1)
@@ -798,7 +829,7 @@ class _TypeConstants:
             turns=slice(1 + n_dash, 1 + n_dash + n_turn),
             kicks=slice(1 + n_dash + n_turn, len(kind)),
             n_max=int(ns.max()), kick_ahead=tuple(int(v) for v in ns),
-            kick_scale=tuple(scale.tolist()),
+            kick_scale=tuple(scale.tolist()), kick_scale_col=scale[:, None, None],
             max_acc=min(100.0 * pt.dash_power_rate * pt.effort_max, sp.player_accel_max),
             ball_drift=tuple(fb.tolist()), player_drift=tuple(fp.tolist()),
             obstacle_drift=tuple(fo.tolist()), obstacle_reach=tuple(o_reach.tolist()),
