@@ -129,6 +129,12 @@ class PlayerState:
         return np.sqrt(self.vel[..., 0] ** 2 + self.vel[..., 1] ** 2)
 
     def __getitem__(self, idx: Any) -> PlayerState:
+        b = self.body.shape
+        if (self.pos.shape[:-1] == b and self.vel.shape[:-1] == b and self.stamina.shape == b
+                and self.effort.shape == b and self.recovery.shape == b
+                and self.capacity.shape == b):          # every field has the batch shape
+            return _new_player(self.pos[idx], self.vel[idx], self.body[idx], self.stamina[idx],
+                               self.effort[idx], self.recovery[idx], self.capacity[idx])
         shape = self.batch_shape
         kw = {}
         for f in fields(self):
@@ -175,6 +181,8 @@ class BallState:
         return np.sqrt(self.vel[..., 0] ** 2 + self.vel[..., 1] ** 2)
 
     def __getitem__(self, idx: Any) -> BallState:
+        if self.pos.shape == self.vel.shape:
+            return _new_ball(self.pos[idx], self.vel[idx])
         shape = self.batch_shape + (2,)
         return BallState(np.broadcast_to(self.pos, shape)[idx],
                          np.broadcast_to(self.vel, shape)[idx])
@@ -1130,17 +1138,19 @@ def command_effects(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1
 
 
 def ball_trajectory(ball: BallState, n_cycles: int,
-                    sp: ServerParams = DEFAULT_SERVER_PARAMS) -> tuple[_Array, _Array]:
+                    sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                    with_velocity: bool = True) -> tuple[_Array, _Array | None]:
     """Noise-free positions and velocities of a free ball for cycles 1..n_cycles (no kick, no
     collision): pos_k = pos + vel * (1 - decay^k) / (1 - decay), vel_k = vel * decay^k.
-    Returns two arrays of shape (n_cycles, ..., 2)."""
+    Returns two arrays of shape (n_cycles, ..., 2) (the velocities None unless
+    ``with_velocity``)."""
     if int(n_cycles) != n_cycles or n_cycles < 0:
         raise ValueError(
             f"ball_trajectory: n_cycles must be a non-negative integer, got {n_cycles}")
     k = np.arange(1, int(n_cycles) + 1, dtype=float).reshape((-1,) + (1,) * ball.pos.ndim)
     dk = sp.ball_decay ** k
     pos = ball.pos + ball.vel * (1.0 - dk) / (1.0 - sp.ball_decay)
-    return pos, ball.vel * dk
+    return pos, (ball.vel * dk if with_velocity else None)
 
 
 # ----------------------------------------------------------------------------- field

@@ -44,7 +44,7 @@ def intercept(player_pos: np.ndarray, ball: BallState, pt: PlayerType, horizon: 
     """Earliest cycle k (B,) in 1..horizon at which a player at ``player_pos`` (B, 2) can have
     the ball of its free path within its kickable area, and that ball position (B, 2);
     ``horizon`` when it cannot within it (then the ball's position at the horizon)."""
-    bpos, _ = physics.ball_trajectory(ball, horizon, sp)                  # (H, B, 2)
+    bpos, _ = physics.ball_trajectory(ball, horizon, sp, with_velocity=False)   # (H, B, 2)
     reach = reach_table(pt, horizon, sp=sp)[1:]                           # (H,)
     area = pt.player_size + pt.kickable_margin + sp.ball_size
     d = np.hypot(bpos[..., 0] - player_pos[..., 0], bpos[..., 1] - player_pos[..., 1])
