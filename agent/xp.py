@@ -10,8 +10,10 @@ and a batch of 10,000 states needs arrays; one piece of code serves both.
 The two give the same values: Python's math module and numpy's float64 ``cos``, ``sin``,
 ``arctan2``, ``sqrt``, ``fmod`` are libm's on the platforms this project runs on (x86-64
 without AVX-512 SVML; `tests/test_dribble_speedpath.py` checks and otherwise allows 1e-12);
-``minimum``/``maximum`` return the first argument on ties as numpy's do; ``rint`` rounds half to
-even as numpy's does. Avoid ``hypot`` in shared code: ``math.hypot`` is not libm's.
+``minimum``/``maximum`` return the second argument on ties as numpy's do (signed zeros), for
+finite values (the decision checks its inputs); ``rint`` rounds half to even and keeps the
+sign as numpy's does (tested in tests/test_xp.py). Avoid ``hypot`` in shared code:
+``math.hypot`` is not libm's.
 
 Rules for shared code: no in-place writes, no fancy indexing, ``logical_not`` instead of ``~``
 (``~True`` is -2), ``where`` instead of ``if`` on values (``any``/``all`` may guard optional
@@ -54,20 +56,21 @@ def _where(c, a, b):
 
 
 def _minimum(a, b):
-    return a if a <= b else b
+    return a if a < b else b      # numpy's: the second on ties (-0.0 vs 0.0)
 
 
 def _maximum(a, b):
-    return a if a >= b else b
+    return a if a > b else b
 
 
 def _clip(a, lo, hi):
-    a = a if a >= lo else lo
-    return a if a <= hi else hi
+    a = a if a > lo else lo                       # _minimum(_maximum(a, lo), hi)
+    return a if a < hi else hi
 
 
 def _rint(a: float) -> float:
-    return float(round(a))        # round() of a float: half to even, as numpy's rint
+    # round() of a float: half to even, as numpy's rint; the sign kept (rint(-0.4) is -0.0)
+    return math.copysign(float(round(a)), a)
 
 
 def _shape(a) -> tuple:

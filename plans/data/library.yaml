@@ -1692,7 +1692,7 @@ cells:
 - obstacle: [15.0, 0.0]
   metadata:
     cell: 22
-    best_fitness: 0.47602781346446654
+    best_fitness: 0.4760278134644665
     seed_fitness: 0.3629189181432514
   nodes:
   - {x: -12.0, y: -7.0, accel: 0.892875, body_dir: 10.5527, ball_dir: 7.4006}
