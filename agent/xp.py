@@ -47,7 +47,7 @@ ARRAYS = SimpleNamespace(
     name="arrays",
     sqrt=np.sqrt, cos=np.cos, sin=np.sin, arctan2=np.arctan2, fmod=np.fmod,
     where=np.where, minimum=np.minimum, maximum=np.maximum, rint=np.rint,
-    logical_not=np.logical_not, clip=_np_clip, any=_np_any, all=_np_all, shape=np.shape,
+    logical_not=np.logical_not, clip=_np_clip, any=_np_any, all=_np_all,
 )
 
 
@@ -73,14 +73,10 @@ def _rint(a: float) -> float:
     return math.copysign(float(round(a)), a)
 
 
-def _shape(a) -> tuple:
-    return ()
-
-
 #: Python floats and bools (one state).
 FLOATS = SimpleNamespace(
     name="floats",
     sqrt=math.sqrt, cos=math.cos, sin=math.sin, arctan2=math.atan2, fmod=math.fmod,
     where=_where, minimum=_minimum, maximum=_maximum, rint=_rint,
-    logical_not=operator.not_, clip=_clip, any=bool, all=bool, shape=_shape,
+    logical_not=operator.not_, clip=_clip, any=bool, all=bool,
 )
