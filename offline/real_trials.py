@@ -8,11 +8,14 @@ the ball and tackles it) where the simulator would (`offline.simulate.start_arra
 play and reads the exact state every cycle (see_global). Outcomes use the simulator's rules:
 success when dribbler and ball are ``pass_distance`` past the defender along the plan axis with
 the ball within ``control_distance``; lost when the defender has the ball within its kickable
-area or tackles, or the ball leaves the field; otherwise a timeout.
+area or tackles it (see `judge`: a successful tackle sends the ball away within the cycle, so
+the ball's distance the cycle before the tackle marker appears counts), or the ball leaves the
+field; otherwise a timeout.
 """
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -27,6 +30,48 @@ from .simulate import (LOST, LOST_KICK, LOST_OUT, LOST_TACKLE, SUCCESS, TIMEOUT,
                        RolloutResult, StartStates, start_arrays)
 
 DRIBBLERS, DEFENDERS = "Dribblers", "Defenders"
+
+
+class Frame(NamedTuple):
+    """One observed cycle of a trial: ball, dribbler and defender positions (2,) in metres,
+    field frame, and whether the defender shows the tackle marker."""
+
+    ball: np.ndarray
+    dribbler: np.ndarray
+    defender: np.ndarray
+    tackling: bool
+
+    @classmethod
+    def of(cls, ball, dribbler, defender) -> "Frame":
+        """From the trainer's ball and the two players' see_global entries."""
+        return cls(np.array([ball.x, ball.y]), np.array([dribbler.x, dribbler.y]),
+                   np.array([defender.x, defender.y]), "t" in defender.markers)
+
+
+def judge(before: Frame, now: Frame, axis: np.ndarray, config: RolloutConfig,
+          sp=DEFAULT_SERVER_PARAMS, area: float | None = None) -> tuple[int, int] | None:
+    """The outcome after the observed cycle ``now`` (``before`` the one before it), with the
+    simulator's rules: (LOST, LOST_OUT) once the ball is out of the field; (LOST, LOST_KICK)
+    with the ball within the defender's kickable ``area``; (LOST, LOST_TACKLE) when the
+    defender tackles with the ball within tackle_dist of it, seen now or, as a tackle sends the
+    ball away at once, in the cycle before its tackle marker appeared; (SUCCESS, 0) with ball
+    and dribbler ``pass_distance`` past the defender along ``axis`` and the ball within
+    ``control_distance`` of the dribbler; None while undecided."""
+    if area is None:
+        area = DEFAULT_PLAYER_TYPE.player_size + DEFAULT_PLAYER_TYPE.kickable_margin + sp.ball_size
+    b, a, d = now.ball, now.dribbler, now.defender
+    if abs(b[0]) > sp.pitch_half_length + sp.ball_size or \
+            abs(b[1]) > sp.pitch_half_width + sp.ball_size:
+        return LOST, LOST_OUT
+    if np.hypot(*(b - d)) <= area:
+        return LOST, LOST_KICK
+    if now.tackling and (np.hypot(*(b - d)) <= sp.tackle_dist or (
+            not before.tackling and np.hypot(*(before.ball - before.defender)) <= sp.tackle_dist)):
+        return LOST, LOST_TACKLE
+    if ((b - d) @ axis >= config.pass_distance and (a - d) @ axis >= config.pass_distance
+            and np.hypot(*(b - a)) <= config.control_distance):
+        return SUCCESS, 0
+    return None
 
 
 def run_trials(skill: DribbleSkill, obstacles, starts: StartStates, port: int, coach_port: int,
@@ -59,25 +104,15 @@ def run_trials(skill: DribbleSkill, obstacles, starts: StartStates, port: int, c
                     trainer.move_ball(*ball[i], *vel[i])
                     seen = trainer.step(settle_cycles)
                 x0 = np.array([seen.ball.x, seen.ball.y]) @ axis
+                before = Frame.of(seen.ball, find(seen, DRIBBLERS, mu), find(seen, DEFENDERS, du))
                 for t in range(1, config.cycles + 1):
                     seen = trainer.step(1)
-                    a, d, b = find(seen, DRIBBLERS, mu), find(seen, DEFENDERS, du), seen.ball
-                    bp, ap, dp = np.array([b.x, b.y]), np.array([a.x, a.y]), np.array([d.x, d.y])
-                    progress[i] = bp @ axis - x0
-                    if abs(b.x) > sp.pitch_half_length + sp.ball_size or \
-                            abs(b.y) > sp.pitch_half_width + sp.ball_size:
-                        outcome[i], cause[i], cycles[i] = LOST, LOST_OUT, t
-                        break
-                    if np.hypot(*(bp - dp)) <= area:
-                        outcome[i], cause[i], cycles[i] = LOST, LOST_KICK, t
-                        break
-                    if "t" in d.markers and np.hypot(*(bp - dp)) <= sp.tackle_dist:
-                        outcome[i], cause[i], cycles[i] = LOST, LOST_TACKLE, t
-                        break
-                    if ((bp - dp) @ axis >= config.pass_distance
-                            and (ap - dp) @ axis >= config.pass_distance
-                            and np.hypot(*(bp - ap)) <= config.control_distance):
-                        outcome[i], cycles[i] = SUCCESS, t
+                    now = Frame.of(seen.ball, find(seen, DRIBBLERS, mu), find(seen, DEFENDERS, du))
+                    progress[i] = now.ball @ axis - x0
+                    verdict = judge(before, now, axis, config, sp, area)
+                    before = now
+                    if verdict is not None:
+                        outcome[i], cause[i], cycles[i] = verdict[0], verdict[1], t
                         break
             results.append(RolloutResult(outcome, cause, cycles, np.zeros(S), progress))
     finally:

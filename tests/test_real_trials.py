@@ -44,3 +44,32 @@ def test_trials_on_the_real_server(real_server):
     rows = evaluate_real({"library": DribbleSkill()}, [(10.0, 5.0)], 2, "127.0.0.1",
                          real_server.port, real_server.coach_port)
     assert "| library | 2 |" in markdown(rows)
+
+
+def _frame(ball, dribbler, defender, tackling=False):
+    import numpy as np
+    from offline.real_trials import Frame
+    return Frame(np.array(ball, float), np.array(dribbler, float), np.array(defender, float),
+                 tackling)
+
+
+def test_judge_rules():
+    """The per-cycle verdict of a real-server trial, on hand-made frames (axis +x)."""
+    import numpy as np
+    from offline.real_trials import judge
+    from offline.simulate import LOST_KICK, LOST_OUT, LOST_TACKLE
+    axis, cfg = np.array([1.0, 0.0]), RolloutConfig()
+    quiet = _frame((0.0, 0.0), (-0.5, 0.0), (5.0, 0.0))
+    assert judge(quiet, quiet, axis, cfg) is None
+    assert judge(quiet, _frame((0.0, 34.2), (0.0, 33.0), (5.0, 0.0)), axis, cfg) == (LOST, LOST_OUT)
+    assert judge(quiet, _frame((4.5, 0.0), (3.0, 0.0), (5.0, 0.0)), axis, cfg) == (LOST, LOST_KICK)
+    # a tackle seen with the ball still near, and one whose ball already flew away
+    near = _frame((3.5, 0.0), (2.0, 0.0), (5.0, 0.0))
+    assert judge(near, _frame((3.6, 0.0), (2.1, 0.0), (5.0, 0.0), True), axis, cfg) == (LOST, LOST_TACKLE)
+    assert judge(near, _frame((-1.0, 0.0), (2.1, 0.0), (5.0, 0.0), True), axis, cfg) == (LOST, LOST_TACKLE)
+    # the marker of an earlier (failed) tackle with the ball far: no verdict
+    far = _frame((0.0, 0.0), (-0.5, 0.0), (5.0, 0.0), True)
+    assert judge(far, far, axis, cfg) is None
+    # past the defender by 2 m with the ball under control
+    assert judge(quiet, _frame((7.5, 0.0), (7.2, 0.0), (5.0, 0.0)), axis, cfg) == (SUCCESS, 0)
+    assert judge(quiet, _frame((7.5, 0.0), (4.0, 0.0), (5.0, 0.0)), axis, cfg) is None
