@@ -259,26 +259,32 @@ def test_single_point_weights_and_query_equal_the_batch(method, setup):
 
 # ------------------------------------------------- one logic: floats (decide) = arrays (batch)
 
-def test_float_costs_equal_the_batch_costs_for_every_candidate(setup):
-    """`decide` runs the batch's functions on Python floats (agent.xp.FLOATS): without
-    pruning, every candidate's command arguments and cost equal the batch's, value for value
-    (not only the chosen one), on varied states and player types."""
-    from agent.xp import FLOATS
+def float_evaluations(skill, states):
+    """For each state the float path serves: (state, player type, candidate arg1, arg2, and
+    the costs without and with pruning) from `decide`'s own functions."""
     from agent.skills.dribble import _candidates
-    params, _, lib, _, _ = setup
-    skill = DribbleSkill(lib, params)
-    rng = np.random.default_rng(21)
-    types = TRANSCRIPT_PLAYER_TYPES[1:6]
-    states = random_dribble_states(300, rng, types)
-    checked = 0
+    from agent.xp import FLOATS
     for st in states:
         pt = st.player_type or skill.player_type
         s = skill._situation_one(st, pt)
         if s is None:
             continue
         tc = skill._constants(pt)
-        a1, a2 = _candidates(FLOATS, s, tc, params, skill.server, pt)
-        costs = skill._evaluate_one(s, a1, a2, tc, pt, prune=False)
+        a1, a2 = _candidates(FLOATS, s, tc, skill.params, skill.server, pt)
+        yield (st, pt, a1, a2, skill._evaluate_one(s, a1, a2, tc, pt, prune=False),
+               skill._evaluate_one(s, a1, a2, tc, pt, prune=True))
+
+
+def test_float_costs_equal_the_batch_costs_for_every_candidate(setup):
+    """`decide` runs the batch's functions on Python floats (agent.xp.FLOATS): without
+    pruning, every candidate's command arguments and cost equal the batch's, value for value
+    (not only the chosen one), on varied states and player types."""
+    params, _, lib, _, _ = setup
+    skill = DribbleSkill(lib, params)
+    rng = np.random.default_rng(21)
+    checked = 0
+    for st, pt, a1, a2, costs, _ in float_evaluations(
+            skill, random_dribble_states(300, rng, TRANSCRIPT_PLAYER_TYPES[1:6])):
         ev = skill._evaluate(DribbleBatch.of([st]), None, None, pt, None)
         assert bitwise_equal(a1, ev.arg1[:, 0]) and bitwise_equal(a2, ev.arg2[:, 0])
         assert bitwise_equal(costs, ev.cost[:, 0])
@@ -289,22 +295,13 @@ def test_float_costs_equal_the_batch_costs_for_every_candidate(setup):
 def test_pruning_keeps_the_argmin(setup):
     """Branch and bound in `decide` (candidates scored in the order of a lower bound, the
     rest skipped once the bound exceeds the best) picks the candidate full scoring picks."""
-    from agent.xp import FLOATS
-    from agent.skills.dribble import _candidates
     params, seed_lib, lib, _, _ = setup
     rng = np.random.default_rng(22)
     pruned_some = 0
     for library in (seed_lib, lib):
         skill = DribbleSkill(library, params)
-        for st in random_dribble_states(400, rng, TRANSCRIPT_PLAYER_TYPES[:4]):
-            pt = st.player_type or skill.player_type
-            s = skill._situation_one(st, pt)
-            if s is None:
-                continue
-            tc = skill._constants(pt)
-            a1, a2 = _candidates(FLOATS, s, tc, params, skill.server, pt)
-            full = skill._evaluate_one(s, a1, a2, tc, pt, prune=False)
-            fast = skill._evaluate_one(s, a1, a2, tc, pt, prune=True)
+        for *_, full, fast in float_evaluations(
+                skill, random_dribble_states(400, rng, TRANSCRIPT_PLAYER_TYPES[:4])):
             assert fast.index(min(fast)) == full.index(min(full))
             assert min(fast) == min(full)
             pruned_some += any(math.isinf(c) for c in fast)
