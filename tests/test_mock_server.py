@@ -879,3 +879,35 @@ def test_noise_is_off_by_default_and_seeded_when_on():
     assert run(False, 7) == exact
     assert run(True, 3) == run(True, 3) != exact
     assert run(True, 3) != run(True, 4)
+
+
+def test_manual_step_returns_after_the_think_phase():
+    """In synch mode ``step()`` returns once every player has answered the cycle's think (its
+    commands are queued for the next cycle), not as soon as the cycle has begun: a player that
+    takes 0.3 s to decide is waited for. (Returning early let a test move players while their
+    last command was still on its way, and the duel tests' starts differed from run to run.)"""
+    import plans
+    from agent.behaviours import Brain
+    from agent.player import PlayerThread
+    from agent.skills.dribble import DribbleSkill
+
+    decided = []
+
+    class SlowBrain(Brain):
+        def decide(self, world):
+            time.sleep(0.3)
+            decided.append(world.time)
+            return super().decide(world)
+
+    with MockServer(manual=True) as m:
+        p = PlayerThread("Slow", m.player_port, brain=SlowBrain(DribbleSkill(plans.seed_plan())))
+        try:
+            m.wait_for_players(1)
+            m.step(1)          # the first cycle: the player learns it is in synch mode
+            assert decided
+            for _ in range(3):
+                n = len(decided)
+                m.step(1)
+                assert len(decided) == n + 1
+        finally:
+            p.stop()

@@ -205,6 +205,7 @@ class MockServer:
         self.log: list[tuple[int, str, str, str]] = []  # (time, "send"|"recv", client, text)
         self.missed_cycles = 0
         self.cycles = 0
+        self._finished = 0      # cycles whose think phase is over too (synch mode)
         self._lock = threading.RLock()
         self._cycle_done = threading.Condition(self._lock)
         self._requested = 0
@@ -320,16 +321,20 @@ class MockServer:
             raise RuntimeError("MockServer.step: the server is not started")
         deadline = _time.monotonic() + timeout
         with self._cycle_done:
-            target = self.cycles + n
+            # synch mode: a cycle is done when its think phase is over (every player has sent
+            # its commands and done), not when it has merely started
+            def count() -> int:
+                return self._finished if self.synch else self.cycles
+            target = count() + n
             if self.manual:
                 self._requested += n
                 self._cycle_done.notify_all()
-            while self.cycles < target:
+            while count() < target:
                 if self._error is not None:
                     raise RuntimeError("MockServer thread failed") from self._error
                 left = deadline - _time.monotonic()
                 if left <= 0 or self._stop.is_set():
-                    raise TimeoutError(f"MockServer.step: {target - self.cycles} of {n} cycles "
+                    raise TimeoutError(f"MockServer.step: {target - count()} of {n} cycles "
                                        f"not done within {timeout} s")
                 self._cycle_done.wait(min(left, 0.1))
         return self.snapshot()
@@ -463,6 +468,7 @@ class MockServer:
             self._cycle_phase()
             self._think_phase()
             with self._cycle_done:
+                self._finished += 1
                 self._cycle_done.notify_all()
             if self.world.time <= 0 and self.before_kickoff_sleep > 0:
                 self._poll(self.before_kickoff_sleep)
