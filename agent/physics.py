@@ -645,7 +645,7 @@ def _collisions(xs, ys, vxs, vys, sizes, rng):
             ys[k] = np.where(hit, sy[k] / c, ys[k])
             collided[k] |= hit
     for k in range(m):
-        f = np.where(collided[k], -0.1, 1.0)  # MPObject::updateCollisionVel
+        f = np.where(collided[k], COLLISION_VEL, 1.0)  # MPObject::updateCollisionVel
         vxs[k] = vxs[k] * f
         vys[k] = vys[k] * f
 
@@ -944,7 +944,7 @@ def _collide_ball_player(bx, by, bvx, bvy, px, py, pvx, pvy, limit, xp=ARRAYS):
     positions are simply replaced."""
     collided = False
     for _ in range(10):  # max_loop
-        col = (bx - px) ** 2 + (by - py) ** 2 < limit * limit
+        col = _overlap(bx, by, px, py, limit)
         if not xp.any(col):
             break
         pax, pay, pbx, pby = _collision_pos(bx, by, px, py, 0.5 * limit, None, xp)
@@ -952,9 +952,22 @@ def _collide_ball_player(bx, by, bvx, bvy, px, py, pvx, pvy, limit, xp=ARRAYS):
         px, py = xp.where(col, pbx, px), xp.where(col, pby, py)
         collided = collided | col
     if xp.any(collided):  # MPObject::updateCollisionVel
-        bvx, bvy = xp.where(collided, bvx * -0.1, bvx), xp.where(collided, bvy * -0.1, bvy)
-        pvx, pvy = xp.where(collided, pvx * -0.1, pvx), xp.where(collided, pvy * -0.1, pvy)
+        f = COLLISION_VEL
+        bvx, bvy = xp.where(collided, bvx * f, bvx), xp.where(collided, bvy * f, bvy)
+        pvx, pvy = xp.where(collided, pvx * f, pvx), xp.where(collided, pvy * f, pvy)
     return bx, by, bvx, bvy, px, py, pvx, pvy
+
+
+#: ``MPObject::updateCollisionVel``: an object that collided in a cycle keeps this factor of
+#: its velocity (every overlapping ball-player pair collides: with one player, exactly the
+#: pair that overlaps after the moves, `_overlap`).
+COLLISION_VEL = -0.1
+
+
+def _overlap(bx, by, px, py, limit):
+    """Whether ball and player overlap (``limit`` = ball_size + player_size): the collision
+    test of ``Stadium::collisions``."""
+    return (bx - px) ** 2 + (by - py) ** 2 < limit * limit
 
 
 def _ball_player_collision(bx, by, bvx, bvy, px, py, pvx, pvy, limit, xp=ARRAYS):
@@ -963,7 +976,7 @@ def _ball_player_collision(bx, by, bvx, bvy, px, py, pvx, pvy, limit, xp=ARRAYS)
     resolved by ``_collide_ball_player``. ``limit`` = ball_size + player_size. Arrays
     (``xp`` = ARRAYS) must all have one shape and are modified in place (the collision is
     computed on the overlapping elements only)."""
-    hit = (bx - px) ** 2 + (by - py) ** 2 < limit * limit
+    hit = _overlap(bx, by, px, py, limit)
     if not xp.any(hit):
         return bx, by, bvx, bvy, px, py, pvx, pvy
     values = (bx, by, bvx, bvy, px, py, pvx, pvy)

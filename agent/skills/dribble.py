@@ -19,7 +19,7 @@ Importable by a team code base; it opens no socket. Each cycle (Section IV of th
 
 `decide_batch` does this for B states at once (the offline simulator uses it); `decide` does it
 for one state. Both run the same functions (`_candidates`, `_dash_effect`, `_turn_effect`,
-`_kick_effect`, `_inc_player`, `_inc_ball`, `_move`, `_plan_cost`, `_ball_path`,
+`_kick_effect`, `_inc_player`, `_inc_ball`, `_move`, `_plan_cost`, `_ball_cycle`,
 `_control_cost`, and the physics cores they call), written once against an
 `agent.xp` namespace: numpy arrays (C candidates x B states) for a batch, Python floats (one
 candidate at a time) for one state, where numpy's per-call cost would dominate. The drivers
@@ -217,20 +217,22 @@ class DribbleSkill:
                 lower.append(kick_body - reward)
                 continue
             if kind == KIND_DASH:
+                # the plan terms need only the velocity; the collision's positions may wait
                 player = _inc_player(FLOATS, s, *_dash_effect(FLOATS, s, a1[j], a2[j], sp, pt),
                                      sp, pt)
-                nxt = _move(FLOATS, player, free, sp, pt)
+                nexts.append(player)
+                c = _plan_cost(FLOATS, s, *_velocity_after(FLOATS, player, free, sp, pt), nbody,
+                               tc, prm, pt)
             else:
-                nxt = still
                 if kind == KIND_TURN:
                     nbody = _turn_effect(FLOATS, s, a1[j], sp, pt)
-            nexts.append(nxt)
+                nexts.append(still)
+                c = _plan_cost(FLOATS, s, still[2], still[3], nbody, tc, prm, pt)
             bodies.append(nbody)
-            c = _plan_cost(FLOATS, s, nxt, nbody, tc, prm, pt)
             plan.append(c)
             lower.append(c - reward + (prm.lost_cost if kind == KIND_KICK else 0.0))
         order = sorted(range(len(plan)), key=lower.__getitem__) if prune else range(len(plan))
-        free_path = None
+        free_path: list = []                  # the free ball's cycles, shared, as computed
         best = math.inf
         costs = [math.inf] * len(plan)
         for j in order:
@@ -241,17 +243,14 @@ class DribbleSkill:
             if nxt is None:                            # a kick (the ball kickable)
                 ball = _inc_ball(FLOATS, s, *_kick_effect(FLOATS, s, a1[j], a2[j], sp, pt), sp)
                 nxt = _move(FLOATS, drift, ball, sp, pt)
-                plan[j] = _plan_cost(FLOATS, s, nxt, s.body, tc, prm, pt)
+                plan[j] = _plan_cost(FLOATS, s, nxt[2], nxt[3], s.body, tc, prm, pt)
                 if prune and plan[j] - reward > margin:
                     continue
-            if nxt[4:] == free:
-                if free_path is None:
-                    free_path = _ball_path(FLOATS, free, s, tc, sp)
-                path = free_path
-            else:
-                path = _ball_path(FLOATS, nxt[4:], s, tc, sp)
+            elif len(nxt) == 4:                        # a dash: the moved player, not resolved
+                nxt = _move(FLOATS, nxt, free, sp, pt)
+            path = free_path if nxt[4:] == free else []
             cost = costs[j] = _control_cost(FLOATS, s, nxt, bodies[j], path,
-                                            tc.kinds[j] == KIND_KICK, plan[j], tc, prm)
+                                            tc.kinds[j] == KIND_KICK, plan[j], tc, prm, sp)
             best = cost if cost < best else best
         return costs
 
@@ -405,9 +404,8 @@ class DribbleSkill:
         bax[k], bay[k] = _kick_effect(ARRAYS, s, a1[k], a2[k], sp, pt)
         nxt = _move(ARRAYS, _inc_player(ARRAYS, s, pax, pay, sp, pt),
                     _inc_ball(ARRAYS, s, bax, bay, sp), sp, pt)
-        cost = _plan_cost(ARRAYS, s, nxt, nbody, tc, self.params, pt)
-        path = _ball_path(ARRAYS, nxt[4:], s, tc, sp)
-        cost = _control_cost(ARRAYS, s, nxt, nbody, path, tc.is_kick_col, cost, tc, self.params)
+        cost = _plan_cost(ARRAYS, s, nxt[2], nxt[3], nbody, tc, self.params, pt)
+        cost = _control_cost(ARRAYS, s, nxt, nbody, [], tc.is_kick_col, cost, tc, self.params, sp)
         return _Evaluation(tc, a1, a2, nxt, cost)
 
     # ------------------------------------------------------------------ constants
@@ -637,28 +635,36 @@ def _move(xp, player: tuple, ball: tuple, sp: ServerParams, pt: PlayerType) -> t
     return px, py, vx, vy, bx, by, bvx, bvy
 
 
-def _ball_path(xp, ball: tuple, s: _Situation, tc: "_TypeConstants", sp: ServerParams) -> tuple:
-    """The free ball from its next state ``ball`` (x, y, vx, vy) over the K cycles after the
-    next one: per cycle (x, y, out of the field, the obstacle's reach into it squared)."""
+def _velocity_after(xp, player: tuple, ball: tuple, sp: ServerParams, pt: PlayerType) -> tuple:
+    """The player's velocity at the end of the cycle, as `_move` leaves it, without resolving
+    the positions: times ``physics.COLLISION_VEL`` where it overlaps the ball."""
+    hit = physics._overlap(ball[0], ball[1], player[0], player[1], sp.ball_size + pt.player_size)
+    f = physics.COLLISION_VEL
+    return xp.where(hit, player[2] * f, player[2]), xp.where(hit, player[3] * f, player[3])
+
+
+def _ball_cycle(xp, ball: tuple, k: int, s: _Situation, tc: "_TypeConstants",
+                sp: ServerParams) -> tuple:
+    """The free ball from its next state ``ball`` (x, y, vx, vy), k of the K cycles after the
+    next one: (x, y, out of the field, the obstacle's reach into it squared)."""
     bx, by, bvx, bvy = ball
-    hl, hw = sp.pitch_half_length, sp.pitch_half_width
-    path = []
-    for f, r, (okx, oky) in zip(tc.ball_drift, tc.obstacle_reach, s.obstacle_path):
-        bkx, bky = bx + bvx * f, by + bvy * f
-        dx, dy = bkx - okx, bky - oky
-        intrude = xp.maximum(r - xp.sqrt(dx * dx + dy * dy), 0.0)
-        path.append((bkx, bky, (abs(bkx) > hl) | (abs(bky) > hw), intrude * intrude))
-    return tuple(path)
+    f = tc.ball_drift[k]
+    okx, oky = s.obstacle_path[k]
+    bkx, bky = bx + bvx * f, by + bvy * f
+    dx, dy = bkx - okx, bky - oky
+    intrude = xp.maximum(tc.obstacle_reach[k] - xp.sqrt(dx * dx + dy * dy), 0.0)
+    out = (abs(bkx) > sp.pitch_half_length) | (abs(bky) > sp.pitch_half_width)
+    return bkx, bky, out, intrude * intrude
 
 
-def _plan_cost(xp, s: _Situation, nxt: tuple, nbody, tc: "_TypeConstants", prm: DribbleParams,
+def _plan_cost(xp, s: _Situation, nvx, nvy, nbody, tc: "_TypeConstants", prm: DribbleParams,
                pt: PlayerType):
     """The plan terms of a candidate's cost (lower is better): body direction error
-    (`_body_cost`) and acceleration error of its predicted next state ``nxt`` (`_move`) and
-    body ``nbody``."""
+    (`_body_cost`) and acceleration error of its predicted next velocity (nvx, nvy) (`_move`,
+    or `_velocity_after`) and body ``nbody``."""
     pd = pt.player_decay
-    gx = nxt[2] / pd - s.vx - s.want_x
-    gy = nxt[3] / pd - s.vy - s.want_y
+    gx = nvx / pd - s.vx - s.want_x
+    gy = nvy / pd - s.vy - s.want_y
     return _body_cost(s, nbody, prm) + (gx * gx + gy * gy) / tc.max_acc ** 2
 
 
@@ -669,10 +675,12 @@ def _body_cost(s: _Situation, nbody, prm: DribbleParams):
     return e_body * e_body
 
 
-def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: tuple, is_kick, cost,
-                  tc: "_TypeConstants", prm: DribbleParams):
+def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: list, is_kick, cost,
+                  tc: "_TypeConstants", prm: DribbleParams, sp: ServerParams):
     """A candidate's whole cost: its plan terms ``cost`` (`_plan_cost`) plus the control terms
-    of its predicted next state ``nxt``, body ``nbody`` and ball path (`_ball_path`).
+    of its predicted next state ``nxt`` and body ``nbody``. ``ball_path``: the cycles of its
+    free ball (`_ball_cycle`) computed so far, extended here as the loop needs them
+    (candidates with the same ball share one list).
 
     Control, a hard constraint: the first of the K cycles after the next one at which the ball
     is within reach (drift + dash bound, `_ControlTest`), none: lost; the ball out of the field
@@ -684,7 +692,10 @@ def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: tuple, is_kic
     npx, npy, nvx, nvy = nxt[:4]
     cb, sb = xp.cos(nbody), xp.sin(nbody)
     test, fp = s.control, tc.player_drift
-    for k, (bkx, bky, out, d2) in enumerate(ball_path):
+    for k in range(len(fp)):
+        if k == len(ball_path):
+            ball_path.append(_ball_cycle(xp, nxt[4:], k, s, tc, sp))
+        bkx, bky, out, d2 = ball_path[k]
         rx, ry = bkx - (npx + nvx * fp[k]), bky - (npy + nvy * fp[k])
         ok = test.ok(xp, k, xp.sqrt(rx * rx + ry * ry), rx, ry, cb, sb)
         if k == 0:

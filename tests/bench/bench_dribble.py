@@ -1,7 +1,8 @@
 """Benchmarks of the physics model and the dribble skill. Run: python tests/bench/bench_dribble.py
 
-Targets: `decide` for one state median < 200 us, p99 < 1 ms; `decide_batch` for 10,000 states
-< 100 ms; a physics step for 10,000 states < 5 ms.
+Targets: `decide` for one state median < 200 us, p99 < 1 ms (measured on random states and on
+states of a dribble in progress); `decide_batch` for 10,000 states < 100 ms; a physics step for
+10,000 states < 5 ms.
 """
 from __future__ import annotations
 
@@ -28,12 +29,30 @@ def states(n: int, rng: np.random.Generator) -> list[DribbleState]:
     return out
 
 
+def dribbling_states(n: int, rng: np.random.Generator) -> list[DribbleState]:
+    """States of a dribble in progress: ball 0.4-0.8 m ahead within 30 deg of the body, the
+    body within 30 deg of +x, moving along it at 0.1-0.6 m/cycle, the obstacle 3-10 m ahead.
+    Harder for `decide` than `states`: the candidates' costs lie close together, so branch and
+    bound skips fewer of them."""
+    out = []
+    for _ in range(n):
+        me, body = rng.uniform([-40, -25], [40, 25]), rng.uniform(-0.5, 0.5)
+        a = body + rng.uniform(-0.5, 0.5)
+        ball = me + rng.uniform(0.4, 0.8) * np.array([np.cos(a), np.sin(a)])
+        v = rng.uniform(0.1, 0.6) * np.array([np.cos(body), np.sin(body)])
+        out.append(DribbleState(me, v, body, 8000.0, ball, v * 0.8, me + rng.uniform([3, -4], [10, 4]),
+                                rng.uniform(-0.3, 0.3, 2)))
+    return out
+
+
 def main() -> None:
     rng = np.random.default_rng(0)
     skill = DribbleSkill()
     one = states(200, rng)
     it = iter(range(10 ** 9))
     report("decide, 1 state", measure(lambda: skill.decide(one[next(it) % 200]), 2000), 200)
+    live = dribbling_states(200, np.random.default_rng(1))
+    report("decide, 1 dribbling state", measure(lambda: skill.decide(live[next(it) % 200]), 2000), 200)
     big = DribbleBatch.of(states(10_000, rng))
     report("decide_batch, 10,000 states", measure(lambda: skill.decide_batch(big), 10, 2), 100_000, "ms")
     p = PlayerState.create(big.self_pos, big.self_vel, big.body_dir, big.stamina)
