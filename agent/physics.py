@@ -309,10 +309,18 @@ def dash_accel(player: PlayerState, power: _ArrayLike, direction: _ArrayLike,
     |accel| = |effort * power * dir_rate * dash_power_rate| along body + dir (reversed for a
     backward dash); stamina -= consumed (>= 0). No effect when consumed < 1e-5. The cap by
     player_accel_max is applied in ``step`` (``MPObject::_inc``). ``direction`` radians."""
-    p, d = normalize_dash(power, direction, sp)
-    ax, ay, stamina = _dash_xy(player.body, player.stamina, player.effort, p, d,
-                               ptype.extra_stamina, ptype.dash_power_rate, sp)
+    ax, ay, stamina = _dash(player.body, player.stamina, player.effort,
+                            np.asarray(power, dtype=float), np.asarray(direction, dtype=float),
+                            ptype.extra_stamina, ptype.dash_power_rate, sp)
     return DashEffect(_xy(ax, ay), stamina)
+
+
+def _dash(body, stamina, effort, power, direction, extra_stamina, dash_power_rate, sp,
+          xp=ARRAYS):
+    """``(dash power dir)`` as the server applies it, on raw arguments: `_normalize_dash`
+    then `_dash_xy` (accel x, accel y, new stamina)."""
+    p, d = _normalize_dash(power, direction, sp, xp)
+    return _dash_xy(body, stamina, effort, p, d, extra_stamina, dash_power_rate, sp, xp)
 
 
 def _dash_xy(body, stamina, effort, p, d, extra_stamina, dash_power_rate, sp, xp=ARRAYS):
@@ -344,6 +352,20 @@ def turn_angle(moment: _ArrayLike, speed: _ArrayLike,
     divided by 1 + inertia_moment * speed (speed = |vel| at command time, m/cycle)."""
     m = np.clip(np.asarray(moment, dtype=float), sp.minmoment, sp.maxmoment)
     return _turn(m, np.asarray(speed, dtype=float), ptype.inertia_moment, sp, rng)
+
+
+def _turned_body(body, vx, vy, moment, inertia_moment, sp, rng=None, xp=ARRAYS):
+    """The body direction after ``(turn moment)`` (``Player::turn``) for a player moving at
+    (vx, vy): the moment clipped to [minmoment, maxmoment], `_turn`, normalised."""
+    m = xp.clip(moment, sp.minmoment, sp.maxmoment)
+    return _normalize_angle(body + _turn(m, xp.sqrt(vx * vx + vy * vy), inertia_moment, sp, rng),
+                            xp)
+
+
+def _kick_args(power, direction, sp, xp=ARRAYS):
+    """``(kick power dir)``'s arguments as ``Player::kick`` clips them: power to [minpower,
+    maxpower], direction (radians) to [minmoment, maxmoment]."""
+    return xp.clip(power, sp.minpower, sp.maxpower), xp.clip(direction, sp.minmoment, sp.maxmoment)
 
 
 def _turn(moment, speed, inertia_moment, sp, rng):
@@ -402,8 +424,8 @@ def kick_accel(player: PlayerState, ball: BallState, power: _ArrayLike, directio
     direction (pos_rate = 0.5 + 0.25 * (dir_diff/pi + dist_ball/kickable_margin),
     speed_rate = 0.5 + 0.5 * |ball vel| / (ball_speed_max * ball_decay)). Zero when the ball
     is not kickable. ball_accel_max and ball_speed_max are applied in ``step``."""
-    power = np.clip(np.asarray(power, dtype=float), sp.minpower, sp.maxpower)
-    direction = np.clip(np.asarray(direction, dtype=float), sp.minmoment, sp.maxmoment)
+    power, direction = _kick_args(np.asarray(power, dtype=float),
+                                  np.asarray(direction, dtype=float), sp)
     ax, ay = _kick_xy(player.pos[..., 0], player.pos[..., 1], player.body, ball.pos[..., 0],
                       ball.pos[..., 1], ball.vel[..., 0], ball.vel[..., 1], power, direction,
                       ptype.player_size, ptype.kickable_margin, ptype.kick_power_rate,
@@ -1019,22 +1041,17 @@ def _apply_commands_noiseless(player: PlayerState, ball: BallState, kind: _Array
 
         pbody = c(player.body)
         if k == KIND_DASH:
-            p, d = normalize_dash(c(arg1), c(arg2), sp)
-            dx, dy, st = _dash_xy(pbody, c(player.stamina), c(player.effort), p, d,
-                                  f(ptype.extra_stamina, dtype=float),
-                                  f(ptype.dash_power_rate, dtype=float), sp)
+            dx, dy, st = _dash(pbody, c(player.stamina), c(player.effort), c(arg1), c(arg2),
+                               f(ptype.extra_stamina, dtype=float),
+                               f(ptype.dash_power_rate, dtype=float), sp)
             _put(pax, cols, ax, dx)
             _put(pay, cols, ax, dy)
             _put(stamina, cols, ax, st)
         elif k == KIND_TURN:
-            vx, vy = c(pvx), c(pvy)
-            moment = np.clip(c(arg1), sp.minmoment, sp.maxmoment)
-            turn = _turn(moment, np.sqrt(vx * vx + vy * vy), f(ptype.inertia_moment, dtype=float),
-                         sp, None)
-            _put(body, cols, ax, normalize_angle(pbody + turn))
+            _put(body, cols, ax, _turned_body(pbody, c(pvx), c(pvy), c(arg1),
+                                              f(ptype.inertia_moment, dtype=float), sp))
         else:
-            power = np.clip(c(arg1), sp.minpower, sp.maxpower)
-            direction = np.clip(c(arg2), sp.minmoment, sp.maxmoment)
+            power, direction = _kick_args(c(arg1), c(arg2), sp)
             kx, ky = _kick_xy(c(ppx), c(ppy), pbody, c(bpx), c(bpy), c(bvx), c(bvy), power,
                               direction, f(ptype.player_size, dtype=float),
                               f(ptype.kickable_margin, dtype=float),
@@ -1125,18 +1142,14 @@ def command_effects(player: PlayerState, ball: BallState, kind: _ArrayLike, arg1
 
         pbody = g(player.body)
         if k == KIND_DASH:
-            p, d = normalize_dash(g(arg1), g(arg2), sp)
-            ax, ay, st = _dash_xy(pbody, g(player.stamina), g(player.effort), p, d,
-                                  g(ptype.extra_stamina), g(ptype.dash_power_rate), sp)
+            ax, ay, st = _dash(pbody, g(player.stamina), g(player.effort), g(arg1), g(arg2),
+                               g(ptype.extra_stamina), g(ptype.dash_power_rate), sp)
             flat_pacc[idx, 0], flat_pacc[idx, 1], flat_stamina[idx] = ax, ay, st
         elif k == KIND_TURN:
-            vx, vy = g(player.vel[..., 0]), g(player.vel[..., 1])
-            moment = np.clip(g(arg1), sp.minmoment, sp.maxmoment)
-            turn = _turn(moment, np.sqrt(vx * vx + vy * vy), g(ptype.inertia_moment), sp, rng)
-            flat_body[idx] = normalize_angle(pbody + turn)
+            flat_body[idx] = _turned_body(pbody, g(player.vel[..., 0]), g(player.vel[..., 1]),
+                                          g(arg1), g(ptype.inertia_moment), sp, rng)
         else:
-            power = np.clip(g(arg1), sp.minpower, sp.maxpower)
-            direction = np.clip(g(arg2), sp.minmoment, sp.maxmoment)
+            power, direction = _kick_args(g(arg1), g(arg2), sp)
             ax, ay = _kick_xy(g(player.pos[..., 0]), g(player.pos[..., 1]), pbody,
                               g(ball.pos[..., 0]), g(ball.pos[..., 1]), g(ball.vel[..., 0]),
                               g(ball.vel[..., 1]), power, direction, g(ptype.player_size),

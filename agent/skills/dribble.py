@@ -9,9 +9,9 @@ Importable by a team code base; it opens no socket. Each cycle (Section IV of th
    plan's body direction, to the ball) and kicks that put the ball where the plan wants it
    relative to the body when the dribbler, dashing as the plan asks, meets it again 1..N cycles
    later ("kick ahead, then dash");
-3. predict the next state of every candidate with the rcssserver physics model
-   (`agent.physics.apply_commands`) and score it against the plan: body direction error,
-   acceleration error, ball direction at the next touch; a kick earns a tempo reward per cycle
+3. predict the next state of every candidate with the rcssserver physics model (the cores of
+   `agent.physics`, combined as `agent.physics.apply_commands` combines them) and score it
+   against the plan: body direction error, acceleration error, ball direction at the next touch; a kick earns a tempo reward per cycle
    the ball runs ahead; control is a hard constraint (the ball must be kickable again within
    ``control_cycles``, judged by a reachability bound, and stay in the field), danger a soft
    one (the obstacle's reach to the ball before the next touch);
@@ -591,25 +591,21 @@ def _dash_path(xp, s: _Situation, cos_body, sin_body, tc: "_TypeConstants", sp: 
 
 def _dash_effect(xp, s: _Situation, power, direction, sp: ServerParams, pt: PlayerType):
     """A dash's acceleration (x, y) (`physics.dash_accel`)."""
-    p, d = physics._normalize_dash(power, direction, sp, xp)
-    ax, ay, _ = physics._dash_xy(s.body, s.stamina, s.effort, p, d, pt.extra_stamina,
-                                 pt.dash_power_rate, sp, xp)
+    ax, ay, _ = physics._dash(s.body, s.stamina, s.effort, power, direction, pt.extra_stamina,
+                              pt.dash_power_rate, sp, xp)
     return ax, ay
 
 
 def _turn_effect(xp, s: _Situation, moment, sp: ServerParams, pt: PlayerType):
     """The body direction after a turn (`physics.turn_angle`, noise off)."""
-    m = xp.clip(moment, sp.minmoment, sp.maxmoment)
-    turn = physics._turn(m, xp.sqrt(s.vx * s.vx + s.vy * s.vy), pt.inertia_moment, sp, None)
-    return physics._normalize_angle(s.body + turn, xp)
+    return physics._turned_body(s.body, s.vx, s.vy, moment, pt.inertia_moment, sp, None, xp)
 
 
 def _kick_effect(xp, s: _Situation, power, direction, sp: ServerParams, pt: PlayerType):
-    """A kick's ball acceleration (x, y) (`physics.kick_accel`, noise off)."""
-    power = xp.clip(power, sp.minpower, sp.maxpower)
-    direction = xp.clip(direction, sp.minmoment, sp.maxmoment)
-    return physics._kick_push(power, direction, s.body, s.can_kick, s.kick_factor,
-                              pt.kick_power_rate, xp)
+    """A kick's ball acceleration (x, y) (`physics.kick_accel`, noise off; the kick's geometry
+    is the situation's, computed once)."""
+    return physics._kick_push(*physics._kick_args(power, direction, sp, xp), s.body, s.can_kick,
+                              s.kick_factor, pt.kick_power_rate, xp)
 
 
 def _inc_ball(xp, s: _Situation, bax, bay, sp: ServerParams) -> tuple:
