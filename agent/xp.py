@@ -44,7 +44,6 @@ def _np_all(a) -> bool:
 
 #: numpy: arrays of any shape (and numpy scalars).
 ARRAYS = SimpleNamespace(
-    name="arrays",
     sqrt=np.sqrt, cos=np.cos, sin=np.sin, arctan2=np.arctan2, fmod=np.fmod,
     where=np.where, minimum=np.minimum, maximum=np.maximum, rint=np.rint,
     logical_not=np.logical_not, clip=_np_clip, any=_np_any, all=_np_all,
@@ -75,7 +74,6 @@ def _rint(a: float) -> float:
 
 #: Python floats and bools (one state).
 FLOATS = SimpleNamespace(
-    name="floats",
     sqrt=math.sqrt, cos=math.cos, sin=math.sin, arctan2=math.atan2, fmod=math.fmod,
     where=_where, minimum=_minimum, maximum=_maximum, rint=_rint,
     logical_not=operator.not_, clip=_clip, any=bool, all=bool,

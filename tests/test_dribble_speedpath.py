@@ -266,10 +266,10 @@ def float_evaluations(skill, states):
     from agent.xp import FLOATS
     for st in states:
         pt = st.player_type or skill.player_type
-        s = skill._situation_one(st, pt)
+        tc = skill._constants(pt)
+        s = skill._situation_one(st, pt, tc)
         if s is None:
             continue
-        tc = skill._constants(pt)
         a1, a2 = _candidates(FLOATS, s, tc, skill.params, skill.server, pt)
         yield (st, pt, a1, a2, skill._evaluate_one(s, a1, a2, tc, pt, prune=False),
                skill._evaluate_one(s, a1, a2, tc, pt, prune=True))

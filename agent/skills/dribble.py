@@ -179,10 +179,10 @@ class DribbleSkill:
         type with array fields, or a plan point the single-point interpolation leaves to the
         batch path)."""
         pt = state.player_type or self.player_type
-        s = self._situation_one(state, pt) if physics._scalar_type(pt) else None
+        tc = self._constants(pt)
+        s = self._situation_one(state, pt, tc) if physics._scalar_type(pt) else None
         if s is None:
             return self.decide_batch(_batch_of_one(state), player_type=pt).command(0)
-        tc = self._constants(pt)
         a1, a2 = _candidates(FLOATS, s, tc, self.params, self.server, pt)
         costs = self._evaluate_one(s, a1, a2, tc, pt)
         best = costs.index(min(costs))           # the first of equal costs, as argmin
@@ -254,9 +254,10 @@ class DribbleSkill:
             best = cost if cost < best else best
         return costs
 
-    def _situation_one(self, state: DribbleState, pt: PlayerType) -> "_Situation | None":
-        """`_prepare` for one state, as floats (None: not finite, or the plan point needs the
-        batch interpolation)."""
+    def _situation_one(self, state: DribbleState, pt: PlayerType,
+                       tc: "_TypeConstants") -> "_Situation | None":
+        """`_prepare` for one state of type ``pt`` (constants ``tc``), as floats (None: not
+        finite, or the plan point needs the batch interpolation)."""
         sp, prm = self.server, self.params
         x, y = _pair(state.self_pos)
         vx, vy = _pair(state.self_vel)
@@ -277,7 +278,7 @@ class DribbleSkill:
         effort = float(pt.effort_max)
         return _situation(FLOATS, x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy,
                           ovx, ovy, FLOATS.clip(pv[0], 0.0, 1.0), _wrap(pv[1] + frame), pv[2],
-                          self._control(pt, effort), self._constants(pt), sp, pt)
+                          self._control(pt, effort), tc, sp, pt)
 
     def turn_neck(self, state: DribbleState) -> TurnNeck:
         """A turn_neck that points the head between the ball and the obstacle (radians moment,
@@ -420,12 +421,11 @@ class DribbleSkill:
         self._type_cache[id(pt)] = (pt, tc)
         return tc
 
-    def _reach(self, pt: PlayerType, effort, n: int) -> np.ndarray:
+    def _reach(self, pt: PlayerType, effort: float, n: int) -> np.ndarray:
         """Distance (n+1,) a player of type pt covers from rest dashing at full power for
-        0..n cycles (speed capped): the reachability bound of the control test
-        (`agent.skills.intercept.reach_table` at the mean ``effort``)."""
-        e = effort if isinstance(effort, float) else float(np.mean(effort))
-        return reach_table(pt, n, e, self.server)
+        0..n cycles (speed capped) at ``effort``: the reachability bound of the control test
+        (`agent.skills.intercept.reach_table`)."""
+        return reach_table(pt, n, effort, self.server)
 
     def _control(self, pt: PlayerType, effort: float) -> "_ControlTest":
         """The control test of type ``pt`` at ``effort``: the radius is the kickable area
