@@ -40,6 +40,7 @@ def ref():
 def setup(ref):
     stored = json.loads(str(ref["params_json"]))
     stored["kick_ahead"] = tuple(stored["kick_ahead"])
+    stored.setdefault("straight_kicks", True)       # the layout the reference was made with
     params = DribbleParams(**stored)
     nodes = ref["nodes"]
 
@@ -275,12 +276,14 @@ def float_evaluations(skill, states):
                skill._evaluate_one(s, a1, a2, tc, pt, prune=True))
 
 
-def test_float_costs_equal_the_batch_costs_for_every_candidate(setup):
+@pytest.mark.parametrize("straight", [True, False])
+def test_float_costs_equal_the_batch_costs_for_every_candidate(straight, setup):
     """`decide` runs the batch's functions on Python floats (agent.xp.FLOATS): without
     pruning, every candidate's command arguments and cost equal the batch's, value for value
-    (not only the chosen one), on varied states and player types."""
+    (not only the chosen one), on varied states and player types, with and without the
+    straight kicks."""
     params, _, lib, _, _ = setup
-    skill = DribbleSkill(lib, params)
+    skill = DribbleSkill(lib, dataclasses.replace(params, straight_kicks=straight))
     rng = np.random.default_rng(21)
     checked = 0
     for st, pt, a1, a2, costs, _ in float_evaluations(
@@ -292,10 +295,12 @@ def test_float_costs_equal_the_batch_costs_for_every_candidate(setup):
     assert checked > 250
 
 
-def test_pruning_keeps_the_argmin(setup):
+@pytest.mark.parametrize("straight", [True, False])
+def test_pruning_keeps_the_argmin(straight, setup):
     """Branch and bound in `decide` (candidates scored in the order of a lower bound, the
     rest skipped once the bound exceeds the best) picks the candidate full scoring picks."""
     params, seed_lib, lib, _, _ = setup
+    params = dataclasses.replace(params, straight_kicks=straight)
     rng = np.random.default_rng(22)
     pruned_some = 0
     for library in (seed_lib, lib):
@@ -308,13 +313,32 @@ def test_pruning_keeps_the_argmin(setup):
     assert pruned_some > 100        # the bound does prune
 
 
-def test_decide_without_the_float_path_agrees(setup, monkeypatch):
+@pytest.mark.parametrize("straight", [True, False])
+def test_decide_without_the_float_path_agrees(straight, setup, monkeypatch):
     """Where floats cannot serve (a player type with array fields), `decide` runs a batch of
     one: the same command as the float path."""
     params, _, lib, _, _ = setup
-    skill = DribbleSkill(lib, params)
+    skill = DribbleSkill(lib, dataclasses.replace(params, straight_kicks=straight))
     rng = np.random.default_rng(23)
     states = random_dribble_states(60, rng)
     fast = [skill.decide(s) for s in states]
     monkeypatch.setattr(physics, "_scalar_type", lambda pt: False)
     assert [skill.decide(s) for s in states] == fast
+
+
+def test_without_straight_kicks_the_candidates_are_the_rest(setup):
+    """``straight_kicks=False`` drops the kicks that meet the ball straight ahead and nothing
+    else: the other candidates keep their commands and costs, bit for bit."""
+    params, _, lib, batch, _ = setup
+    with_ = DribbleSkill(lib, dataclasses.replace(params, straight_kicks=True))
+    without = DribbleSkill(lib, dataclasses.replace(params, straight_kicks=False))
+    pt = with_.player_type
+    a = with_._evaluate(batch, None, None, pt, None)
+    b = without._evaluate(batch, None, None, pt, None)
+    tc = with_._constants(pt)
+    n_kicks = len(tc.kick_ahead)
+    keep = list(range(tc.kicks.start)) + [tc.kicks.start + 2 * i for i in range(n_kicks)]
+    assert b.cost.shape[0] == a.cost.shape[0] - n_kicks
+    for x, y in ((a.arg1, b.arg1), (a.arg2, b.arg2), (a.cost, b.cost)):
+        assert bitwise_equal(x[keep], y)
+    assert without._constants(pt).ahead.tolist() == [0] * tc.kicks.start + list(tc.kick_ahead)

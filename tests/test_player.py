@@ -6,6 +6,7 @@ import math
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import plans
@@ -76,25 +77,27 @@ def _duel(port_server, y0: float) -> tuple[int, bool]:
 
 
 def test_player_dribbles_past_a_chasing_defender():
-    """From six starts 12 m before a chasing, tackling defender (lateral offsets -4..6 m), the
-    player keeps the ball at least 8 cycles every time and gets past the defender with it at
-    least twice. It plays the seed plan: the test is of the player, not of whichever library is
-    shipped. (Deterministic since the mock's step waits for the think phase: the seed plan
-    then keeps it 9-21 cycles and passes twice; earlier thresholds, 12 cycles and 2 of 3, had
-    been met only when a race turned the player 60 degrees before the start.)"""
+    """From twelve starts 12 m before a chasing, tackling defender (lateral offsets -5.5..5.5 m),
+    the player keeps the ball at least 8 cycles every time and gets past the defender with it
+    from at least half of them. It plays the seed plan: the test is of the player, not of
+    whichever library is shipped. (Deterministic since the mock's step waits for the think
+    phase. Measured: the seed plan keeps it 10-37 cycles and passes from 8 of these 12
+    starts, with or without the straight kicks (DribbleParams.straight_kicks); six starts, as
+    before, had been too few to tell the two apart: 2 and 1 passes.)"""
     from tests.mock import MockServer
     results = []
-    for y0 in (-4.0, -2.0, 0.0, 2.0, 4.0, 6.0):
+    for y0 in np.arange(-5.5, 6.0, 1.0):
         with MockServer(manual=True) as m:
             p = ThreadPlayer(m.player_port, plan=plans.seed_plan())
             try:
                 m.wait_for_players(1)
-                results.append(_duel(m, y0))
+                results.append(_duel(m, float(y0)))
                 assert p.error is None
             finally:
                 p.stop()
+    assert len(results) == 12
     assert all(kept >= 8 for kept, _ in results), results
-    assert sum(past for _, past in results) >= 2, results
+    assert sum(past for _, past in results) >= 6, results
 
 
 def test_team_of_11_plays_300_cycles_in_synch_mode(mock_server, tmp_path):

@@ -100,6 +100,9 @@ class DribbleParams:
 
     control_cycles: int = 4        # the ball must be kickable again within this many cycles
     kick_ahead: tuple[int, ...] = (1, 2, 3, 4)   # kick so the ball is met again after n cycles
+    # also kicks that meet the ball straight ahead of the body (4 more candidates): measured
+    # no better in simulated dribbles (README "Choices"), so off
+    straight_kicks: bool = False
     catch_distance: float = 0.6    # m, ball distance from the body centre when met again
     control_margin: float = 0.25   # m inside the kickable area counted as "kickable"
     turn_tolerance: float = math.radians(25)     # body error that weighs as much as a full dash
@@ -532,8 +535,10 @@ def _candidates(xp, s: _Situation, tc: "_TypeConstants", prm: DribbleParams, sp:
     a2 = [0.0, 0.0, 0.0, d_goal, d_ball, 0.0, 0.0]
     ang = body + s.ball_goal
     straight = body + 0.0
-    dirs = ((xp.cos(ang), xp.sin(ang)), (xp.cos(straight), xp.sin(straight)))
-    path = _dash_path(xp, s, dirs[1][0], dirs[1][1], tc, sp, pt)
+    ahead = (xp.cos(straight), xp.sin(straight))
+    planned = (xp.cos(ang), xp.sin(ang))
+    dirs = (planned, ahead) if prm.straight_kicks else (planned,)
+    path = _dash_path(xp, s, ahead[0], ahead[1], tc, sp, pt)
     rate = xp.maximum(s.kick_rate, 1e-9)
     if xp is FLOATS:                        # candidate by candidate
         for n, scale in zip(tc.kick_ahead, tc.kick_scale):
@@ -546,8 +551,8 @@ def _candidates(xp, s: _Situation, tc: "_TypeConstants", prm: DribbleParams, sp:
     # arrays: (N, 1, n) meeting points x (1, 2, n) directions -> (N, 2, n), rows n-major
     pnx = np.stack([path[n - 1][0] for n in tc.kick_ahead])[:, None]
     pny = np.stack([path[n - 1][1] for n in tc.kick_ahead])[:, None]
-    c = np.stack([np.broadcast_to(dirs[0][0], body.shape), dirs[1][0]])[None]
-    sn = np.stack([np.broadcast_to(dirs[0][1], body.shape), dirs[1][1]])[None]
+    c = np.stack([np.broadcast_to(d[0], body.shape) for d in dirs])[None]
+    sn = np.stack([np.broadcast_to(d[1], body.shape) for d in dirs])[None]
     k1, k2 = _kick_command(xp, pnx, pny, c, sn, tc.kick_scale_col, s, rate, prm, sp)
     a1.append(k1.reshape(-1, k1.shape[-1]))
     a2.append(k2.reshape(-1, k2.shape[-1]))
@@ -818,10 +823,11 @@ class _TypeConstants:
         """The constants for params ``prm``, server ``sp``, type ``pt``; ``reach`` is
         `DribbleSkill._reach`."""
         ns = np.asarray(prm.kick_ahead)
-        n_dash, n_turn, n_kick = 4, 2, 2 * len(ns)
+        per_n = 2 if prm.straight_kicks else 1
+        n_dash, n_turn, n_kick = 4, 2, per_n * len(ns)
         kind = np.array([KIND_NONE] + [KIND_DASH] * n_dash + [KIND_TURN] * n_turn
                         + [KIND_KICK] * n_kick, dtype=np.int64)
-        ahead = np.concatenate([np.zeros(1 + n_dash + n_turn, dtype=int), np.repeat(ns, 2)])
+        ahead = np.concatenate([np.zeros(1 + n_dash + n_turn, dtype=int), np.repeat(ns, per_n)])
         d = sp.ball_decay
         scale = (1.0 - d) / (1.0 - d ** ns)                                             # (N,)
         K = prm.control_cycles
