@@ -53,6 +53,11 @@ class Trainer:
     def change_mode(self, mode: str) -> None:
         self.send(f"(change_mode {mode})")
 
+    def recover(self) -> None:
+        """``(recover)``: every player's stamina, effort, recovery and stamina capacity back to
+        their start-of-half values (``Stadium::recoveryPlayers``)."""
+        self.send("(recover)")
+
     def move_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
         """``(move (ball) x y 0 vx vy)``: global frame, m, m/cycle."""
         self.send(f"(move (ball) {x:.4f} {y:.4f} 0 {vx:.4f} {vy:.4f})")

@@ -98,6 +98,11 @@ def run_trials(skill: DribbleSkill, obstacles, starts: StartStates, port: int, c
             cycles, progress = np.full(S, config.cycles), np.zeros(S)
             for i in range(S):
                 to_me = math.degrees(math.atan2(pos[i, 1] - ob[1], pos[i, 0] - ob[0]))
+                # full stamina for both, as every simulated trial starts: else each trial
+                # inherits the last one's fatigue, and the players' stamina capacity runs out
+                # within a few hundred trials (then the defender slows: runs were not
+                # comparable, seed plan 9.6% in one and 0.8% in the next)
+                trainer.recover()
                 for _ in range(2):      # place, let both see, place again: an exact start
                     trainer.move_player(DRIBBLERS, mu, *pos[i], math.degrees(body[i]), *vel[i])
                     trainer.move_player(DEFENDERS, du, *ob, to_me)

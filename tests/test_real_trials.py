@@ -73,3 +73,43 @@ def test_judge_rules():
     # past the defender by 2 m with the ball under control
     assert judge(quiet, _frame((7.5, 0.0), (7.2, 0.0), (5.0, 0.0)), axis, cfg) == (SUCCESS, 0)
     assert judge(quiet, _frame((7.5, 0.0), (4.0, 0.0), (5.0, 0.0)), axis, cfg) is None
+
+
+def test_trainer_recover_restores_stamina():
+    """``Trainer.recover`` sends ``(recover)``: a tired player's stamina, effort, recovery and
+    capacity are back to their start values."""
+    from tests.mock import MockServer
+    from agent.trainer import Trainer
+    with MockServer() as m:
+        side, unum = m.add_defender("r", 0.0, 0.0)
+        with m._lock:
+            p = next(p for p in m.world.players if (p.side, p.unum) == (side, unum))
+            p.stamina, p.effort, p.recovery, p.capacity = 500.0, 0.6, 0.5, 100.0
+        trainer = Trainer(m.trainer_port)
+        try:
+            trainer.step(2)
+            tired = m.snapshot().players[(side, unum)]
+            assert tired.stamina < 1000.0 and tired.effort < 0.7
+            trainer.recover()
+            trainer.step(2)
+        finally:
+            trainer.close()
+        rested = m.snapshot().players[(side, unum)]
+    sp = m.world.sp
+    assert rested.stamina > sp.stamina_max - 300.0      # two cycles of chasing since
+    assert rested.effort == pytest.approx(1.0) and rested.recovery == pytest.approx(1.0)
+    assert rested.capacity > sp.stamina_capacity - 300.0
+
+
+def test_every_trial_starts_rested(monkeypatch):
+    """`run_trials` restores both players' stamina before each trial, as every simulated
+    trial starts with it full (else trials inherit fatigue and the stamina capacity runs out)."""
+    from tests.mock import MockServer
+    with MockServer() as m:
+        calls = []
+        real = m.sim.recover
+        monkeypatch.setattr(m.sim, "recover", lambda: (calls.append(m.world.time), real()))
+        res = run_trials(DribbleSkill(), [(0.0, 0.0)], held_out_starts(3), m.player_port,
+                         m.trainer_port, config=RolloutConfig(cycles=10))
+    _check(res, 3)
+    assert len(calls) == 3 and len(set(calls)) == 3        # one per trial, at its start
