@@ -210,6 +210,10 @@ class DribbleSkill:
         # body term, as the kick leaves the body; else a kick does nothing and costs lost_cost)
         reward = tc.tempo_max if s.can_kick else 0.0
         kick_body = _body_cost(s, s.body, prm)
+        # the candidates that leave player and ball as they drift share a tighter floor
+        free_path: list = []                  # the free ball's cycles, shared, as computed
+        still_path = free_path if still[4:] == free else []
+        floor = _control_floor(s, still, still_path, tc, prm, sp) if prune else -reward
         nexts, bodies, plan, lower = [], [], [], []
         for j, kind in enumerate(tc.kinds):
             nbody = s.body
@@ -231,11 +235,15 @@ class DribbleSkill:
                     nbody = _turn_effect(FLOATS, s, a1[j], sp, pt)
                 nexts.append(still)
                 c = _plan_cost(FLOATS, s, still[2], still[3], nbody, tc, prm, pt)
+                bodies.append(nbody)
+                plan.append(c)
+                lower.append(c + floor + (prm.lost_cost if kind == KIND_KICK else 0.0))
+                continue
             bodies.append(nbody)
             plan.append(c)
-            lower.append(c - reward + (prm.lost_cost if kind == KIND_KICK else 0.0))
+            lower.append(c - reward)
         order = sorted(range(len(plan)), key=lower.__getitem__) if prune else range(len(plan))
-        free_path: list = []                  # the free ball's cycles, shared, as computed
+        drift_plan = None
         best = math.inf
         costs = [math.inf] * len(plan)
         for j in order:
@@ -246,12 +254,18 @@ class DribbleSkill:
             if nxt is None:                            # a kick (the ball kickable)
                 ball = _inc_ball(FLOATS, s, *_kick_effect(FLOATS, s, a1[j], a2[j], sp, pt), sp)
                 nxt = _move(FLOATS, drift, ball, sp, pt)
-                plan[j] = _plan_cost(FLOATS, s, nxt[2], nxt[3], s.body, tc, prm, pt)
+                if nxt[2] != drift[2] or nxt[3] != drift[3]:      # the ball hit the player
+                    plan[j] = _plan_cost(FLOATS, s, nxt[2], nxt[3], s.body, tc, prm, pt)
+                else:                   # the drifting player's plan terms, shared by kicks
+                    if drift_plan is None:
+                        drift_plan = _plan_cost(FLOATS, s, drift[2], drift[3], s.body, tc, prm,
+                                                pt)
+                    plan[j] = drift_plan
                 if prune and plan[j] - reward > margin:
                     continue
             elif len(nxt) == 4:                        # a dash: the moved player, not resolved
                 nxt = _move(FLOATS, nxt, free, sp, pt)
-            path = free_path if nxt[4:] == free else []
+            path = still_path if nxt is still else free_path if nxt[4:] == free else []
             cost = costs[j] = _control_cost(FLOATS, s, nxt, bodies[j], path,
                                             tc.kinds[j] == KIND_KICK, plan[j], tc, prm, sp)
             best = cost if cost < best else best
@@ -654,7 +668,7 @@ def _ball_cycle(xp, ball: tuple, k: int, s: _Situation, tc: "_TypeConstants",
     bkx, bky = bx + bvx * f, by + bvy * f
     dx, dy = bkx - okx, bky - oky
     intrude = xp.maximum(tc.obstacle_reach[k] - xp.sqrt(dx * dx + dy * dy), 0.0)
-    out = (abs(bkx) > sp.pitch_half_length) | (abs(bky) > sp.pitch_half_width)
+    out = (abs(bkx) > tc.half_length) | (abs(bky) > tc.half_width)
     return bkx, bky, out, intrude * intrude
 
 
@@ -674,6 +688,25 @@ def _body_cost(s: _Situation, nbody, prm: DribbleParams):
     turn_tolerance)^2."""
     e_body = _wrap(nbody - s.body_goal) / prm.turn_tolerance
     return e_body * e_body
+
+
+def _control_floor(s: _Situation, nxt: tuple, path: list, tc: "_TypeConstants",
+                   prm: DribbleParams, sp: ServerParams) -> float:
+    """A lower bound (floats) of the control terms `_control_cost` adds for the next state
+    ``nxt``, from its cycle 0 alone (the pruning of `DribbleSkill._evaluate_one`): that cycle's
+    danger and out-of-field count whatever follows; the ball in reach then (the test without
+    dash reach) puts the touch there, one cycle's tempo reward, else at most K cycles'; the
+    ball, chase and other danger terms are at least 0. ``path``: the ball's `_ball_cycle`s,
+    cycle 0 appended if missing."""
+    if not path:
+        path.append(_ball_cycle(FLOATS, nxt[4:], 0, s, tc, sp))
+    bkx, bky, out, d2 = path[0]
+    f, test = tc.player_drift[0], s.control
+    rx, ry = bkx - (nxt[0] + nxt[2] * f), bky - (nxt[1] + nxt[3] * f)    # as _control_cost
+    at_feet = test.reach[0] == 0.0 and math.sqrt(rx * rx + ry * ry) <= test.radius
+    tempo = prm.w_tempo if s.can_kick else 0.0
+    return (prm.lost_cost * out + prm.w_danger * d2
+            - tempo * (1 if at_feet else len(tc.player_drift)))
 
 
 def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: list, is_kick, cost,
@@ -815,6 +848,8 @@ class _TypeConstants:
     obstacle_drift: tuple
     obstacle_reach: tuple       # (K,) the obstacle's reach then (m)
     tempo_max: float            # the largest reward of the control terms (w_tempo * K)
+    half_length: float          # the field's half length and half width (m)
+    half_width: float
     can_prune: bool             # every other weight non-negative: the lower bound is sound
 
     @classmethod
@@ -847,6 +882,7 @@ class _TypeConstants:
             ball_drift=tuple(fb.tolist()), player_drift=tuple(fp.tolist()),
             obstacle_drift=tuple(fo.tolist()), obstacle_reach=tuple(o_reach.tolist()),
             tempo_max=prm.w_tempo * K,
+            half_length=sp.pitch_half_length, half_width=sp.pitch_half_width,
             can_prune=min(prm.w_ball, prm.w_tempo, prm.w_chase, prm.w_danger,
                           prm.lost_cost) >= 0.0)
 
