@@ -214,34 +214,27 @@ class DribbleSkill:
         free_path: list = []                  # the free ball's cycles, shared, as computed
         still_path = free_path if still[4:] == free else []
         floor = _control_floor(s, still, still_path, tc, prm, sp) if prune else -reward
-        nexts, bodies, plan, lower = [], [], [], []
-        for j, kind in enumerate(tc.kinds):
-            nbody = s.body
-            if kind == KIND_KICK and s.can_kick:
-                nexts.append(None)                   # computed when its turn comes
-                bodies.append(nbody)
-                plan.append(None)
-                lower.append(kick_body - reward)
-                continue
-            if kind == KIND_DASH:
-                # the plan terms need only the velocity; the collision's positions may wait
-                player = _inc_player(FLOATS, s, *_dash_effect(FLOATS, s, a1[j], a2[j], sp, pt),
-                                     sp, pt)
-                nexts.append(player)
-                c = _plan_cost(FLOATS, s, *_velocity_after(FLOATS, player, free, sp, pt), nbody,
-                               tc, prm, pt)
-            else:
-                if kind == KIND_TURN:
-                    nbody = _turn_effect(FLOATS, s, a1[j], sp, pt)
-                nexts.append(still)
-                c = _plan_cost(FLOATS, s, still[2], still[3], nbody, tc, prm, pt)
-                bodies.append(nbody)
-                plan.append(c)
-                lower.append(c + floor + (prm.lost_cost if kind == KIND_KICK else 0.0))
-                continue
-            bodies.append(nbody)
-            plan.append(c)
-            lower.append(c - reward)
+        C = tc.n_candidates
+        nexts, bodies = [still] * C, [s.body] * C
+        stay = _plan_cost(FLOATS, s, still[2], still[3], s.body, tc, prm, pt)   # none
+        plan, lower = [stay] * C, [stay + floor] * C
+        for j in tc.dash_rows:
+            # the plan terms need only the velocity; the collision's positions may wait
+            player = nexts[j] = _inc_player(FLOATS, s, *_dash_effect(FLOATS, s, a1[j], a2[j], sp,
+                                                                     pt), sp, pt)
+            c = plan[j] = _plan_cost(FLOATS, s, *_velocity_after(FLOATS, player, free, sp, pt),
+                                     s.body, tc, prm, pt)
+            lower[j] = c - reward
+        for j in tc.turn_rows:
+            nbody = bodies[j] = _turn_effect(FLOATS, s, a1[j], sp, pt)
+            c = plan[j] = _plan_cost(FLOATS, s, still[2], still[3], nbody, tc, prm, pt)
+            lower[j] = c + floor
+        for j in tc.kick_rows:
+            if s.can_kick:
+                nexts[j], plan[j] = None, None           # computed when its turn comes
+                lower[j] = kick_body - reward
+            else:                                        # a kick does nothing but cost
+                lower[j] = stay + floor + prm.lost_cost
         order = sorted(range(len(plan)), key=lower.__getitem__) if prune else range(len(plan))
         drift_plan = None
         best = math.inf
@@ -838,6 +831,9 @@ class _TypeConstants:
     dashes: slice               # rows of the dashes, turns, kicks
     turns: slice
     kicks: slice
+    dash_rows: tuple            # the same as tuples of row numbers
+    turn_rows: tuple
+    kick_rows: tuple
     n_max: int                  # the longest kick ahead (cycles)
     kick_ahead: tuple           # the kicks' cycles ahead, and the velocity needed per metre
     kick_scale: tuple           # to travel in that many cycles (and as an (N, 1, 1) array)
@@ -876,6 +872,9 @@ class _TypeConstants:
             ahead=ahead, n_candidates=len(kind), dashes=slice(1, 1 + n_dash),
             turns=slice(1 + n_dash, 1 + n_dash + n_turn),
             kicks=slice(1 + n_dash + n_turn, len(kind)),
+            dash_rows=tuple(range(1, 1 + n_dash)),
+            turn_rows=tuple(range(1 + n_dash, 1 + n_dash + n_turn)),
+            kick_rows=tuple(range(1 + n_dash + n_turn, len(kind))),
             n_max=int(ns.max()), kick_ahead=tuple(int(v) for v in ns),
             kick_scale=tuple(scale.tolist()), kick_scale_col=scale[:, None, None],
             max_acc=min(100.0 * pt.dash_power_rate * pt.effort_max, sp.player_accel_max),
