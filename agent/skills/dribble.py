@@ -288,7 +288,7 @@ class DribbleSkill:
         effort = float(pt.effort_max)
         return _situation(FLOATS, x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy,
                           ovx, ovy, FLOATS.clip(pv[0], 0.0, 1.0), _wrap(pv[1] + frame), pv[2],
-                          self._control(pt, effort), tc, sp, pt)
+                          self._control(pt, effort), tc, prm, sp, pt)
 
     def turn_neck(self, state: DribbleState) -> TurnNeck:
         """A turn_neck that points the head between the ball and the obstacle (radians moment,
@@ -398,7 +398,8 @@ class DribbleSkill:
         s = _situation(ARRAYS, me[:, 0], me[:, 1], vel[:, 0], vel[:, 1], body, plan.stamina[part],
                        plan.effort[part], ball[:, 0], ball[:, 1], bvel[:, 0], bvel[:, 1],
                        ob[:, 0], ob[:, 1], ovel[:, 0], ovel[:, 1], plan.accel_frac[part],
-                       plan.body_goal[part], plan.ball_goal[part], plan.control, tc, sp, pt)
+                       plan.body_goal[part], plan.ball_goal[part], plan.control, tc, self.params,
+                       sp, pt)
         n = len(body)
         rows1, rows2 = _candidates(ARRAYS, s, tc, self.params, sp, pt)
         shape = (tc.n_candidates, n)
@@ -500,18 +501,23 @@ class _Situation(NamedTuple):
     want_x: object
     want_y: object
     obstacle_path: tuple
+    tempo: object           # the control terms' weights here: tempo reward per cycle (ball at
+    chase: object           # the feet now), chase cost per cycle (not), a kick's cost (not)
+    kick_lost: object
 
 
 def _situation(xp, x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy,
                accel_frac, body_goal, ball_goal, control: "_ControlTest", tc: "_TypeConstants",
-               sp: ServerParams, pt: PlayerType) -> _Situation:
+               prm: DribbleParams, sp: ServerParams, pt: PlayerType) -> _Situation:
     """A `_Situation` with the values every candidate shares computed once."""
     kick_rate, can_kick, kick_factor = _kick_now(xp, x, y, body, bx, by, sp, pt)
     want = accel_frac * tc.max_acc
     path = tuple((ox + ovx * f, oy + ovy * f) for f in tc.obstacle_drift)
+    cannot = xp.logical_not(can_kick)
     return _Situation(x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy,
                       accel_frac, body_goal, ball_goal, kick_rate, can_kick, kick_factor, control,
-                      xp.cos(body_goal) * want, xp.sin(body_goal) * want, path)
+                      xp.cos(body_goal) * want, xp.sin(body_goal) * want, path,
+                      prm.w_tempo * can_kick, prm.w_chase * cannot, prm.lost_cost * cannot)
 
 
 def _kick_now(xp, x, y, body, bx, by, sp: ServerParams, pt: PlayerType):
@@ -697,9 +703,8 @@ def _control_floor(s: _Situation, nxt: tuple, path: list, tc: "_TypeConstants",
     f, test = tc.player_drift[0], s.control
     rx, ry = bkx - (nxt[0] + nxt[2] * f), bky - (nxt[1] + nxt[3] * f)    # as _control_cost
     at_feet = test.reach[0] == 0.0 and math.sqrt(rx * rx + ry * ry) <= test.radius
-    tempo = prm.w_tempo if s.can_kick else 0.0
     return (prm.lost_cost * out + prm.w_danger * d2
-            - tempo * (1 if at_feet else len(tc.player_drift)))
+            - s.tempo * (1 if at_feet else len(tc.player_drift)))
 
 
 def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: list, is_kick, cost,
@@ -744,9 +749,9 @@ def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: list, is_kick
 
     e_ball = _wrap(xp.arctan2(fy, fx) - nbody - s.ball_goal) / prm.ball_tolerance
     cost = cost + prm.w_ball * e_ball * e_ball
-    cost = cost - prm.w_tempo * s.can_kick * (first + 1)
-    cost = cost + prm.w_chase * xp.logical_not(s.can_kick) * first
-    cost = cost + prm.lost_cost * (is_kick & xp.logical_not(s.can_kick))
+    cost = cost - s.tempo * (first + 1)
+    cost = cost + s.chase * first
+    cost = cost + is_kick * s.kick_lost
     return cost + prm.w_danger * danger
 
 
