@@ -197,9 +197,10 @@ class DribbleSkill:
         several candidates share (the ball without a kick, the player without a dash, the
         free ball's path) is computed once. ``prune`` (branch and bound): candidates are
         scored in the order of a lower bound of their cost (the plan terms, less the largest
-        reward of the control terms; every other weight is non-negative,
-        `_TypeConstants.can_prune`), and those whose bound exceeds the cheapest cost so far
-        get inf without the rest: the argmin is unchanged."""
+        reward of the control terms, or for the candidates that leave player and ball
+        drifting, plus `_control_floor` of their shared next state; every other weight is
+        non-negative, `_TypeConstants.can_prune`), and those whose bound exceeds the cheapest
+        cost so far get inf without the rest: the argmin is unchanged."""
         sp, prm = self.server, self.params
         prune = prune and tc.can_prune
         free = _inc_ball(FLOATS, s, 0.0, 0.0, sp)            # no kick
