@@ -219,18 +219,18 @@ class DribbleSkill:
         nexts, bodies = [still] * C, [s.body] * C
         stay = _plan_cost(FLOATS, s, still[2], still[3], s.body, tc, prm, pt)   # none
         plan, lower = [stay] * C, [stay + floor] * C
-        for j in tc.dash_rows:
+        for j in range(tc.dashes.start, tc.dashes.stop):
             # the plan terms need only the velocity; the collision's positions may wait
             player = nexts[j] = _inc_player(FLOATS, s, *_dash_effect(FLOATS, s, a1[j], a2[j], sp,
                                                                      pt), sp, pt)
             c = plan[j] = _plan_cost(FLOATS, s, *_velocity_after(FLOATS, player, free, sp, pt),
                                      s.body, tc, prm, pt)
             lower[j] = c - reward
-        for j in tc.turn_rows:
+        for j in range(tc.turns.start, tc.turns.stop):
             nbody = bodies[j] = _turn_effect(FLOATS, s, a1[j], sp, pt)
             c = plan[j] = _plan_cost(FLOATS, s, still[2], still[3], nbody, tc, prm, pt)
             lower[j] = c + floor
-        for j in tc.kick_rows:
+        for j in range(tc.kicks.start, tc.kicks.stop):
             if s.can_kick:
                 nexts[j], plan[j] = None, None           # computed when its turn comes
                 lower[j] = kick_body - reward
@@ -837,9 +837,6 @@ class _TypeConstants:
     dashes: slice               # rows of the dashes, turns, kicks
     turns: slice
     kicks: slice
-    dash_rows: tuple            # the same as tuples of row numbers
-    turn_rows: tuple
-    kick_rows: tuple
     n_max: int                  # the longest kick ahead (cycles)
     kick_ahead: tuple           # the kicks' cycles ahead, and the velocity needed per metre
     kick_scale: tuple           # to travel in that many cycles (and as an (N, 1, 1) array)
@@ -878,9 +875,6 @@ class _TypeConstants:
             ahead=ahead, n_candidates=len(kind), dashes=slice(1, 1 + n_dash),
             turns=slice(1 + n_dash, 1 + n_dash + n_turn),
             kicks=slice(1 + n_dash + n_turn, len(kind)),
-            dash_rows=tuple(range(1, 1 + n_dash)),
-            turn_rows=tuple(range(1 + n_dash, 1 + n_dash + n_turn)),
-            kick_rows=tuple(range(1 + n_dash + n_turn, len(kind))),
             n_max=int(ns.max()), kick_ahead=tuple(int(v) for v in ns),
             kick_scale=tuple(scale.tolist()), kick_scale_col=scale[:, None, None],
             max_acc=min(100.0 * pt.dash_power_rate * pt.effort_max, sp.player_accel_max),
