@@ -217,14 +217,15 @@ class DribbleSkill:
         floor = _control_floor(s, still, still_path, tc, prm, sp) if prune else -reward
         C = tc.n_candidates
         nexts, bodies = [still] * C, [s.body] * C
-        stay = _plan_cost(FLOATS, s, still[2], still[3], s.body, tc, prm, pt)   # none
+        # the plan terms of the candidates that keep the body: kick_body + _accel_cost
+        stay = kick_body + _accel_cost(s, still[2], still[3], tc, pt)            # none
         plan, lower = [stay] * C, [stay + floor] * C
         for j in range(tc.dashes.start, tc.dashes.stop):
             # the plan terms need only the velocity; the collision's positions may wait
             player = nexts[j] = _inc_player(FLOATS, s, *_dash_effect(FLOATS, s, a1[j], a2[j], sp,
                                                                      pt), sp, pt)
-            c = plan[j] = _plan_cost(FLOATS, s, *_velocity_after(FLOATS, player, free, sp, pt),
-                                     s.body, tc, prm, pt)
+            c = plan[j] = kick_body + _accel_cost(s, *_velocity_after(FLOATS, player, free, sp,
+                                                                      pt), tc, pt)
             lower[j] = c - reward
         for j in range(tc.turns.start, tc.turns.stop):
             nbody = bodies[j] = _turn_effect(FLOATS, s, a1[j], sp, pt)
@@ -249,11 +250,10 @@ class DribbleSkill:
                 ball = _inc_ball(FLOATS, s, *_kick_effect(FLOATS, s, a1[j], a2[j], sp, pt), sp)
                 nxt = _move(FLOATS, drift, ball, sp, pt)
                 if nxt[2] != drift[2] or nxt[3] != drift[3]:      # the ball hit the player
-                    plan[j] = _plan_cost(FLOATS, s, nxt[2], nxt[3], s.body, tc, prm, pt)
+                    plan[j] = kick_body + _accel_cost(s, nxt[2], nxt[3], tc, pt)
                 else:                   # the drifting player's plan terms, shared by kicks
                     if drift_plan is None:
-                        drift_plan = _plan_cost(FLOATS, s, drift[2], drift[3], s.body, tc, prm,
-                                                pt)
+                        drift_plan = kick_body + _accel_cost(s, drift[2], drift[3], tc, pt)
                     plan[j] = drift_plan
                 if prune and plan[j] - reward > margin:
                     continue
@@ -501,7 +501,7 @@ class _Situation(NamedTuple):
     control: "_ControlTest"
     want_x: object
     want_y: object
-    obstacle_path: tuple
+    obstacle_path: list
     tempo: object           # the control terms' weights here: tempo reward per cycle (ball at
     chase: object           # the feet now), chase cost per cycle (not), a kick's cost (not)
     kick_lost: object
@@ -513,7 +513,7 @@ def _situation(xp, x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy
     """A `_Situation` with the values every candidate shares computed once."""
     kick_rate, can_kick, kick_factor = _kick_now(xp, x, y, body, bx, by, sp, pt)
     want = accel_frac * tc.max_acc
-    path = tuple((ox + ovx * f, oy + ovy * f) for f in tc.obstacle_drift)
+    path = [(ox + ovx * f, oy + ovy * f) for f in tc.obstacle_drift]
     cannot = xp.logical_not(can_kick)
     return _Situation(x, y, vx, vy, body, stamina, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy,
                       accel_frac, body_goal, ball_goal, kick_rate, can_kick, kick_factor, control,
@@ -675,12 +675,18 @@ def _ball_cycle(xp, ball: tuple, k: int, s: _Situation, tc: "_TypeConstants",
 def _plan_cost(xp, s: _Situation, nvx, nvy, nbody, tc: "_TypeConstants", prm: DribbleParams,
                pt: PlayerType):
     """The plan terms of a candidate's cost (lower is better): body direction error
-    (`_body_cost`) and acceleration error of its predicted next velocity (nvx, nvy) (`_move`,
-    or `_velocity_after`) and body ``nbody``."""
+    (`_body_cost`) and acceleration error (`_accel_cost`) of its predicted next velocity
+    (nvx, nvy) (`_move`, or `_velocity_after`) and body ``nbody``."""
+    return _body_cost(s, nbody, prm) + _accel_cost(s, nvx, nvy, tc, pt)
+
+
+def _accel_cost(s: _Situation, nvx, nvy, tc: "_TypeConstants", pt: PlayerType):
+    """The acceleration term of the cost: (|acceleration implied by the next velocity (nvx,
+    nvy) - the plan's| / the type's maximum dash acceleration)^2."""
     pd = pt.player_decay
     gx = nvx / pd - s.vx - s.want_x
     gy = nvy / pd - s.vy - s.want_y
-    return _body_cost(s, nbody, prm) + (gx * gx + gy * gy) / tc.max_acc ** 2
+    return (gx * gx + gy * gy) / tc.max_acc ** 2
 
 
 def _body_cost(s: _Situation, nbody, prm: DribbleParams):
