@@ -342,3 +342,42 @@ def test_without_straight_kicks_the_candidates_are_the_rest(setup):
     for x, y in ((a.arg1, b.arg1), (a.arg2, b.arg2), (a.cost, b.cost)):
         assert bitwise_equal(x[keep], y)
     assert without._constants(pt).ahead.tolist() == [0] * tc.kicks.start + list(tc.kick_ahead)
+
+
+def test_the_pruning_bounds_are_lower_bounds(setup):
+    """The bounds `decide` prunes by never exceed a candidate's full cost: a kick's
+    (`_kick_bound`: the touch by its meeting cycle when the ball is in reach then) and the
+    drifting candidates' (`_control_floor`: their shared cycle 0), on states with the ball at
+    the feet, away and on the player, where both the in-reach and the not-in-reach branches
+    occur."""
+    from agent.skills.dribble import (KIND_KICK, _control_floor, _inc_ball, _kick_bound,
+                                      _kick_effect, _move, _plan_cost, _turn_effect)
+    from agent.skills.dribble import _inc_player
+    from agent.xp import FLOATS
+    params, _, lib, _, _ = setup
+    skill = DribbleSkill(lib, dataclasses.replace(params, straight_kicks=False))
+    sp, prm = skill.server, skill.params
+    rng = np.random.default_rng(24)
+    branches = set()
+    for st, pt, a1, a2, full, _ in float_evaluations(skill, random_dribble_states(400, rng)):
+        tc = skill._constants(pt)
+        s = skill._situation_one(st, pt, tc)
+        drift = _inc_player(FLOATS, s, 0.0, 0.0, sp, pt)
+        still = _move(FLOATS, drift, _inc_ball(FLOATS, s, 0.0, 0.0, sp), sp, pt)
+        floor = _control_floor(s, still, [], tc, prm, sp)
+        for j, kind in enumerate(tc.kinds):
+            slack = 1e-9 * (1.0 + abs(full[j]))
+            if kind == KIND_KICK and s.can_kick:
+                ball = _inc_ball(FLOATS, s, *_kick_effect(FLOATS, s, a1[j], a2[j], sp, pt), sp)
+                nxt = _move(FLOATS, drift, ball, sp, pt)
+                k0 = tc.ahead_list[j] - 1
+                bound = _kick_bound(s, nxt, k0, tc)
+                branches.add(bound > -s.tempo * len(tc.player_drift))
+                plan = _plan_cost(FLOATS, s, nxt[2], nxt[3], s.body, tc, prm, pt)
+                assert plan + bound <= full[j] + slack
+            elif kind != KIND_KICK and j not in range(tc.dashes.start, tc.dashes.stop):
+                body = _turn_effect(FLOATS, s, a1[j], sp, pt) if j in range(
+                    tc.turns.start, tc.turns.stop) else s.body
+                plan = _plan_cost(FLOATS, s, still[2], still[3], body, tc, prm, pt)
+                assert plan + floor <= full[j] + slack
+    assert branches == {True, False}

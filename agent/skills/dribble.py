@@ -237,7 +237,9 @@ class DribbleSkill:
                 lower[j] = kick_body - reward
             else:                                        # a kick does nothing but cost
                 lower[j] = stay + floor + prm.lost_cost
-        order = sorted(range(len(plan)), key=lower.__getitem__) if prune else range(len(plan))
+        # among equal bounds (the kicks') the longest kick first: when it is the best, the
+        # shorter ones' tighter bounds (`_kick_bound`) skip their control terms
+        order = sorted(tc.scan_order, key=lower.__getitem__) if prune else range(C)
         drift_plan = None
         best = math.inf
         costs = [math.inf] * len(plan)
@@ -255,7 +257,10 @@ class DribbleSkill:
                     if drift_plan is None:
                         drift_plan = kick_body + _accel_cost(s, drift[2], drift[3], tc, pt)
                     plan[j] = drift_plan
-                if prune and plan[j] - reward > margin:
+                # pruned if the touch comes by its meeting cycle (the test only where that
+                # would prune it)
+                if prune and plan[j] - s.tempo * tc.ahead_list[j] > margin and \
+                        plan[j] + _kick_bound(s, nxt, tc.ahead_list[j] - 1, tc) > margin:
                     continue
             elif len(nxt) == 4:                        # a dash: the moved player, not resolved
                 nxt = _move(FLOATS, nxt, free, sp, pt)
@@ -714,6 +719,19 @@ def _control_floor(s: _Situation, nxt: tuple, path: list, tc: "_TypeConstants",
             - s.tempo * (1 if at_feet else len(tc.player_drift)))
 
 
+def _kick_bound(s: _Situation, nxt: tuple, k0: int, tc: "_TypeConstants") -> float:
+    """A lower bound (floats) of the control terms of a kick with next state ``nxt`` that
+    means to meet the ball at cycle ``k0``: the ball in reach then (`_ControlTest.ok`) puts
+    the touch there at the latest, so the tempo reward is at most k0 + 1 cycles', else K
+    cycles'; every other term is at least 0 (the pruning of `DribbleSkill._evaluate_one`)."""
+    fb, f = tc.ball_drift[k0], tc.player_drift[k0]     # positions as `_ball_cycle` moves them
+    rx = (nxt[4] + nxt[6] * fb) - (nxt[0] + nxt[2] * f)
+    ry = (nxt[5] + nxt[7] * fb) - (nxt[1] + nxt[3] * f)
+    ok = s.control.ok(FLOATS, k0, math.sqrt(rx * rx + ry * ry), rx, ry, math.cos(s.body),
+                      math.sin(s.body))                  # a kick keeps the body
+    return -s.tempo * (k0 + 1 if ok else len(tc.player_drift))
+
+
 def _control_cost(xp, s: _Situation, nxt: tuple, nbody, ball_path: list, is_kick, cost,
                   tc: "_TypeConstants", prm: DribbleParams, sp: ServerParams):
     """A candidate's whole cost: its plan terms ``cost`` (`_plan_cost`) plus the control terms
@@ -839,6 +857,8 @@ class _TypeConstants:
     kinds: tuple                # the same as ints
     is_kick_col: np.ndarray     # (C, 1) bool
     ahead: np.ndarray           # (C,) a kick's cycles until the next touch, else 0
+    ahead_list: tuple           # the same as ints
+    scan_order: tuple           # the rows, the kicks longest first (decide's order among ties)
     n_candidates: int
     dashes: slice               # rows of the dashes, turns, kicks
     turns: slice
@@ -878,7 +898,9 @@ class _TypeConstants:
         o_reach = prm.obstacle_reach + reach(pt, pt.effort_max, K)[1:]
         return cls(
             kind=kind, kinds=tuple(int(v) for v in kind), is_kick_col=(kind == KIND_KICK)[:, None],
-            ahead=ahead, n_candidates=len(kind), dashes=slice(1, 1 + n_dash),
+            ahead=ahead, ahead_list=tuple(int(n) for n in ahead),
+            scan_order=tuple(sorted(range(len(kind)), key=lambda j: -ahead[j])),
+            n_candidates=len(kind), dashes=slice(1, 1 + n_dash),
             turns=slice(1 + n_dash, 1 + n_dash + n_turn),
             kicks=slice(1 + n_dash + n_turn, len(kind)),
             n_max=int(ns.max()), kick_ahead=tuple(int(v) for v in ns),
