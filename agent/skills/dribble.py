@@ -210,21 +210,20 @@ class DribbleSkill:
         # the ball kickable now (then a kick's effect waits: its plan terms are at least the
         # body term, as the kick leaves the body; else a kick does nothing and costs lost_cost)
         reward = tc.tempo_max if s.can_kick else 0.0
-        kick_body = _body_cost(s, s.body, prm)
+        keep_body = _body_cost(s, s.body, prm)       # the body term of all that keep the body
         # the candidates that leave player and ball as they drift share a tighter floor
         free_path: list = []                  # the free ball's cycles, shared, as computed
         still_path = free_path if still[4:] == free else []
         floor = _control_floor(s, still, still_path, tc, prm, sp) if prune else -reward
         C = tc.n_candidates
         nexts, bodies = [still] * C, [s.body] * C
-        # the plan terms of the candidates that keep the body: kick_body + _accel_cost
-        stay = kick_body + _accel_cost(s, still[2], still[3], tc, pt)            # none
+        stay = keep_body + _accel_cost(s, still[2], still[3], tc, pt)            # none
         plan, lower = [stay] * C, [stay + floor] * C
         for j in range(tc.dashes.start, tc.dashes.stop):
             # the plan terms need only the velocity; the collision's positions may wait
             player = nexts[j] = _inc_player(FLOATS, s, *_dash_effect(FLOATS, s, a1[j], a2[j], sp,
                                                                      pt), sp, pt)
-            c = plan[j] = kick_body + _accel_cost(s, *_velocity_after(FLOATS, player, free, sp,
+            c = plan[j] = keep_body + _accel_cost(s, *_velocity_after(FLOATS, player, free, sp,
                                                                       pt), tc, pt)
             lower[j] = c - reward
         for j in range(tc.turns.start, tc.turns.stop):
@@ -234,7 +233,7 @@ class DribbleSkill:
         for j in range(tc.kicks.start, tc.kicks.stop):
             if s.can_kick:
                 nexts[j], plan[j] = None, None           # computed when its turn comes
-                lower[j] = kick_body - reward
+                lower[j] = keep_body - reward
             else:                                        # a kick does nothing but cost
                 lower[j] = stay + floor + prm.lost_cost
         # among equal bounds (the kicks') the longest kick first: when it is the best, the
@@ -242,7 +241,7 @@ class DribbleSkill:
         order = sorted(tc.scan_order, key=lower.__getitem__) if prune else range(C)
         drift_plan = None
         best = math.inf
-        costs = [math.inf] * len(plan)
+        costs = [math.inf] * C
         for j in order:
             margin = best + 1e-9 * (1.0 + abs(best))      # covers rounding
             if prune and lower[j] > margin:
@@ -252,10 +251,10 @@ class DribbleSkill:
                 ball = _inc_ball(FLOATS, s, *_kick_effect(FLOATS, s, a1[j], a2[j], sp, pt), sp)
                 nxt = _move(FLOATS, drift, ball, sp, pt)
                 if nxt[2] != drift[2] or nxt[3] != drift[3]:      # the ball hit the player
-                    plan[j] = kick_body + _accel_cost(s, nxt[2], nxt[3], tc, pt)
+                    plan[j] = keep_body + _accel_cost(s, nxt[2], nxt[3], tc, pt)
                 else:                   # the drifting player's plan terms, shared by kicks
                     if drift_plan is None:
-                        drift_plan = kick_body + _accel_cost(s, drift[2], drift[3], tc, pt)
+                        drift_plan = keep_body + _accel_cost(s, drift[2], drift[3], tc, pt)
                     plan[j] = drift_plan
                 # pruned if the touch comes by its meeting cycle (the test only where that
                 # would prune it)
