@@ -38,6 +38,7 @@ from agent.protocol.messages import (
     Unknown,
     WarningReply,
 )
+from agent.protocol.fullstate import FullState, FullStateBall, FullStatePlayer
 from agent.protocol.parser import MAX_MESSAGE_CHARS, parse, parse_look
 from agent.protocol.session import ERROR_MEANINGS, PlayerSession, explain_error
 from agent.protocol.wire import (
@@ -49,7 +50,8 @@ from agent.protocol.wire import (
 
 __all__ = [
     "ERROR_MEANINGS", "PlayerSession", "explain_error", "MAX_DATAGRAM_BYTES",
-    "MAX_MESSAGE_CHARS", "ChangePlayerType", "CoachInit", "ErrorReply",
+    "MAX_MESSAGE_CHARS", "ChangePlayerType", "CoachInit", "ErrorReply", "FullState", "FullStateBall",
+    "FullStatePlayer",
     "GlobalObject", "Hear", "Init", "Message", "OkReply", "ParamValue", "PlayerParam",
     "PlayerType", "ProtocolError", "Reconnect", "Score", "See", "SeeGlobal", "SeenBall",
     "SeenClose", "SeenLandmark", "SeenLine", "SeenPlayer", "SenseBody", "ServerParam", "Think",

@@ -25,6 +25,7 @@ from agent.protocol._common import word as _word
 from agent.protocol.errors import ProtocolError
 from agent.protocol.see import MARKERS as _MARKERS
 from agent.protocol.see import parse_see
+from agent.protocol.fullstate import parse_fullstate
 from agent.protocol.sense_body import parse_sense_body
 from agent.protocol.sexp import Quoted, read
 
@@ -320,4 +321,5 @@ _HANDLERS: dict[str, Callable[[str], m.Message]] = {
     "warning": _parse_warning,
     "error": _parse_error,
     "see_global": _parse_see_global,
+    "fullstate": parse_fullstate,
 }
