@@ -198,8 +198,10 @@ def test_small_messages():
         "message_not_null_terminated")
     assert P.parse("(error no_more_team)") == P.ErrorReply("no_more_team")
     assert P.parse("(think)") == P.Think()
-    u = P.parse('(fullstate 5 (pmode play_on) ((b) 0 0 0 0))')
-    assert isinstance(u, P.Unknown) and u.kind == "fullstate"
+    u = P.parse('(fullstate 5 (pmode play_on) ((b) 0 0 0 0))')    # tests/test_fullstate.py
+    assert isinstance(u, P.FullState) and u.ball == P.FullStateBall(0.0, 0.0, 0.0, 0.0)
+    u = P.parse('(clang (ver 8 8))')
+    assert isinstance(u, P.Unknown) and u.kind == "clang"
 
 
 def test_see_global_and_look():
