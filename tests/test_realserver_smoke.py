@@ -1,4 +1,5 @@
-"""Smoke test against a real rcssserver 19 (skipped unless ``rcssserver`` is on PATH).
+"""Smoke test against a real rcssserver 19 (skipped unless one is found: $RCSSSERVER, the
+build cache of ``python -m offline.rcss build``, PATH).
 
 A raw UDP client connects as a v19 player (port ``server::port``) and as the trainer
 (``server::coach_port``), checks the handshake lines seen in the shared transcripts, moves the
@@ -128,15 +129,23 @@ def test_player_and_trainer_handshake_move_and_look_agree(real_server) -> None:
         trainer.close()
 
 
+def _no_server_anywhere(monkeypatch, where) -> None:
+    """No $RCSSSERVER, an empty build cache, nothing on PATH, no requirement of a server."""
+    monkeypatch.delenv("RCSSSERVER", raising=False)
+    monkeypatch.delenv("RCSS_REQUIRE_SERVER", raising=False)
+    monkeypatch.setenv("RCSS_DRIBBLE_CACHE", str(where))
+    monkeypatch.setenv("PATH", str(where))
+
+
 def test_start_without_rcssserver_on_path_is_unavailable(tmp_path, monkeypatch) -> None:
-    monkeypatch.setenv("PATH", str(tmp_path))
+    _no_server_anywhere(monkeypatch, tmp_path)
     with pytest.raises(RealServerUnavailable, match=re.escape(NOT_ON_PATH)):
         start_real_server(tmp_path, tmp_path / "libbind_loopback.so")
 
 
 def test_fixture_skips_without_rcssserver_on_path(pytester, monkeypatch) -> None:
     empty = pytester.mkdir("emptybin")
-    monkeypatch.setenv("PATH", str(empty))
+    _no_server_anywhere(monkeypatch, empty)
     pytester.makepyfile(test_inner="""
         pytest_plugins = ["realserver"]
         def test_uses_server(real_server):

@@ -1,0 +1,420 @@
+"""Start and stop a real rcssserver (19.x) on loopback: for the tests, the evaluation and scripts.
+
+Finding the server (:func:`find_rcssserver`): ``$RCSSSERVER`` (a path to the binary), then the
+build cache of ``python -m offline.rcss build`` (the default archive's entry), then ``PATH``.
+
+rcssserver binds ``INADDR_ANY`` and has no bind-address option, so it is started with
+``LD_PRELOAD`` of the project's shim (``offline/rcss/bind_loopback.c``), which rewrites
+``bind(0.0.0.0)`` to ``bind(127.0.0.1)``: the build's ``lib/libbind_loopback.so`` when the server
+came from the cache, else compiled with ``gcc`` into a temporary folder (``$RCSS_BIND_LOOPBACK_C``
+names another source). Each server gets fresh free UDP ports (``server::port``,
+``server::coach_port``, ``server::olcoach_port``), its own ``RCSS_CONF_DIR`` and working
+directory, and writes no logs unless asked. After start :func:`start_real_server` checks (from
+``/proc``) that every socket of the process is bound to 127.0.0.1. The server runs in its own
+session (a Ctrl-C in the terminal does not reach it) and is stopped by its own pid (SIGTERM, then
+SIGKILL): by :meth:`RealServer.stop`, by :func:`running_real_server` on leaving, and at the
+latest when the Python process exits (``atexit``).
+
+    with running_real_server(tmp_dir, synch_mode=True, auto_mode=True) as srv:
+        ...  # players to (srv.host, srv.port), trainer to srv.coach_port
+"""
+from __future__ import annotations
+
+import atexit
+import os
+import re
+import shutil
+import signal
+import socket
+import struct
+import subprocess
+import tempfile
+import threading
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterator, Sequence
+
+from offline.rcss import build as _build
+
+SERVER_ENV = "RCSSSERVER"
+SHIM_SOURCE_ENV = "RCSS_BIND_LOOPBACK_C"
+REQUIRE_ENV = "RCSS_REQUIRE_SERVER"
+DEFAULT_SHIM_SOURCE = _build.SHIM_SOURCE
+LOOPBACK = "127.0.0.1"
+NOT_ON_PATH = ("rcssserver not found ($RCSSSERVER, the build cache, PATH); "
+               "build it with `python -m offline.rcss build`; real-server tests skipped")
+
+# Flags of the transcripts' server, minus synch_mode, coach, auto_mode and the ports.
+BASE_FLAGS: tuple[str, ...] = (
+    "server::coach=true",
+    "server::auto_mode=false",
+    "server::text_logging=false",
+    "server::game_logging=false",
+    "server::keepaway_logging=false",
+    "server::verbose=false",
+    "CSVSaver::save=false",
+    "player::random_seed=42",
+)
+_FLAG_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*::[A-Za-z_][A-Za-z0-9_]*=\S+$")
+_PORT_FLAGS = ("server::port=", "server::coach_port=", "server::olcoach_port=")
+
+
+class RealServerUnavailable(RuntimeError):
+    """rcssserver, the shim source or gcc is missing: real-server runs cannot happen here."""
+
+
+class RealServerError(RuntimeError):
+    """rcssserver was found but did not start, or bound a non-loopback address."""
+
+
+@dataclass(frozen=True)
+class SocketAddress:
+    """One bound socket of a process, as read from /proc/net/{udp,udp6,tcp,tcp6}."""
+
+    proto: str  # "udp", "udp6", "tcp" or "tcp6"
+    ip: str
+    port: int
+
+
+# every server started by this process and not yet stopped: stopped at exit whatever happened
+_LIVE: dict[int, "RealServer"] = {}
+_LIVE_LOCK = threading.Lock()
+
+
+@dataclass
+class RealServer:
+    """A running rcssserver. ``port`` is the player port, ``coach_port`` the trainer (offline
+    coach) port, ``olcoach_port`` the online coach port; all UDP on ``host`` (127.0.0.1)."""
+
+    host: str
+    port: int
+    coach_port: int
+    olcoach_port: int
+    synch_mode: bool
+    run_dir: Path
+    log_path: Path
+    args: tuple[str, ...]
+    process: subprocess.Popen = field(repr=False)
+
+    @property
+    def pid(self) -> int:
+        return self.process.pid
+
+    @property
+    def player_address(self) -> tuple[str, int]:
+        return (self.host, self.port)
+
+    @property
+    def trainer_address(self) -> tuple[str, int]:
+        return (self.host, self.coach_port)
+
+    @property
+    def online_coach_address(self) -> tuple[str, int]:
+        return (self.host, self.olcoach_port)
+
+    def is_running(self) -> bool:
+        return self.process.poll() is None
+
+    def bound_addresses(self) -> list[SocketAddress]:
+        """Every socket the server process holds now (listen ports and per-client sockets)."""
+        return process_socket_addresses(self.pid)
+
+    def read_log(self) -> str:
+        """The server's stdout and stderr so far."""
+        return self.log_path.read_text(errors="replace") if self.log_path.exists() else ""
+
+    def wait(self, timeout_s: float | None = None) -> int | None:
+        """Wait for the server to exit by itself (e.g. after a game in auto mode); its exit
+        code, or None if it is still running after ``timeout_s``."""
+        try:
+            code = self.process.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            return None
+        _forget(self)
+        return code
+
+    def stop(self, timeout_s: float = 5.0) -> int:
+        """SIGTERM (clean "Server Killed. Exiting..."), SIGKILL after ``timeout_s``; exit code."""
+        if self.process.poll() is None:
+            self.process.send_signal(signal.SIGTERM)
+            try:
+                self.process.wait(timeout=timeout_s)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait(timeout=timeout_s)
+        _forget(self)
+        return self.process.returncode
+
+
+def _remember(server: RealServer) -> None:
+    with _LIVE_LOCK:
+        _LIVE[server.pid] = server
+
+
+def _forget(server: RealServer) -> None:
+    with _LIVE_LOCK:
+        _LIVE.pop(server.pid, None)
+
+
+@atexit.register
+def stop_all_servers() -> None:
+    """Stop every server this process started and has not stopped (also run at exit)."""
+    with _LIVE_LOCK:
+        servers = list(_LIVE.values())
+    for s in servers:
+        try:
+            s.stop(timeout_s=2.0)
+        except Exception:  # noqa: BLE001 - best effort at exit
+            pass
+
+
+# ------------------------------------------------------------------ finding server and shim
+
+def find_rcssserver() -> str | None:
+    """``$RCSSSERVER``, else the build cache's rcssserver, else ``rcssserver`` on PATH; or None.
+
+    Raises RealServerUnavailable when ``$RCSSSERVER`` is set but is not an executable file.
+    """
+    env = os.environ.get(SERVER_ENV)
+    if env:
+        if os.path.isfile(env) and os.access(env, os.X_OK):
+            return env
+        raise RealServerUnavailable(f"${SERVER_ENV}={env} is not an executable file; "
+                                    "real-server tests skipped")
+    cached = _build.cached_rcssserver()
+    if cached is not None:
+        return str(cached.path("rcssserver"))
+    return shutil.which("rcssserver")
+
+
+def cached_shim() -> Path | None:
+    """The build cache's loopback shim, when the cache holds a complete rcssserver entry."""
+    cached = _build.cached_rcssserver()
+    if cached is None:
+        return None
+    shim = cached.path("shim")
+    return shim if shim.is_file() else None
+
+
+def shim_source() -> Path:
+    """The bind_loopback.c to compile: ``$RCSS_BIND_LOOPBACK_C`` or the package's own."""
+    env = os.environ.get(SHIM_SOURCE_ENV)
+    return Path(env) if env else DEFAULT_SHIM_SOURCE
+
+
+def build_loopback_shim(out_dir: Path, source: Path | None = None) -> Path:
+    """Compile the LD_PRELOAD loopback shim into ``out_dir``; return the .so path.
+
+    Raises RealServerUnavailable when the source or gcc is missing, RealServerError when gcc fails.
+    """
+    src = Path(source) if source is not None else shim_source()
+    if not src.is_file():
+        raise RealServerUnavailable(
+            f"loopback shim source {src} not found (set {SHIM_SOURCE_ENV}); real-server tests skipped")
+    gcc = shutil.which("gcc")
+    if gcc is None:
+        raise RealServerUnavailable("gcc not on PATH (needed for the loopback shim); real-server tests skipped")
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    lib = out_dir / "libbind_loopback.so"
+    res = subprocess.run([gcc, "-O2", "-shared", "-fPIC", "-o", str(lib), str(src), "-ldl"],
+                         capture_output=True, text=True)
+    if res.returncode != 0 or not lib.is_file():
+        raise RealServerError(f"gcc failed to build the loopback shim from {src}:\n{res.stderr}")
+    return lib
+
+
+def loopback_shim(out_dir: Path | None = None) -> Path:
+    """The shim to preload: the cache's (unless ``$RCSS_BIND_LOOPBACK_C`` names a source), else
+    compiled into ``out_dir`` (default: a new temporary folder)."""
+    if not os.environ.get(SHIM_SOURCE_ENV):
+        shim = cached_shim()
+        if shim is not None:
+            return shim
+    if out_dir is None:
+        out_dir = Path(tempfile.mkdtemp(prefix="rcss-shim-"))
+    return build_loopback_shim(out_dir)
+
+
+# ------------------------------------------------------------------ sockets
+
+def free_udp_ports(n: int) -> list[int]:
+    """``n`` distinct UDP ports free on 127.0.0.1 right now (held together, then released)."""
+    if n < 1:
+        raise ValueError(f"free_udp_ports needs n >= 1, got {n}")
+    socks = []
+    try:
+        for _ in range(n):
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            s.bind((LOOPBACK, 0))
+            socks.append(s)
+        return [s.getsockname()[1] for s in socks]
+    finally:
+        for s in socks:
+            s.close()
+
+
+def _decode_ipv4(hex_addr: str) -> str:
+    return socket.inet_ntoa(struct.pack("<I", int(hex_addr, 16)))
+
+
+def _decode_ipv6(hex_addr: str) -> str:
+    words = [int(hex_addr[i:i + 8], 16) for i in range(0, 32, 8)]
+    return socket.inet_ntop(socket.AF_INET6, struct.pack("<4I", *words))
+
+
+def process_socket_addresses(pid: int) -> list[SocketAddress]:
+    """Local addresses of every inet socket held by process ``pid`` (Linux /proc)."""
+    inodes = set()
+    fd_dir = Path(f"/proc/{pid}/fd")
+    for fd in fd_dir.iterdir():
+        try:
+            target = os.readlink(fd)
+        except OSError:
+            continue
+        m = re.fullmatch(r"socket:\[(\d+)\]", target)
+        if m:
+            inodes.add(m.group(1))
+    out = []
+    for proto in ("udp", "udp6", "tcp", "tcp6"):
+        table = Path(f"/proc/{pid}/net/{proto}")
+        if not table.exists():
+            continue
+        for line in table.read_text().splitlines()[1:]:
+            cols = line.split()
+            if len(cols) < 10 or cols[9] not in inodes:
+                continue
+            hex_ip, hex_port = cols[1].split(":")
+            ip = _decode_ipv4(hex_ip) if len(hex_ip) == 8 else _decode_ipv6(hex_ip)
+            out.append(SocketAddress(proto, ip, int(hex_port, 16)))
+    return out
+
+
+def non_loopback(addresses: Sequence[SocketAddress]) -> list[SocketAddress]:
+    """The addresses not bound to 127.0.0.1."""
+    return [a for a in addresses if a.ip != LOOPBACK]
+
+
+# ------------------------------------------------------------------ starting
+
+def _bool(v: bool) -> str:
+    return "true" if v else "false"
+
+
+def server_flags(ports: Sequence[int], synch_mode: bool = True, extra_args: Sequence[str] = (), *,
+                 coach: bool = True, referee: bool = False, auto_mode: bool = False) -> list[str]:
+    """The command-line flags of a server on ``ports`` (player, trainer, online coach).
+
+    ``coach``: the trainer port accepts a trainer (``server::coach``); ``referee`` keeps the
+    automatic referee on while the trainer is allowed (``server::coach_w_referee``; without
+    ``coach`` the referee always runs); ``auto_mode``: kick-offs and the end of the game happen
+    by themselves (``server::auto_mode``). ``extra_args`` come last and override.
+    """
+    for a in extra_args:
+        if not isinstance(a, str) or not _FLAG_RE.match(a):
+            raise ValueError(f"rcssserver extra arg must look like 'server::name=value', got {a!r}")
+        if a.startswith(_PORT_FLAGS):
+            raise ValueError(f"rcssserver ports are chosen by the fixture; do not pass {a!r}")
+    port, coach_port, olcoach_port = ports
+    base = [f for f in BASE_FLAGS if not f.startswith(("server::coach=", "server::auto_mode="))]
+    flags = [
+        f"server::synch_mode={_bool(synch_mode)}",
+        f"server::coach={_bool(coach)}",
+        f"server::auto_mode={_bool(auto_mode)}",
+        *base,
+        f"server::port={port}",
+        f"server::coach_port={coach_port}",
+        f"server::olcoach_port={olcoach_port}",
+    ]
+    if coach and referee:
+        flags.append("server::coach_w_referee=true")
+    return [*flags, *extra_args]
+
+
+def _server_args(ports: Sequence[int], synch_mode: bool, extra_args: Sequence[str]) -> list[str]:
+    return server_flags(ports, synch_mode, extra_args)
+
+
+def _wait_bound(proc: subprocess.Popen, ports: Sequence[int], timeout_s: float) -> list[SocketAddress] | None:
+    """Poll /proc until the process holds UDP sockets on all ``ports``; None if it exited."""
+    deadline = time.monotonic() + timeout_s
+    want = set(ports)
+    while time.monotonic() < deadline:
+        if proc.poll() is not None:
+            return None
+        try:
+            addrs = process_socket_addresses(proc.pid)
+        except (FileNotFoundError, ProcessLookupError):
+            addrs = []
+        if want <= {a.port for a in addrs if a.proto == "udp"}:
+            return addrs
+        time.sleep(0.02)
+    raise RealServerError(f"rcssserver (pid {proc.pid}) did not bind ports {sorted(want)} within {timeout_s} s")
+
+
+def start_real_server(work_dir: Path, shim: Path | None = None, *, synch_mode: bool = True,
+                      coach: bool = True, referee: bool = False, auto_mode: bool = False,
+                      extra_args: Sequence[str] = (), executable: str | None = None,
+                      attempts: int = 3, bind_timeout_s: float = 10.0) -> RealServer:
+    """Start rcssserver on free loopback ports; return once its three UDP ports are bound.
+
+    ``work_dir`` becomes the server's cwd (with ``conf/`` as RCSS_CONF_DIR and ``server.log``).
+    ``shim``: the loopback shim to preload (default :func:`loopback_shim`). ``coach``,
+    ``referee``, ``auto_mode``: see :func:`server_flags`; ``extra_args`` are further
+    ``ns::name=value`` flags. Retries with new ports if the server exits during start-up (a port
+    taken meanwhile). Raises RealServerUnavailable without a server, RealServerError if it does
+    not start or binds a non-loopback address.
+    """
+    flags_check = server_flags((0, 0, 0), synch_mode, extra_args, coach=coach, referee=referee,
+                               auto_mode=auto_mode)  # validates extra_args before anything else
+    del flags_check
+    exe = executable or find_rcssserver()
+    if exe is None:
+        raise RealServerUnavailable(NOT_ON_PATH)
+    work_dir = Path(work_dir)
+    if shim is None:
+        shim = loopback_shim(work_dir / "shim")
+    conf_dir = work_dir / "conf"
+    conf_dir.mkdir(parents=True, exist_ok=True)
+    log_path = work_dir / "server.log"
+    env = dict(os.environ)
+    env["RCSS_CONF_DIR"] = str(conf_dir)
+    env["LD_PRELOAD"] = f"{shim}:{env['LD_PRELOAD']}" if env.get("LD_PRELOAD") else str(shim)
+    last_log = ""
+    for _ in range(max(1, attempts)):
+        ports = free_udp_ports(3)
+        args = server_flags(ports, synch_mode, extra_args, coach=coach, referee=referee,
+                            auto_mode=auto_mode)
+        with open(log_path, "wb") as log:
+            proc = subprocess.Popen([exe, *args], cwd=work_dir, env=env, stdin=subprocess.DEVNULL,
+                                    stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        server = RealServer(LOOPBACK, ports[0], ports[1], ports[2], synch_mode, work_dir,
+                            log_path, tuple(args), proc)
+        _remember(server)
+        try:
+            addrs = _wait_bound(proc, ports, bind_timeout_s)
+        except BaseException:
+            server.stop(timeout_s=1.0)
+            raise
+        if addrs is None:  # exited during start-up
+            _forget(server)
+            last_log = log_path.read_text(errors="replace")
+            continue
+        bad = non_loopback(addrs)
+        if bad:
+            server.stop()
+            raise RealServerError(f"rcssserver bound non-loopback addresses {bad}; is {shim} preloaded?")
+        return server
+    raise RealServerError(f"rcssserver exited during start-up {attempts} times; last log:\n{last_log}")
+
+
+@contextmanager
+def running_real_server(work_dir: Path, shim: Path | None = None, **kwargs) -> Iterator[RealServer]:
+    """``start_real_server`` as a context manager that stops the server on exit."""
+    server = start_real_server(work_dir, shim, **kwargs)
+    try:
+        yield server
+    finally:
+        server.stop()
