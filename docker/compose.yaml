@@ -1,15 +1,26 @@
-# The team against an rcssserver 19 whose image you name (rcssserver is not built here):
+# The team against rcssserver 19 built from its source archive (target rcssserver of the
+# Dockerfile; the archive comes from ../shared/vendor, the build context "vendor"):
 #
-#   RCSSSERVER_IMAGE=my-registry/rcssserver:19.0.0 docker compose -f docker/compose.yaml up
+#   docker compose -f docker/compose.yaml up
 #
-# The server image must run rcssserver on its default ports (6000 player, 6001 trainer).
+# RCSSSERVER_IMAGE names the server image compose builds (or, already built, uses).
+# The server runs in auto mode (kick-off and end by itself), real time, no logs;
 # `build-plans` (profile "build") evolves a library into ./out:
 #
 #   docker compose -f docker/compose.yaml --profile build run --rm build-plans
 services:
   rcssserver:
-    image: ${RCSSSERVER_IMAGE:?set RCSSSERVER_IMAGE to an rcssserver 19 image}
-    command: ["rcssserver", "server::auto_mode=true", "server::synch_mode=false"]
+    image: ${RCSSSERVER_IMAGE:-rcss-dribble-rcssserver:19.0.0}
+    build:
+      context: ..
+      dockerfile: docker/Dockerfile
+      target: rcssserver
+      additional_contexts:
+        vendor: ../../shared/vendor
+      args:
+        RCSSSERVER_ARCHIVE: rcssserver-19.0.0.tar.gz
+    command: ["server::auto_mode=true", "server::synch_mode=false", "server::text_logging=false",
+              "server::game_logging=false", "server::keepaway_logging=false", "CSVSaver::save=false"]
   team:
     build:
       context: ..
