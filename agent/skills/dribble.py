@@ -42,6 +42,7 @@ from agent import physics
 from agent.commands import Command, Dash, Kick, Turn, TurnNeck
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN
+from agent.skills.dribble_input import check_batch, check_state
 from agent.skills.intercept import reach_table
 from agent.xp import ARRAYS, FLOATS
 
@@ -181,6 +182,7 @@ class DribbleSkill:
         candidate at a time (falls back to a batch of one where floats cannot serve: a player
         type with array fields, or a plan point the single-point interpolation leaves to the
         batch path)."""
+        check_state(state, self.server)
         pt = state.player_type or self.player_type
         tc = self._constants(pt)
         s = self._situation_one(state, pt, tc) if physics._scalar_type(pt) else None
@@ -340,6 +342,7 @@ class DribbleSkill:
                      player_type: PlayerType | None = None,
                      effort: np.ndarray | float | None = None) -> Decision:
         """Decisions for B states (see the module docstring for the logic)."""
+        check_batch(batch, self.server)
         pt = player_type or self.player_type
         plan = self._prepare(batch, tables, table_index, pt, effort)
         B, tc = len(plan.body), plan.constants

@@ -17,6 +17,7 @@ from _timing import measure, report  # noqa: E402
 from agent import physics  # noqa: E402
 from agent.physics import BallState, PlayerState  # noqa: E402
 from agent.skills.dribble import DribbleBatch, DribbleSkill, DribbleState  # noqa: E402
+from agent.skills.dribble_input import check_batch, check_state  # noqa: E402
 
 
 def states(n: int, rng: np.random.Generator) -> list[DribbleState]:
@@ -53,8 +54,13 @@ def main() -> None:
     report("decide, 1 state", measure(lambda: skill.decide(one[next(it) % 200]), 2000), 200)
     live = dribbling_states(200, np.random.default_rng(1))
     report("decide, 1 dribbling state", measure(lambda: skill.decide(live[next(it) % 200]), 2000), 200)
+    # the input check alone (decide and decide_batch run it first; included in the lines above)
+    report("  of which check_state, 1 dribbling state",
+           measure(lambda: check_state(live[next(it) % 200], skill.server), 2000), None)
     big = DribbleBatch.of(states(10_000, rng))
     report("decide_batch, 10,000 states", measure(lambda: skill.decide_batch(big), 10, 2), 100_000, "ms")
+    report("  of which check_batch, 10,000 states", measure(lambda: check_batch(big, skill.server), 200, 10),
+           None, "ms")
     p = PlayerState.create(big.self_pos, big.self_vel, big.body_dir, big.stamina)
     b = BallState.create(big.ball_pos, big.ball_vel)
     acc = rng.uniform(-0.5, 0.5, (10_000, 2))
