@@ -1,0 +1,1 @@
+"""Reference defenders for real-server trials (see `agent.defenders.chaser`)."""
