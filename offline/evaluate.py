@@ -11,10 +11,13 @@ a fixed set the GA never sees), with the server's noise on:
 Writes a Markdown table and a CSV: success rate with its 95% Wilson interval, mean cycles of
 the successful dribbles with a 95% t interval, and the causes of the failures.
 
-With ``--real-server HOST:PORT:COACH_PORT`` the same controllers also play trials on that
-running rcssserver 19 (started with ``server::coach=true``, synch mode advised), placed and
-watched through its trainer port (`offline.real_trials`), from ``--real-starts`` held-out starts
-at a few obstacle positions: a second table, ``real_results.md`` / ``.csv``.
+With ``--real-server HOST:PORT:COACH_PORT`` the same controllers also play the duel set of
+issue 13 on that running rcssserver 19 (started with ``server::coach=true``, synch mode advised,
+``server::fullstate_r=true`` for the chaser), placed and watched through its trainer port
+(`offline.real_trials.duel_starts` / `run_duels`: ``--real-starts`` held-out duels), against each
+``--defender`` (``chaser``, ``player``, ``helios``; several at once): one table per defender,
+``real_results_<defender>.md`` / ``.csv``, with the success and the strict success rate (a
+defender tackle that touched the ball also loses) and their 95% Wilson intervals.
 """
 from __future__ import annotations
 
@@ -93,12 +96,84 @@ def evaluate(controllers: dict[str, DribbleSkill], obstacles, n_starts: int = 24
 
 
 def evaluate_real(controllers: dict[str, DribbleSkill], obstacles, n_starts: int, host: str,
-                  port: int, coach_port: int) -> list[Row]:
-    """The same comparison as trials on a running rcssserver (see `offline.real_trials`)."""
+                  port: int, coach_port: int, defender: str = "player") -> list[Row]:
+    """The simulator's comparison (its starts and rules) as trials on a running rcssserver
+    against ``defender`` (see `offline.real_trials.run_trials`)."""
     from .real_trials import run_trials
     starts = held_out_starts(n_starts)
-    return [summarise(name, run_trials(skill, obstacles, starts, port, coach_port, host))
+    return [summarise(name, run_trials(skill, obstacles, starts, port, coach_port, host,
+                                       defender=defender))
             for name, skill in controllers.items()]
+
+
+@dataclass
+class DuelRow:
+    """One controller's duels against one defender (`offline.real_trials.DuelResult`)."""
+
+    name: str
+    defender: str
+    trials: int
+    successes: int
+    success_low: float
+    success_high: float
+    strict: int
+    strict_low: float
+    strict_high: float
+    cycles_mean: float
+    causes: dict[str, int]
+
+
+def summarise_duels(name: str, defender: str, res) -> DuelRow:
+    """A duel table row: both rates with Wilson intervals, the mean cycles of the successes and
+    the causes: the defender had the ball within its kickable distance, ball out, timeout (the
+    non-strict outcome) and how many trials a defender tackle touched the ball in."""
+    n, k, ks = len(res.outcome), int((res.outcome == SUCCESS).sum()), int(res.strict.sum())
+    lo, hi = wilson_interval(k, n)
+    slo, shi = wilson_interval(ks, n)
+    cyc = res.cycles[res.outcome == SUCCESS]
+    causes = {"defender reached ball": int(((res.outcome == LOST) & (res.cause == 1)).sum()),
+              "ball out": int(((res.outcome == LOST) & (res.cause == 3)).sum()),
+              "timeout": int((res.outcome == TIMEOUT).sum()),
+              "tackle touched ball": int(res.touched.sum())}
+    return DuelRow(name, defender, n, k, lo, hi, ks, slo, shi,
+                   float(cyc.mean()) if cyc.size else float("nan"), causes)
+
+
+def evaluate_duels(controllers: dict[str, DribbleSkill], n_duels: int, host: str, port: int,
+                   coach_port: int, defender: str = "chaser") -> list[DuelRow]:
+    """Every controller on the same held-out duels against ``defender`` on a running server."""
+    from .real_trials import duel_starts, run_duel_set
+    res = run_duel_set(controllers, duel_starts(n_duels), port, coach_port, host, defender)
+    return [summarise_duels(name, defender, r) for name, r in res.items()]
+
+
+def duel_markdown(rows: list[DuelRow]) -> str:
+    """The duel results as a Markdown table (the defender named in the first column)."""
+    causes = list(rows[0].causes) if rows else []
+    head = ["controller", "defender", "trials", "success (95% CI)", "strict success (95% CI)",
+            "mean cycles of successes"] + causes
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        cells = [r.name, r.defender, str(r.trials),
+                 f"{r.successes / r.trials:.1%} ({r.success_low:.1%}-{r.success_high:.1%})",
+                 f"{r.strict / r.trials:.1%} ({r.strict_low:.1%}-{r.strict_high:.1%})",
+                 _fmt(r.cycles_mean)] + [str(r.causes[c]) for c in causes]
+        out.append("| " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+def duel_csv(rows: list[DuelRow]) -> str:
+    """The duel results as CSV text."""
+    buf = io.StringIO()
+    causes = list(rows[0].causes) if rows else []
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["controller", "defender", "trials", "successes", "success_low", "success_high",
+                "strict", "strict_low", "strict_high", "cycles_mean"] + causes)
+    for r in rows:
+        w.writerow([r.name, r.defender, r.trials, r.successes, f"{r.success_low:.4f}",
+                    f"{r.success_high:.4f}", r.strict, f"{r.strict_low:.4f}", f"{r.strict_high:.4f}",
+                    f"{r.cycles_mean:.2f}"] + [r.causes[c] for c in causes])
+    return buf.getvalue()
 
 
 def parse_server(text: str) -> tuple[str, int, int]:
@@ -150,8 +225,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=None, help="folder for results.md and results.csv (default: print)")
     ap.add_argument("--real-server", metavar="HOST:PORT:COACH_PORT", default=None,
                     help="also run trials on this running rcssserver (server::coach=true)")
-    ap.add_argument("--real-starts", type=int, default=8,
-                    help="held-out starts per obstacle for the real-server trials (default 8)")
+    ap.add_argument("--real-starts", type=int, default=40,
+                    help="held-out duels for the real-server trials (default 40)")
+    ap.add_argument("--defender", nargs="+", choices=("chaser", "player", "helios"),
+                    default=["chaser"], help="the real-server defenders, one table each "
+                    "(default chaser; the chaser needs server::fullstate_r=true)")
     args = ap.parse_args(argv)
     if args.starts < 1 or args.real_starts < 1:
         ap.error("--starts and --real-starts must be at least 1")
@@ -171,21 +249,29 @@ def main(argv: list[str] | None = None) -> int:
                    "straight (no plan)": straight_skill()}
     tables = {"results": evaluate(controllers, obstacles, args.starts, args.seed)}
     if real is not None:
-        try:
-            tables["real_results"] = evaluate_real(controllers, REAL_OBSTACLES, args.real_starts, *real)
-        except (OSError, RuntimeError) as exc:
-            print(f"error: real-server trials on {args.real_server}: {exc}", file=sys.stderr)
-            return 1
+        from .real_trials import HeliosUnavailable
+        for defender in dict.fromkeys(args.defender):
+            try:
+                tables[f"real_results_{defender}"] = evaluate_duels(controllers, args.real_starts,
+                                                                    *real, defender=defender)
+            except HeliosUnavailable as exc:
+                print(f"real-server trials against helios skipped: {exc}", file=sys.stderr)
+            except (OSError, RuntimeError) as exc:
+                print(f"error: real-server trials against {defender} on {args.real_server}: {exc}",
+                      file=sys.stderr)
+                return 1
     for name, rows in tables.items():
-        md, text = markdown(rows), to_csv(rows)
+        duel = name.startswith("real_results_")
+        md, text = (duel_markdown(rows), duel_csv(rows)) if duel else (markdown(rows), to_csv(rows))
         if args.out:
             out = Path(args.out)
             out.mkdir(parents=True, exist_ok=True)
             (out / f"{name}.md").write_text(md)
             (out / f"{name}.csv").write_text(text)
             print(f"wrote {out / (name + '.md')} and {out / (name + '.csv')}")
-        if name == "real_results":
-            print("\nreal rcssserver trials:")
+        if duel:
+            print(f"\nreal rcssserver duels against the {rows[0].defender if rows else name[13:]} "
+                  f"(held-out duel set, {args.real_starts} trials per controller):")
         print(md, end="")
     return 0
 
