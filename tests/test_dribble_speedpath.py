@@ -24,6 +24,7 @@ from agent import physics
 from agent.params import TRANSCRIPT_PLAYER_TYPES
 from agent.physics import BallState, PlayerState
 from agent.skills.dribble import _CHUNK, DribbleBatch, DribbleParams, DribbleSkill, DribbleState
+from agent.skills.duel import DuelParams
 
 REF = os.path.join(os.path.dirname(__file__), "data", "dribble_reference.npz")
 CASES = ("seed", "library", "bary", "hetero", "tables")
@@ -41,6 +42,8 @@ def setup(ref):
     stored = json.loads(str(ref["params_json"]))
     stored["kick_ahead"] = tuple(stored["kick_ahead"])
     stored.setdefault("straight_kicks", True)       # the layout the reference was made with
+    # the reference is the plan executor's alone, made before the duel executor existed
+    stored.setdefault("duel", DuelParams(enabled=False))
     params = DribbleParams(**stored)
     nodes = ref["nodes"]
 
@@ -50,7 +53,7 @@ def setup(ref):
 
     seed_lib = library(np.zeros((1, 2)), ref["seed_values"])
     lib = library(ref["lib_obstacles"], ref["lib_values"])
-    names = [f.name for f in dataclasses.fields(DribbleBatch)]
+    names = [f.name for f in dataclasses.fields(DribbleBatch) if f"state_{f.name}" in ref]
     batch = DribbleBatch(**{n: ref[f"state_{n}"] for n in names})
     hetero = TRANSCRIPT_PLAYER_TYPES[int(ref["hetero_type"])]
     return params, seed_lib, lib, batch, hetero

@@ -10,7 +10,8 @@ import pytest
 import plans
 from plans import PlanLibrary
 
-from agent.skills.dribble import DribbleSkill
+from agent.skills.dribble import DribbleParams, DribbleSkill
+from agent.skills.duel import DuelParams
 
 from offline import report
 from offline.report import (FIGURES, MATPLOTLIB_HINT, ReportError, default_obstacle, fig2_starts,
@@ -167,7 +168,9 @@ def test_default_obstacle_is_the_cell_nearest_the_centre():
 
 def test_simulated_dribbles_are_in_the_plan_frame():
     starts = fig2_starts(3, speed=0.4, behind=12.0)
-    d = simulate_dribbles(DribbleSkill(plans.seed_plan()), (10.0, 15.0), starts, 20, "seed")
+    # the plan executor alone (the duel's first dash would hide the start speed checked below)
+    skill = DribbleSkill(plans.seed_plan(), DribbleParams(duel=DuelParams(enabled=False)))
+    d = simulate_dribbles(skill, (10.0, 15.0), starts, 20, "seed")
     # the dribbler starts 12 m before the obstacle at its offsets, the defender at the origin
     assert d.self_pos[0] == pytest.approx(np.array([[-12.0, -4.0], [-12.0, 0.0], [-12.0, 4.0]]))
     assert d.defender[0] == pytest.approx(np.zeros((3, 2)), abs=1e-9)

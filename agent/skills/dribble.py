@@ -43,6 +43,7 @@ from agent.commands import Command, Dash, Kick, Turn, TurnNeck
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN
 from agent.skills.dribble_input import check_batch, check_state
+from agent.skills.duel import DuelParams, DuelPlanner
 from agent.skills.intercept import reach_table
 from agent.xp import ARRAYS, FLOATS
 
@@ -65,6 +66,7 @@ class DribbleState:
     obstacle_vel: _Vec = (0.0, 0.0)
     player_type: PlayerType | None = None
     neck_angle: float = 0.0
+    obstacle_body: float | None = None    # the obstacle's body direction; None: unseen
 
 
 @dataclass(frozen=True)
@@ -79,6 +81,7 @@ class DribbleBatch:
     ball_vel: np.ndarray
     obstacle_pos: np.ndarray
     obstacle_vel: np.ndarray
+    obstacle_body: np.ndarray | None = None   # (B,); None or NaN: unseen
 
     @classmethod
     def of(cls, states: Sequence[DribbleState]) -> "DribbleBatch":
@@ -88,8 +91,11 @@ class DribbleBatch:
 
         def scal(name):
             return np.array([getattr(s, name) for s in states], dtype=float).reshape(len(states))
+        body = np.array([math.nan if s.obstacle_body is None else float(s.obstacle_body)
+                         for s in states], dtype=float).reshape(len(states))
         return cls(vec("self_pos"), vec("self_vel"), scal("body_dir"), scal("stamina"),
-                   vec("ball_pos"), vec("ball_vel"), vec("obstacle_pos"), vec("obstacle_vel"))
+                   vec("ball_pos"), vec("ball_vel"), vec("obstacle_pos"), vec("obstacle_vel"),
+                   body)
 
     def __len__(self) -> int:
         return len(self.body_dir)
@@ -115,6 +121,8 @@ class DribbleParams:
     obstacle_reach: float = 1.2    # m: the obstacle's kick/tackle reach around its body
     lost_cost: float = 50.0        # a candidate that loses control
     method: str = "idw"            # plan interpolation: "idw" (eq. 1) or "barycentric"
+    # the opponent-aware courses while the defender threatens the ball (`agent.skills.duel`)
+    duel: DuelParams = DuelParams()
 
     def __post_init__(self) -> None:
         if self.control_cycles < 1:
@@ -188,6 +196,14 @@ class DribbleSkill:
         s = self._situation_one(state, pt, tc) if physics._scalar_type(pt) else None
         if s is None:
             return self.decide_batch(_batch_of_one(state), player_type=pt).command(0)
+        if self.params.duel.enabled:
+            ob_body = state.obstacle_body
+            duel = self._duel(pt, *(np.array([v]) for v in (
+                s.x, s.y, s.vx, s.vy, s.body, s.effort, s.bx, s.by, s.bvx, s.bvy, s.ox, s.oy,
+                s.ovx, s.ovy, math.nan if ob_body is None else ob_body, s.kick_rate,
+                s.body_goal, s.ball_goal, s.accel_frac)))
+            if duel is not None and duel[0][0]:
+                return _command(int(duel[1][0]), float(duel[2][0]), float(duel[3][0]))
         a1, a2 = _candidates(FLOATS, s, tc, self.params, self.server, pt)
         costs = self._evaluate_one(s, a1, a2, tc, pt)
         best = costs.index(min(costs))           # the first of equal costs, as argmin
@@ -362,8 +378,62 @@ class DribbleSkill:
             npx, npy, _, _, nbx, nby, _, _ = ev.next_state
             self_next[part, 0], self_next[part, 1] = npx.take(flat), npy.take(flat)
             ball_next[part, 0], ball_next[part, 1] = nbx.take(flat), nby.take(flat)
+        if self.params.duel.enabled:
+            self._duel_batch(plan, batch, pt, kind, arg1, arg2)
         return Decision(kind, arg1, arg2, plan.accel_frac, plan.body_goal, plan.ball_goal, cost,
                         self_next, ball_next, ahead)
+
+    def _duel_batch(self, plan: "_Prepared", batch: DribbleBatch, pt: PlayerType,
+                    kind: np.ndarray, arg1: np.ndarray, arg2: np.ndarray) -> None:
+        """Override, in place, the decisions of the states where the defender threatens the
+        ball by the duel executor's (`agent.skills.duel`) when it finds a course."""
+        me, ball, ob = plan.me, plan.ball_pos, plan.ob
+        rate, _, _ = _kick_now(ARRAYS, me[:, 0], me[:, 1], plan.body, ball[:, 0], ball[:, 1],
+                               self.server, pt)
+        idx = np.arange(len(kind))
+        ob_body = batch.obstacle_body
+        ob_body = np.full(len(kind), math.nan) if ob_body is None else np.asarray(ob_body, float)
+        take = lambda a: a[idx]                                   # noqa: E731
+        duel = self._duel(pt, *map(take, (
+            me[:, 0], me[:, 1], plan.me_vel[:, 0], plan.me_vel[:, 1], plan.body, plan.effort,
+            ball[:, 0], ball[:, 1], plan.ball_vel[:, 0], plan.ball_vel[:, 1], ob[:, 0], ob[:, 1],
+            plan.ob_vel[:, 0], plan.ob_vel[:, 1], ob_body, rate, plan.body_goal,
+            plan.ball_goal, plan.accel_frac)))
+        if duel is None:
+            return
+        active, k, a1, a2 = duel
+        sel = idx[active]
+        kind[sel], arg1[sel], arg2[sel] = k[active], a1[active], a2[active]
+
+    def _duel(self, pt: PlayerType, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx,
+              ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac):
+        """The duel executor on (n,) arrays of states (``kick_rate`` 0 where the ball is not
+        kickable): (active (n,): threatened and a course found, and the body command's kind,
+        arg1, arg2 (n,) where active), or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing the ball."""
+        planner = self._duel_planner(pt)
+        ob_body = np.where(np.isnan(ob_body), np.arctan2(by - oy, bx - ox), ob_body)
+        active = planner.threat(bx, by, ox, oy, ovx, ovy, ob_body)
+        if not active.any():
+            return None
+        i = np.flatnonzero(active)
+        k, a1, a2, usable, _, _, _ = planner.choose(*(a[i] for a in (
+            x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, ob_body, kick_rate,
+            body_goal, ball_goal, accel_frac)))
+        active[i] = usable
+        i = i[usable]
+        k, a1, a2 = k[usable], a1[usable], a2[usable]
+        n = len(active)
+        k_out, a1_out, a2_out = np.zeros(n, dtype=np.int64), np.zeros(n), np.zeros(n)
+        k_out[i], a1_out[i], a2_out[i] = k, a1, a2
+        return active, k_out, a1_out, a2_out
+
+    def _duel_planner(self, pt: PlayerType) -> DuelPlanner:
+        """The duel planner of player type ``pt`` (one per type, cached)."""
+        key = ("duel", id(pt))
+        hit = self._type_cache.get(key)
+        if hit is None or hit[0] is not pt:
+            hit = self._type_cache[key] = (pt, DuelPlanner(self.params.duel, self.server, pt))
+        return hit[1]
 
     def _evaluate(self, batch: DribbleBatch, tables: np.ndarray | None,
                   table_index: np.ndarray | None, pt: PlayerType,
