@@ -174,3 +174,22 @@ def test_chaser_on_the_real_server_wins_a_standing_ball(real_server_factory):
         trainer.close()
         left.close()
     assert ch.error is None and not ch.thread.is_alive()
+
+
+def test_go_to_one_is_go_to():
+    """The float form gives go_to's command (arrive 0) on random states."""
+    from agent.defenders.chaser import go_to_one
+    from agent.physics import KIND_DASH, KIND_TURN
+    from agent.skills.intercept import go_to
+    rng = np.random.default_rng(5)
+    for _ in range(300):
+        pos, vel, tgt = rng.uniform(-30, 30, 2), rng.uniform(-0.6, 0.6, 2), rng.uniform(-30, 30, 2)
+        body = float(rng.uniform(-4, 4))
+        kind, a1, a2 = go_to(pos[None], vel[None], np.array([body]), tgt[None], PT,
+                             math.radians(25), arrive=0.0)
+        cmd = go_to_one(tuple(pos), tuple(vel), body, tuple(tgt), PT, math.radians(25))
+        if kind[0] == KIND_TURN:
+            assert isinstance(cmd, Turn) and cmd.moment == pytest.approx(a1[0], abs=1e-9)
+        else:
+            assert kind[0] == KIND_DASH and isinstance(cmd, Dash)
+            assert (cmd.power, cmd.direction) == (pytest.approx(a1[0]), pytest.approx(a2[0], abs=1e-9))

@@ -17,7 +17,7 @@ cycle, in the absolute field frame of the fullstate (not mirrored for the right 
    over k cycles, one fewer when the point is more than ``turn_threshold`` (25 deg) off its body
    (a turn cycle first), must bring the ball within its kickable area; it turns towards that
    point, or dashes at full power towards it with the v19 dash direction
-   (`agent.skills.intercept.go_to`, aimed for its drift).
+   (`agent.skills.intercept.go_to`'s rule, `go_to_one`, aimed for its drift).
 
 `decide` is the decision on plain numbers (`ChaserState`); `Chaser` adds the socket:
 synch mode (answers each ``(think)`` with ``(done)``) and plain mode (acts on each fullstate),
@@ -37,15 +37,12 @@ import time
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-import numpy as np
-
 from agent.commands import Command, Dash, Kick, Tackle, Turn
 from agent.connection import ConnectionFailed, PlayerConnection
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
-from agent.physics import KIND_DASH, KIND_TURN
 from agent.protocol import parse
 from agent.protocol.fullstate import FullState, own_attack_angle, parse_fullstate
-from agent.skills.intercept import go_to, reach_table
+from agent.skills.intercept import reach_table
 
 log = logging.getLogger("agent.defenders.chaser")
 _PI, _TWO_PI = math.pi, 2.0 * math.pi
@@ -167,14 +164,22 @@ def decide(s: ChaserState, pt: PlayerType = DEFAULT_PLAYER_TYPE,
     if tackle_probability(rx, ry, sp) >= params.tackle_threshold:
         return Tackle(max(-0.5 * _PI, min(0.5 * _PI, _norm(s.attack - s.body))))
     ic = intercept_point(s, pt, sp, params)
-    kind, a1, a2 = go_to(np.array([s.pos]), np.array([s.vel]), np.array([s.body]),
-                         np.array([ic.aim]), pt, params.turn_threshold, arrive=0.0,
-                         power=params.dash_power)
-    if kind[0] == KIND_TURN:
-        return Turn(float(a1[0]))
-    if kind[0] == KIND_DASH:
-        return Dash(float(a1[0]), float(a2[0]))
-    return Dash(0.0)
+    return go_to_one(s.pos, s.vel, s.body, ic.aim, pt, params.turn_threshold, params.dash_power)
+
+
+def go_to_one(pos, vel, body: float, target, pt: PlayerType = DEFAULT_PLAYER_TYPE,
+              turn_threshold: float = math.radians(25), power: float = 100.0) -> Command:
+    """`agent.skills.intercept.go_to` (arrive 0) for one player on floats (the same rule, a
+    tenth of its time): turn when the target is more than ``turn_threshold`` off the body (the
+    moment corrected for the turn inertia at the current speed), else dash at ``power`` towards
+    it (v19 dash direction); Dash(0) on the target."""
+    rx, ry = target[0] - pos[0], target[1] - pos[1]
+    if rx == 0.0 and ry == 0.0:
+        return Dash(0.0)
+    ang = _norm(math.atan2(ry, rx) - body)
+    if abs(ang) > turn_threshold:
+        return Turn(ang * (1.0 + pt.inertia_moment * math.hypot(vel[0], vel[1])))
+    return Dash(power, ang)
 
 
 def state_of(full: FullState, side: str, unum: int) -> ChaserState | None:
