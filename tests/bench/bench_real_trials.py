@@ -1,0 +1,78 @@
+"""Benchmark: real-server trials in synch mode, our player (the shipped library) against the
+chaser, on the duel set. Run: python tests/bench/bench_real_trials.py [N_DUELS]
+
+Target (issue 12): at least 600 simulated cycles per second. Needs rcssserver (the build cache,
+$RCSSSERVER or PATH); prints one line and exits 0 without it. Reports the server cycles per
+wall-clock second over the whole run (placement and settling included) and the trial cycles
+alone, and the CPU per cycle of the chaser's decision.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+
+from realserver import (RealServerUnavailable, build_loopback_shim,  # noqa: E402
+                        start_real_server)
+
+
+def main(n: int = 60) -> int:
+    from agent.skills.dribble import DribbleSkill
+    from offline import real_trials as rt
+    with tempfile.TemporaryDirectory(prefix="bench-real-") as tmp:
+        try:
+            shim = build_loopback_shim(Path(tmp) / "shim")
+            srv = start_real_server(Path(tmp) / "run", shim, synch_mode=True,
+                                    extra_args=["server::fullstate_r=true"])
+        except RealServerUnavailable as exc:
+            print(f"skipped: {exc}")
+            return 0
+        times = []
+        real_trainer = rt.Trainer
+
+        class CountingTrainer(real_trainer):       # the server clock at start and end
+            def close(self):
+                times.append(self.seen.time if self.seen is not None else 0)
+                super().close()
+
+        stats = {}
+        real_close = rt._Sides.close
+
+        def close(sides):                           # the players' CPU per cycle
+            stats["player"] = sides.me.player.stats.cycle_seconds
+            stats["chaser"] = sides.others[1].chaser.stats.decide_seconds
+            real_close(sides)
+
+        rt.Trainer = CountingTrainer
+        rt._Sides.close = close
+        try:
+            skill = DribbleSkill()
+            t0 = time.perf_counter()
+            res = rt.run_duels(skill, rt.duel_starts(n), srv.port, srv.coach_port,
+                               defender="chaser")
+            wall = time.perf_counter() - t0
+        finally:
+            rt.Trainer = real_trainer
+            rt._Sides.close = real_close
+            srv.stop()
+    server_cycles = times[0]
+    trial = int(res.cycles.sum())
+    print(f"{n} duels, our player (shipped library) vs the chaser, synch mode: "
+          f"{server_cycles} server cycles in {wall:.1f} s = {server_cycles / wall:.0f} cycles/s "
+          f"(target >= 600); trial cycles alone {trial} = {trial / wall:.0f}/s")
+    import numpy as np
+    print(f"CPU per cycle (thread time, median): our player {np.median(stats['player']) * 1e6:.0f} us "
+          f"(parse + world + decide + send), the chaser's decision "
+          f"{np.median(stats['chaser']) * 1e6:.0f} us; os.cpu_count() = {os.cpu_count()}, "
+          f"load average {os.getloadavg()[0]:.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(int(sys.argv[1]) if len(sys.argv) > 1 else 60))
