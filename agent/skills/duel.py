@@ -95,6 +95,7 @@ class DuelPlanner:
         else:
             reach = prm.defender_reach
         self.reach = float(reach)
+        self.kick_area = dt.player_size + dt.kickable_margin + sp.ball_size
         t = np.arange(1, self.t_max + 1, dtype=float)
         self.t = t                                                           # (T,)
         self.ball_sum = (1.0 - sp.ball_decay ** t) / (1.0 - sp.ball_decay)   # sum of decays
@@ -110,26 +111,32 @@ class DuelPlanner:
     # ------------------------------------------------------------------ defender
 
     def defender_cycles(self, px, py, ox, oy, ovx, ovy, obody, t):
-        """Cycles the defender needs to have a ball at (px, py) within its reach, each
-        array broadcast together; ``t`` the cycle index of the point (its inertia point is
-        taken at that cycle, capped at the horizon). An upper bound of the horizon + 2."""
+        """Cycles the defender needs to have a ball at (px, py) in reach, each array
+        broadcast together; ``t`` the cycle index of the point (its inertia point is taken
+        at that cycle, capped at the horizon). The earlier of two ways: a kick (the ball
+        within its kickable area, in any direction: turns only when it must move, to dash
+        towards the point) or a tackle (the ball within ``reach`` straight ahead: it must face
+        the ball first, however near). Turns take 180 deg / (1 + inertia_moment * speed) a
+        cycle at its decaying speed, so a fast defender turns slowly."""
+        prm, dt, sp = self.params, self.dt, self.sp
         tt = np.minimum(t, self.horizon).astype(int)
         f = self.def_sum[tt]
         ix, iy = ox + ovx * f, oy + ovy * f
         dx, dy = px - ix, py - iy
-        dist = np.sqrt(dx * dx + dy * dy) - self.reach - self.params.safety_buffer
-        ang = np.abs(_wrap(np.arctan2(py - oy, px - ox) - obody)) - self.params.defender_turn
-        # turn cycles at its speed (a fast defender turns slowly: 180 deg / (1 + inertia *
-        # speed) a cycle, its speed decaying while it turns)
+        dist = np.sqrt(dx * dx + dy * dy) - prm.safety_buffer
+        ang = np.abs(_wrap(np.arctan2(py - oy, px - ox) - obody)) - prm.defender_turn
         speed = np.sqrt(ovx * ovx + ovy * ovy)
         n_turn = np.zeros(np.broadcast(ang, speed).shape, dtype=int)
         for _ in range(3):
-            more = (ang > 0.0) & (dist > 0.0)
-            n_turn += more
-            ang = ang - self.sp.maxmoment / (1.0 + self.dt.inertia_moment * speed)
-            speed = speed * self.dt.player_decay
-        n_dash = np.searchsorted(self.def_reach, np.maximum(dist, 0.0), side="left")
-        return n_turn + n_dash
+            n_turn += ang > 0.0
+            ang = ang - sp.maxmoment / (1.0 + dt.inertia_moment * speed)
+            speed = speed * dt.player_decay
+        d_kick = dist - self.kick_area
+        kick = np.where(d_kick > 0.0, n_turn, 0) + np.searchsorted(
+            self.def_reach, np.maximum(d_kick, 0.0), side="left")
+        tackle = n_turn + np.searchsorted(self.def_reach, np.maximum(dist - self.reach, 0.0),
+                                          side="left")
+        return np.minimum(kick, tackle)
 
     def threat(self, bx, by, ox, oy, ovx, ovy, obody):
         """(B,) whether the defender can reach the ball's current spot within threat_cycles."""
@@ -263,6 +270,7 @@ class DuelPlanner:
         short = np.maximum(prm.margin_goal - slack, 0)
         cost = (derr * derr + prm.w_speed * ((cspeed - want) / vmax) ** 2
                 + prm.w_margin * short * short)
+        plan_cost = cost
         cost = np.where(safe, cost, np.inf)
         self.last = self.last + (slack, cost)
         best = cost.argmin(axis=1)
@@ -271,7 +279,8 @@ class DuelPlanner:
         # no safe course: hold the ball; no hold either: the valid course of most slack
         h_power, h_dir, h_ok, h_margin = self._hold(x, y, vx, vy, body, bx, by, bvx, bvy,
                                                     ox, oy, ovx, ovy, obody, rate)
-        fb = np.where(valid, slack - 0.001 * Tc, -np.inf)
+        # (among equal slack the plan's choice: 1e-3 keeps the slack first)
+        fb = np.where(valid, slack - 1e-3 * np.minimum(plan_cost, 100.0), -np.inf)
         fbest = fb.argmax(axis=1)
         use_hold = ~has_safe & h_ok
         pick = np.where(has_safe, best, fbest)
