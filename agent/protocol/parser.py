@@ -288,8 +288,54 @@ def _see_global_from(tree: list, start: int, time: int, kind: str, text: str) ->
     return m.SeeGlobal(time, ball, tuple(players), tuple(goals))
 
 
+def _sg_object(g: str) -> str:
+    """One see_global object; ``g`` opens a group ("(" capturing, "(?:" not)."""
+    n = g + r"[^\s()]+)"
+    return (r" \(\((?:" + g + r"g [lr])\) " + n + " " + n + r"|b\) " + " ".join([n] * 4)
+            + r'|p "' + g + r'[^"]*)" ' + g + r"\d+)" + g + r" goalie)?\) " + " ".join([n] * 6)
+            + "(?: " + g + r"[-+.\d][^\s()]*))?" + g + r"(?: [tkfyr])*))\)")
+
+
+_SG_OBJ_RE = re.compile(_sg_object("("))
+_SG_ALL_RE = re.compile(r"\(see_global (\d+)((?:" + _sg_object("(?:") + r")*)\)")
+
+
+def _fin(tok: str) -> float:
+    v = float(tok)
+    if v - v != 0.0:
+        raise ValueError(tok)
+    return v
+
+
+def _fast_see_global(text: str) -> m.SeeGlobal | None:
+    """The trainer's hot message in the server's canonical form by compiled expressions (the
+    same message as the tree reader's); None when it does not match exactly."""
+    whole = _SG_ALL_RE.fullmatch(text)
+    if whole is None:
+        return None
+    ball, players, goals = None, [], []
+    G = m.GlobalObject
+    try:
+        for o in _SG_OBJ_RE.finditer(text, whole.start(2), whole.end(2)):
+            q = o.groups()
+            if q[0] is not None:
+                goals.append((q[0], _fin(q[1]), _fin(q[2])))
+            elif q[3] is not None:
+                ball = G(None, None, False, _fin(q[3]), _fin(q[4]), _fin(q[5]), _fin(q[6]))
+            else:
+                players.append(G(q[7], int(q[8]), q[9] is not None, _fin(q[10]), _fin(q[11]),
+                                 _fin(q[12]), _fin(q[13]), _fin(q[14]) * _D2R,
+                                 _fin(q[15]) * _D2R, tuple(q[17].split())))
+    except ValueError:
+        return None
+    return m.SeeGlobal(int(whole.group(1)), ball, tuple(players), tuple(goals))
+
+
 def _parse_see_global(text: str) -> m.SeeGlobal:
     kind = "see_global"
+    fast = _fast_see_global(text)
+    if fast is not None:
+        return fast
     t = read(text, kind)
     if len(t) < 2:
         raise ProtocolError("missing the time", kind=kind, position=len(text) - 1)
