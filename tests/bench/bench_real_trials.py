@@ -4,7 +4,8 @@ chaser, on the duel set. Run: python tests/bench/bench_real_trials.py [N_DUELS]
 Target (issue 12): at least 600 simulated cycles per second. Needs rcssserver (the build cache,
 $RCSSSERVER or PATH); prints one line and exits 0 without it. Reports the server cycles per
 wall-clock second over the whole run (placement and settling included) and the trial cycles
-alone, and the CPU per cycle of the chaser's decision.
+alone, and the players' CPU per cycle. (A chaser in a process of its own was tried: no faster
+on this shared 2-core machine, 186-217 against 245-289 cycles/s in a thread, back to back.)
 """
 from __future__ import annotations
 
@@ -46,7 +47,8 @@ def main(n: int = 60) -> int:
 
         def close(sides):                           # the players' CPU per cycle
             stats["player"] = sides.me.player.stats.cycle_seconds
-            stats["chaser"] = sides.others[1].chaser.stats.decide_seconds
+            de = sides.others[1]
+            stats["chaser"] = de.chaser.stats.decide_seconds if hasattr(de, "chaser") else []
             real_close(sides)
 
         rt.Trainer = CountingTrainer
@@ -67,10 +69,11 @@ def main(n: int = 60) -> int:
           f"{server_cycles} server cycles in {wall:.1f} s = {server_cycles / wall:.0f} cycles/s "
           f"(target >= 600); trial cycles alone {trial} = {trial / wall:.0f}/s")
     import numpy as np
+    chaser = (f"{np.median(stats['chaser']) * 1e6:.0f} us (in our process)" if stats["chaser"]
+              else "in its own process")
     print(f"CPU per cycle (thread time, median): our player {np.median(stats['player']) * 1e6:.0f} us "
-          f"(parse + world + decide + send), the chaser's decision "
-          f"{np.median(stats['chaser']) * 1e6:.0f} us; os.cpu_count() = {os.cpu_count()}, "
-          f"load average {os.getloadavg()[0]:.1f}")
+          f"(parse + world + decide + send), the chaser's decision {chaser}; "
+          f"os.cpu_count() = {os.cpu_count()}, load average {os.getloadavg()[0]:.1f}")
     return 0
 
 
