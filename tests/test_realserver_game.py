@@ -111,6 +111,15 @@ def _our_team(name: str, port: int, log: Path) -> Group:
     return Group(env_cmd, log, cwd=REPO_ROOT)
 
 
+def _wait_connected(server, team: str, n: int, timeout_s: float) -> None:
+    """Wait until the server's log shows player ``n`` of ``team`` connected."""
+    deadline = time.monotonic() + timeout_s
+    while f"({team} {n}) connected" not in server.read_log():
+        if time.monotonic() > deadline or not server.is_running():
+            pytest.fail(f"{team} {n} did not connect within {timeout_s:.0f} s:\n{server.read_log()[-2000:]}")
+        time.sleep(0.2)
+
+
 def _score(run_dir: Path) -> tuple[str, str, int, int]:
     rows = list(csv.reader((run_dir / "rcssserver.csv").read_text().splitlines(), skipinitialspace=True))
     last = rows[-1]
@@ -136,7 +145,7 @@ def _play(real_server_factory, tmp_path: Path, right_team) -> dict:
     try:
         left = _our_team("Dribblers", server.port, tmp_path / "left.log")
         groups.append(left)
-        time.sleep(4.0)                 # the left team's 11 connect first (goalie number 1)
+        _wait_connected(server, "Dribblers", 11, 90.0)   # ours first: the left side
         right = right_team(server.port, tmp_path / "right.log")
         groups.append(right)
         code = server.wait(GAME_TIMEOUT_S)

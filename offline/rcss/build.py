@@ -195,7 +195,7 @@ class Steps:
                 res = subprocess.run(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
                                      stdout=f, stderr=subprocess.STDOUT)
             except OSError as exc:
-                raise BuildError(f"step {step!r} failed: {exc} (log: {log})") from None
+                raise BuildError(f"step {step!r} failed: {_one_line(exc)} (log: {log})") from None
         if res.returncode != 0:
             raise BuildError(f"step {step!r} failed with exit code {res.returncode} (log: {log})")
         if not self.quiet:
@@ -212,7 +212,12 @@ class Steps:
         except Exception as exc:
             with open(log, "a") as f:
                 f.write(f"error: {exc!r}\n")
-            raise BuildError(f"step {step!r} failed: {exc} (log: {log})") from None
+            raise BuildError(f"step {step!r} failed: {_one_line(exc)} (log: {log})") from None
+
+
+def _one_line(exc: BaseException, limit: int = 200) -> str:
+    text = " ".join(str(exc).split())
+    return text if len(text) <= limit else text[:limit] + "..."
 
 
 def _unpack(src: Path, dest: Path, log) -> Path:
