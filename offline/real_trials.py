@@ -392,7 +392,20 @@ class _Sides:
                 pass
         if self.helios is not None:
             self.helios.stop()
-        self.trainer.close()
+        _close_trainer(self.trainer)
+
+
+def _close_trainer(trainer: Trainer) -> None:
+    """Leave the trainer port so that the next trainer is accepted at once. rcssserver 19 has
+    no (bye) for the offline coach: it drops a trainer only when a message to it is refused
+    (ECONNREFUSED after its socket closed), so the eye stays on (the server keeps sending
+    see_global and think, and the first refused one frees the port). With the eye off
+    (`Trainer.close`) nothing is ever sent, and the next trainer was refused with
+    ``already_have_offline_coach`` now and then."""
+    try:
+        trainer.sock.close()
+    except OSError:
+        pass
 
 
 def _start_trial(sides: _Sides, pos, vel, body, ball, ob, settle_cycles: int):
