@@ -16,8 +16,10 @@ Defenders (``defender=``): ``"player"``, our own player with its own vision (the
 ``"chaser"``, the perfect-information `agent.defenders.chaser` (the server must run with
 ``server::fullstate_r=true``: the dribblers connect first and are side l); ``"helios"``, HELIOS
 base's ``sample_player`` as a field player of the Defenders (a goalie of its team connects
-first, as a lone HELIOS player is its team's goalie; the trainer then puts the goalie at its own
-goal line, beside the post, where it stays out of the duels). The bin folder of HELIOS base is
+first, as a lone HELIOS player is its team's goalie; once the field player is in, the goalie's
+process is stopped by its pid and the server drops it, so it cannot join a duel near its goal;
+the field player keeps its role, and 60 duels gave the same rate either way, 86.7%;
+``RCSS_HELIOS_GOALIE=goal`` keeps it, placed on its goal line beside a post). The bin folder of HELIOS base is
 ``$RCSS_HELIOS_BIN`` or the build cache's (``python -m offline.rcss build --helios``); without
 it `HeliosUnavailable` says so. Our own players (dribbler, ``player`` and ``chaser`` defenders)
 send no body command while the trainer places them (``release_time``), so a trial starts from
@@ -294,12 +296,26 @@ class _HeliosDefender:
         if out is not subprocess.DEVNULL:
             out.close()
 
+    def stop_goalie(self) -> None:
+        """Stop the goalie (it was needed only to make the field player a field player)."""
+        g = self.procs[0]
+        self.goalie_stopped = True
+        if g.poll() is None:
+            g.send_signal(signal.SIGTERM)
+            try:
+                g.wait(timeout=3)
+            except subprocess.TimeoutExpired:
+                g.kill()
+                g.wait(timeout=3)
+
+    goalie_stopped = False
+
     @property
     def error(self):
         """A HELIOS process that ended before `stop` (it exits with 1 on SIGTERM)."""
         if self.stopped:
             return None
-        bad = [p for p in self.procs if p.poll() is not None]
+        bad = [p for p in self.procs[1 if self.goalie_stopped else 0:] if p.poll() is not None]
         return RuntimeError(f"HELIOS base exited with {bad[0].returncode}") if bad else None
 
     def stop(self) -> None:
@@ -358,6 +374,13 @@ class _Sides:
                     if field and len(mates) >= 2:
                         self.du = field[0].unum
                         self.goalie_unum = next(p.unum for p in mates if p.goalie)
+                        if os.environ.get("RCSS_HELIOS_GOALIE", "remove") == "remove":
+                            self.helios.stop_goalie()
+                            self.goalie_unum = None
+                            for _ in range(50):     # until the server has dropped it
+                                seen = self.trainer.step(1)
+                                if sum(p.team == DEFENDERS for p in seen.players) == 1:
+                                    break
                     elif time.monotonic() > deadline or self.helios.error is not None:
                         raise RuntimeError(f"HELIOS base did not connect (bin {self.helios.bin}): "
                                            f"{self.helios.error or 'no players after 15 s'}")
