@@ -35,12 +35,11 @@ def main(n: int = 60) -> int:
             print(f"skipped: {exc}")
             return 0
         times = []
-        real_trainer = rt.Trainer
+        real_leave = rt._close_trainer
 
-        class CountingTrainer(real_trainer):       # the server clock at start and end
-            def close(self):
-                times.append(self.seen.time if self.seen is not None else 0)
-                super().close()
+        def leave(trainer):                         # the server clock at the end
+            times.append(trainer.seen.time if trainer.seen is not None else 0)
+            real_leave(trainer)
 
         stats = {}
         real_close = rt._Sides.close
@@ -51,16 +50,16 @@ def main(n: int = 60) -> int:
             stats["chaser"] = de.chaser.stats.decide_seconds if hasattr(de, "chaser") else []
             real_close(sides)
 
-        rt.Trainer = CountingTrainer
+        rt._close_trainer = leave
         rt._Sides.close = close
         try:
             skill = DribbleSkill()
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             res = rt.run_duels(skill, rt.duel_starts(n), srv.port, srv.coach_port,
                                defender="chaser")
-            wall = time.perf_counter() - t0
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         finally:
-            rt.Trainer = real_trainer
+            rt._close_trainer = real_leave
             rt._Sides.close = real_close
             srv.stop()
     server_cycles = times[0]
@@ -69,11 +68,13 @@ def main(n: int = 60) -> int:
           f"{server_cycles} server cycles in {wall:.1f} s = {server_cycles / wall:.0f} cycles/s "
           f"(target >= 600); trial cycles alone {trial} = {trial / wall:.0f}/s")
     import numpy as np
-    chaser = (f"{np.median(stats['chaser']) * 1e6:.0f} us (in our process)" if stats["chaser"]
-              else "in its own process")
-    print(f"CPU per cycle (thread time, median): our player {np.median(stats['player']) * 1e6:.0f} us "
-          f"(parse + world + decide + send), the chaser's decision {chaser}; "
-          f"os.cpu_count() = {os.cpu_count()}, load average {os.getloadavg()[0]:.1f}")
+    pc = np.asarray(stats["player"])
+    print(f"per server cycle: wall {wall / server_cycles * 1e3:.2f} ms, CPU of this process (trainer, "
+          f"dribbler, chaser) {cpu / server_cycles * 1e3:.2f} ms; our player's cycle (thread time) "
+          f"median {np.median(pc) * 1e6:.0f} us, mean {pc.mean() * 1e6:.0f} us, p99 "
+          f"{np.percentile(pc, 99) * 1e6:.0f} us; the chaser's decision median "
+          f"{np.median(stats['chaser']) * 1e6:.0f} us; os.cpu_count() = {os.cpu_count()}, load "
+          f"average {os.getloadavg()[0]:.1f}")
     return 0
 
 
