@@ -1,27 +1,35 @@
 """Dribble courses the defender cannot win: the opponent-aware half of the dribble executor.
 
-When the defender threatens the ball, the plan still says where to go and how (its body
+While the defender threatens the ball, the plan still says where to go and how (its body
 direction, acceleration and ball direction at the dribbler), but a one-cycle look-ahead cannot
 tell a kick the defender will intercept from one it will not. Here, as in HELIOS base's
-``ShortDribbleGenerator`` (helios-base, ``src/player/planner/short_dribble_generator.cpp``),
-a *course* is a kick now followed by ``n_turn`` turns and ``n_dash`` straight dashes along a
-direction theta, the kick sending the ball to where the dribbler will be after
-``T = 1 + n_turn + n_dash`` cycles (``trap_distance`` ahead of the body, at the plan's ball
-direction). A course is *safe* when, at every cycle t = 1..T of the ball's free path, the
-defender needs more than t cycles to have that ball within its reach: its inertia point
-(``PlayerObject::inertiaPoint``) plus one turn cycle when the point is more than
-``defender_turn`` off its body, plus the dash cycles of `reach_table` (full power from rest)
-for the distance less ``defender_reach`` (the tackle's p >= 0.5 distance: tackle_dist *
-(1 - p)^(1/tackle_exponent), 1.78 m by default) less ``safety_buffer``.
+``ShortDribbleGenerator`` (helios-base ``src/player/planner/short_dribble_generator.cpp``), a
+*course* is one of
+
+- a kick now, then ``n_turn`` turns and ``n_dash`` full-power dashes along a direction theta,
+  the kick sending the ball to where the dribbler will be after ``T = 1 + n_turn + n_dash``
+  cycles, ``trap_distance`` off its body at the plan's ball direction;
+- no kick: dashes along the body or v19 side dashes (the dash direction's power rate), or
+  turns to theta and then dashes, that meet the ball on its own path within the kickable area
+  (how a course goes on after its kick, and how a loose ball is met).
+
+A course is *safe* when at every cycle t = 1..T of the ball's path the defender needs more
+than ``t + min_margin - 1`` cycles to have that ball in reach (`DuelPlanner.defender_cycles`):
+from its inertia point at t (``PlayerObject::inertiaPoint``), the earlier of a kick (the ball
+within its kickable area in any direction; turns only when it must move towards it) and a
+tackle (the ball within ``defender_reach`` straight ahead: the tackle's p >= 0.5 distance,
+tackle_dist * 0.5^(1/tackle_exponent) = 1.78 m by default, after facing it), turns taking
+180 deg / (1 + inertia_moment * speed) a cycle at its decaying speed beyond
+``defender_turn``, dashes from `reach_table`, ``safety_buffer`` taken off every distance.
 
 Of the safe courses the cheapest against the plan is kept: (direction error / dir_tolerance)^2
-+ w_speed * (course speed - accel * speed_max)^2 / speed_max^2 - w_margin * min(margin, 3).
-With none safe, the dribbler *holds* the ball: a kick that keeps it within its own kickable
-area next cycle on the side away from the defender (librcsc ``Body_HoldBall``), the one
-farthest from the defender's reach; with no such kick either, the course of the largest
-margin.
++ w_speed * ((course speed - accel * speed_max) / speed_max)^2 + w_margin * (cycles of slack
+short of margin_goal)^2. With none safe the dribbler *holds* the ball (librcsc
+``Body_HoldBall``): a kick that leaves it within its own kickable area next cycle, out of the
+defender's next-cycle reach, the one farthest from it; with no hold either, the valid course
+of the largest slack (the plan's choice among equal slack).
 
-Everything is vectorised over states (B,) x courses (C,) x path cycles (T,): `decide_batch`
+Everything is vectorised over states (B,) x courses (K,) x path cycles (T,); `decide_batch`
 and the single-state `decide` run the same arrays (B = 1). Field frame, metres, m/cycle,
 radians.
 """
@@ -29,6 +37,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -44,14 +53,16 @@ class DuelParams:
 
     enabled: bool = True
     threat_cycles: int = 14        # duel mode while the defender can reach the ball within this
-    directions: int = 24           # course directions, evenly spaced around the body
-    dash_counts: tuple[int, ...] = (1, 2, 3, 4, 6, 8, 11)
+    directions: int = 16           # kick courses' directions, evenly spaced around the body
+    dash_counts: tuple[int, ...] = (1, 2, 3, 5, 8)
+    side_dashes: tuple[float, ...] = (0.0, -45.0, 45.0, -90.0, 90.0)   # deg, no-kick dashes
+    turn_directions: int = 8       # no-kick courses that turn first, evenly spaced
     max_turns: int = 2             # courses needing more turn cycles are not generated
-    trap_distance: float = 0.55    # m ahead of the body where the course meets the ball
+    trap_distance: float = 0.55    # m ahead of the body where a kick course meets the ball
+    control_margin: float = 0.15   # m inside the kickable area where a no-kick course ends
     defender_reach: float | None = None   # m; None: the tackle's p >= 0.5 distance
     defender_turn: float = math.radians(25)   # the defender turns first beyond this angle
     safety_buffer: float = 0.3     # m taken off the defender's distance (noise, its view)
-    check_path: bool = True        # every cycle of the ball's path, or only the trap point
     min_margin: int = 1            # safe: the defender needs at least t + min_margin cycles
     dir_tolerance: float = math.radians(30)
     w_speed: float = 0.5
@@ -59,268 +70,306 @@ class DuelParams:
     margin_goal: int = 4           # the defender's slack a course should leave (cycles)
     hold_directions: int = 12
     hold_distance: float = 0.65    # m from the body centre where a hold kick leaves the ball
-    control_margin: float = 0.15   # m inside the kickable area where a no-kick course ends
 
     def __post_init__(self) -> None:
-        if self.directions < 1 or self.hold_directions < 1:
-            raise ValueError("DuelParams.directions and hold_directions must be at least 1")
+        if min(self.directions, self.turn_directions, self.hold_directions) < 1:
+            raise ValueError("DuelParams.directions, turn_directions and hold_directions "
+                             "must be at least 1")
         if not self.dash_counts or min(self.dash_counts) < 1:
             raise ValueError("DuelParams.dash_counts must list dash counts >= 1")
-        if self.threat_cycles < 1:
-            raise ValueError("DuelParams.threat_cycles must be at least 1")
+        if self.threat_cycles < 1 or self.max_turns < 0:
+            raise ValueError("DuelParams.threat_cycles must be >= 1 and max_turns >= 0")
 
 
-_SIDE_DASHES = (0.0, -30.0, 30.0, -60.0, 60.0, -90.0, 90.0)   # deg, no-kick dash directions
+class Courses(NamedTuple):
+    """Every course of B states by direction (D) and dash count (N): running direction theta
+    (B, D) (field frame) and first command kind (B, D); length T (cycles), first command's
+    arg1 and arg2 (as in `agent.physics`), whether it can be played (kick within limits, no
+    collision, ball inside the field), the defender's slack (its cycles to the ball less t,
+    the least over the course's cycles) and the plan cost, (B, D, N)."""
+
+    theta: np.ndarray
+    cycles: np.ndarray
+    kind: np.ndarray
+    arg1: np.ndarray
+    arg2: np.ndarray
+    valid: np.ndarray
+    slack: np.ndarray
+    cost: np.ndarray
 
 
 def _wrap(a):
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def _evenly(n: int) -> np.ndarray:
+    """n directions (radians) evenly spaced around the circle from 0, wrapped."""
+    return _wrap(np.arange(n) * (2.0 * math.pi / n))
+
+
 class DuelPlanner:
-    """Course generation and the defender's reach for one player type and server."""
+    """Course generation and the defender's reach for one player type and server (the
+    tables that do not depend on the state are computed here, once)."""
 
     def __init__(self, params: DuelParams, sp: ServerParams, pt: PlayerType,
                  defender: PlayerType | None = None) -> None:
-        self.params, self.sp, self.pt = params, sp, pt
-        dt = defender or pt
-        self.dt = dt
-        prm = params
-        self.t_max = 1 + prm.max_turns + max(prm.dash_counts)
+        prm, dt = params, (defender or pt)
+        self.params, self.sp, self.pt, self.dt = params, sp, pt, dt
+        self.dashes = np.asarray(sorted(set(prm.dash_counts)))               # (N,)
+        self.t_max = 1 + prm.max_turns + int(self.dashes.max())
         self.horizon = max(self.t_max, prm.threat_cycles) + 2
-        self.self_reach = reach_table(pt, self.t_max, sp=sp)                 # (t_max+1,)
-        self.def_reach = reach_table(dt, self.horizon + 2, sp=sp)
-        if prm.defender_reach is None:
-            reach = sp.tackle_dist * (0.5 ** (1.0 / sp.tackle_exponent))
-        else:
-            reach = prm.defender_reach
-        self.reach = float(reach)
-        self.kick_area = dt.player_size + dt.kickable_margin + sp.ball_size
-        t = np.arange(1, self.t_max + 1, dtype=float)
-        self.t = t                                                           # (T,)
-        self.ball_sum = (1.0 - sp.ball_decay ** t) / (1.0 - sp.ball_decay)   # sum of decays
-        self.self_sum = (1.0 - pt.player_decay ** t) / (1.0 - pt.player_decay)
+        t = np.arange(1, self.t_max + 1)
+        self.t = t.astype(float)                                             # (T,)
+        self.ball_sum = (1.0 - sp.ball_decay ** self.t) / (1.0 - sp.ball_decay)
+        self.self_sum = (1.0 - pt.player_decay ** self.t) / (1.0 - pt.player_decay)
         th = np.arange(self.horizon + 1, dtype=float)
         self.def_sum = (1.0 - dt.player_decay ** th) / (1.0 - dt.player_decay)
-        self.offsets = np.arange(prm.directions) * (2.0 * math.pi / prm.directions)
-        self.offsets = _wrap(self.offsets)                                   # (D,)
-        self.dashes = np.asarray(prm.dash_counts)                            # (N,)
-        hold = np.arange(prm.hold_directions) * (2.0 * math.pi / prm.hold_directions)
-        self.hold_dirs = _wrap(hold)
+        self.def_reach = reach_table(dt, self.horizon + 2, sp=sp)
+        # cycles to cover each whole centimetre up to the table's end (a distance d is
+        # rounded down to the cm below, so the cycles never fall short by more than 1 cm)
+        grid = np.arange(int(self.def_reach[-1] * 100.0) + 1) / 100.0
+        self.dash_table = np.searchsorted(self.def_reach, grid)
+        reach = (sp.tackle_dist * 0.5 ** (1.0 / sp.tackle_exponent)
+                 if prm.defender_reach is None else prm.defender_reach)
+        self.reach = float(reach)
+        self.kick_area = float(dt.player_size + dt.kickable_margin + sp.ball_size)
+        # the dribbler's run along theta from the first dash cycle ``begin`` (rows) for each
+        # dash count (columns), cycle by cycle: (begins, N, T), and the course lengths
+        self_reach = reach_table(pt, self.t_max, sp=sp)
+        begins = np.arange(prm.max_turns + 2)[:, None, None]
+        k = np.clip(t[None, None, :] - begins, 0, self.dashes[None, :, None])
+        self.run = self_reach[k]
+        self.lengths = np.minimum(begins[..., 0] + self.dashes[None, :], self.t_max)  # (begins, N)
+        self.run_end = np.take_along_axis(self.run, (self.lengths - 1)[..., None], axis=-1)[..., 0]
+        # directions: kicks all around; no kick: side dashes, then turns first
+        self.kick_offsets = _evenly(prm.directions)
+        self.side = np.radians(np.asarray(prm.side_dashes, float))
+        self.side_rate = physics._dash_dir_rate(self.side, sp, np)
+        turns = _evenly(prm.turn_directions)
+        self.turn_offsets = turns[np.abs(turns) > math.radians(1.0)]
+        self.hold_dirs = _evenly(prm.hold_directions)
 
     # ------------------------------------------------------------------ defender
 
-    def defender_cycles(self, px, py, ox, oy, ovx, ovy, obody, t):
-        """Cycles the defender needs to have a ball at (px, py) in reach, each array
-        broadcast together; ``t`` the cycle index of the point (its inertia point is taken
-        at that cycle, capped at the horizon). The earlier of two ways: a kick (the ball
-        within its kickable area, in any direction: turns only when it must move, to dash
-        towards the point) or a tackle (the ball within ``reach`` straight ahead: it must face
-        the ball first, however near). Turns take 180 deg / (1 + inertia_moment * speed) a
-        cycle at its decaying speed, so a fast defender turns slowly."""
-        prm, dt, sp = self.params, self.dt, self.sp
-        tt = np.minimum(t, self.horizon).astype(int)
-        f = self.def_sum[tt]
-        ix, iy = ox + ovx * f, oy + ovy * f
-        dx, dy = px - ix, py - iy
-        dist = np.sqrt(dx * dx + dy * dy) - prm.safety_buffer
-        ang = np.abs(_wrap(np.arctan2(py - oy, px - ox) - obody)) - prm.defender_turn
-        speed = np.sqrt(ovx * ovx + ovy * ovy)
-        n_turn = np.zeros(np.broadcast(ang, speed).shape, dtype=int)
+    def _defender(self, ox, oy, ovx, ovy, obody, t, ndim: int):
+        """The defender's terms for `_cycles`, from (B, 1) arrays: its inertia point at the
+        cycle(s) ``t`` (an int, or an int array for a trailing cycle axis) and its body unit
+        vector, shaped to broadcast against (B, ...) points of ``ndim`` dimensions, and the
+        cosines (B, 1...) beyond which it needs 1, 2 and 3 turn cycles (its speed decays
+        while it turns)."""
+        prm, sp, dt = self.params, self.sp, self.dt
+        f = self.def_sum[np.minimum(t, self.horizon)]
+        shape = (len(ox),) + (1,) * (ndim - 1)
+        fx = np.reshape(f, (1,) * (ndim - 1) + (-1,)) if np.ndim(t) else f
+        ix = ox.reshape(shape) + ovx.reshape(shape) * fx
+        iy = oy.reshape(shape) + ovy.reshape(shape) * fx
+        speed = np.sqrt(ovx * ovx + ovy * ovy).reshape(shape)
+        lim, cos_lim = np.full(shape, prm.defender_turn), []
         for _ in range(3):
-            n_turn += ang > 0.0
-            ang = ang - sp.maxmoment / (1.0 + dt.inertia_moment * speed)
+            cos_lim.append(np.where(lim < math.pi, np.cos(np.minimum(lim, math.pi)), -2.0))
+            lim = lim + sp.maxmoment / (1.0 + dt.inertia_moment * speed)
             speed = speed * dt.player_decay
+        return ix, iy, np.cos(obody).reshape(shape), np.sin(obody).reshape(shape), cos_lim
+
+    def _cycles(self, qx, qy, d) -> np.ndarray:
+        """The defender's cycles (int, shaped like qx) to have a ball at (qx, qy) in reach,
+        ``d`` its `_defender` terms: the earlier of a kick and a tackle (module docstring)."""
+        ix, iy, ux, uy, cos_lim = d
+        dx, dy = qx - ix, qy - iy
+        dist = np.sqrt(dx * dx + dy * dy)
+        c = (dx * ux + dy * uy) / np.maximum(dist, 1e-9)
+        n_turn = (c < cos_lim[0]).astype(np.int64) + (c < cos_lim[1]) + (c < cos_lim[2])
+        dist = dist - self.params.safety_buffer
         d_kick = dist - self.kick_area
-        kick = np.where(d_kick > 0.0, n_turn, 0) + np.searchsorted(
-            self.def_reach, np.maximum(d_kick, 0.0), side="left")
-        tackle = n_turn + np.searchsorted(self.def_reach, np.maximum(dist - self.reach, 0.0),
-                                          side="left")
+        kick = np.where(d_kick > 0.0, n_turn, 0) + self._dash_cycles(d_kick)
+        tackle = n_turn + self._dash_cycles(dist - self.reach)
         return np.minimum(kick, tackle)
 
-    def threat(self, bx, by, ox, oy, ovx, ovy, obody):
+    def _dash_cycles(self, dist):
+        """The defender's dash cycles to cover ``dist`` metres (0 for dist <= 0): the first
+        k with def_reach[k] >= dist, read from a table on a 1 cm grid (rounded up; beyond
+        the table the horizon + 2)."""
+        i = np.minimum(np.maximum(dist * 100.0, 0.0), len(self.dash_table) - 1).astype(np.int64)
+        return self.dash_table[i]
+
+    def defender_cycles(self, px, py, ox, oy, ovx, ovy, obody, t: int) -> np.ndarray:
+        """Cycles (B,) the defender needs to have a ball at (px, py) (B,) in reach, the point
+        taken at cycle ``t`` (its inertia point then)."""
+        ox, oy, ovx, ovy, obody, px, py = (np.asarray(a, float).reshape(-1) for a in
+                                           (ox, oy, ovx, ovy, obody, px, py))
+        return self._cycles(px, py, self._defender(ox, oy, ovx, ovy, obody, int(t), 1))
+
+    def threat(self, bx, by, ox, oy, ovx, ovy, obody) -> np.ndarray:
         """(B,) whether the defender can reach the ball's current spot within threat_cycles."""
-        c = self.defender_cycles(bx, by, ox, oy, ovx, ovy, obody, 1)
-        return c <= self.params.threat_cycles
+        return self.defender_cycles(bx, by, ox, oy, ovx, ovy, obody, 1) <= self.params.threat_cycles
 
     # ------------------------------------------------------------------ courses
 
-    def _turn_cycles(self, offsets, vx, vy, kick: bool):
-        """Turn cycles (B, D) to face body + ``offsets`` (D,), the player moving at (vx, vy)
-        (B, 1), after a kick cycle when ``kick`` (its speed decays once first)."""
+    def _turn_limits(self, speed) -> list:
+        """The turn the dribbler at ``speed`` (B, 1) completes within 1, 2, ... max_turns + 1
+        cycles (radians, (B, 1) each; its speed decays while it turns)."""
         sp, pt = self.sp, self.pt
-        speed = np.sqrt(vx * vx + vy * vy) * (pt.player_decay if kick else 1.0)
-        left = np.abs(offsets)[None, :] - math.radians(1.0)
-        n_turn = np.zeros((speed.shape[0], len(offsets)), dtype=int)
-        for _ in range(self.params.max_turns + 1):      # a few steps at most
-            n_turn += left > 0.0
-            left = left - sp.maxmoment / (1.0 + pt.inertia_moment * speed)
+        out, total = [], 0.0
+        for _ in range(self.params.max_turns + 1):
+            total = total + sp.maxmoment / (1.0 + pt.inertia_moment * speed)
+            out.append(total)
             speed = speed * pt.player_decay
-        return n_turn
+        return out
 
-    def _family(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, rate, ball_goal,
-                kick: bool):
-        """One family of courses for B states: with a kick now (every direction, after its
-        turns), or without (dashes along the body and v19 side dashes, or turns first, the
-        ball rolling on its own path). Returns the courses' (B, K) running direction, T,
-        first command (kind, arg1, arg2), validity, and (B, K, T) ball path."""
+    def _turn_cycles(self, offsets: np.ndarray, limits: list) -> np.ndarray:
+        """Turn cycles (B, D) to face body + ``offsets`` (D,), given `_turn_limits`: one
+        more than max_turns when beyond them (a degree of error is left to the dash)."""
+        left = np.abs(offsets)[None, :] - math.radians(1.0)
+        n = np.zeros((limits[0].shape[0], len(offsets)), dtype=np.int64) + (left > 0.0)
+        for lim in limits:
+            n += left > lim
+        return n
+
+    def courses(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
+                kick_rate, body_goal, ball_goal, accel_frac) -> Courses:
+        """Every course of B states (each argument (B,); ``kick_rate`` 0 where the ball is
+        not kickable, which rules out the kicks), with the defender's slack and plan cost."""
         sp, pt, prm = self.sp, self.pt, self.params
-        B = x.shape[0]
-        tt = self.t[None, None, :]
-        if kick:
-            offs = self.offsets
-            n_turn = self._turn_cycles(offs, vx, vy, True)                   # (B, D)
-            dash_rate = np.ones(len(offs))
-        else:
-            side = np.radians(np.asarray(_SIDE_DASHES))
-            offs = np.concatenate([side, self.offsets[np.abs(self.offsets) > math.radians(15)]])
-            n_turn = np.concatenate([np.zeros((B, len(side)), int),
-                                     self._turn_cycles(offs[len(side):], vx, vy, False)], axis=1)
-            dash_rate = np.concatenate([physics._dash_dir_rate(side, sp, np),
-                                        np.ones(len(offs) - len(side))])
-        D, N = len(offs), len(self.dashes)
-        ok_dir = np.broadcast_to((n_turn <= prm.max_turns)[..., None], (B, D, N))
-        theta = np.broadcast_to((body + offs[None, :])[..., None], (B, D, N))
-        n_dash = np.broadcast_to(self.dashes[None, None, :], (B, D, N))
-        begin = n_turn[..., None] + (1 if kick else 0)                      # first dash cycle
-        Tc = np.minimum(begin + n_dash, self.t_max)                         # (B, D, N)
-        rate_d = np.broadcast_to(dash_rate[None, :, None], (B, D, N))
-        shape = (B, D * N)
-        theta, Tc, n_dash, rate_d, ok_dir = (a.reshape(shape) for a in
-                                             (theta, Tc, n_dash, rate_d, ok_dir))
-        begin = np.broadcast_to(begin, (B, D, N)).reshape(shape)
-        k = np.clip(tt - begin[..., None], 0, None)
-        k = np.minimum(k, n_dash[..., None]).astype(int)
-        run = self.self_reach[k] * (rate_d * effort)[..., None]
-        ct, st = np.cos(theta)[..., None], np.sin(theta)[..., None]
-        px = x[..., None] + vx[..., None] * self.self_sum + ct * run         # (B, K, T)
-        py = y[..., None] + vy[..., None] * self.self_sum + st * run
-        iT = (Tc - 1)[..., None]
-        pTx = np.take_along_axis(px, iT, axis=-1)[..., 0]
-        pTy = np.take_along_axis(py, iT, axis=-1)[..., 0]
-        if kick:
-            ga = theta + ball_goal
-            tx = pTx + prm.trap_distance * np.cos(ga)
-            ty = pTy + prm.trap_distance * np.sin(ga)
-            g = self.ball_sum[Tc - 1]
-            v1x, v1y = (tx - bx) / g, (ty - by) / g
-            ax_, ay_ = v1x - bvx, v1y - bvy
-            acc = np.sqrt(ax_ * ax_ + ay_ * ay_)
-            power = acc / np.maximum(rate, 1e-9)
-            v1 = np.sqrt(v1x * v1x + v1y * v1y)
-            valid = ((power <= sp.maxpower) & (acc <= sp.ball_accel_max) &
-                     (v1 <= sp.ball_speed_max) & ok_dir)
-            kind = np.full(shape, KIND_KICK)
-            a1, a2 = np.minimum(power, sp.maxpower), _wrap(np.arctan2(ay_, ax_) - body)
-        else:
-            v1x, v1y = np.broadcast_to(bvx, shape), np.broadcast_to(bvy, shape)
-            tx = bx + bvx * self.ball_sum[Tc - 1]
-            ty = by + bvy * self.ball_sum[Tc - 1]
-            near = np.sqrt((tx - pTx) ** 2 + (ty - pTy) ** 2)
-            valid = ok_dir & (near <= pt.player_size + pt.kickable_margin + sp.ball_size
-                              - prm.control_margin)
-            first_turn = begin > 0
-            moment = np.clip(_wrap(theta - body) * (1.0 + pt.inertia_moment *
-                                                    np.sqrt(vx * vx + vy * vy)),
-                             sp.minmoment, sp.maxmoment)
-            kind = np.where(first_turn, KIND_TURN, KIND_DASH)
-            a1 = np.where(first_turn, moment, sp.maxpower)
-            a2 = np.where(first_turn, 0.0, _wrap(theta - body))
-        qx = bx[..., None] + v1x[..., None] * self.ball_sum
-        qy = by[..., None] + v1y[..., None] * self.ball_sum
-        live = tt <= Tc[..., None]
-        gap = np.sqrt((qx - px) ** 2 + (qy - py) ** 2)
-        body_r = pt.player_size + sp.ball_size + 0.05
-        valid &= ~((tt < Tc[..., None]) & (gap < body_r)).any(axis=-1)
+        col = (slice(None), None)
+        x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody, rate, \
+            body_goal, ball_goal, accel_frac = (np.asarray(a, float)[col] for a in (
+                x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
+                kick_rate, body_goal, ball_goal, accel_frac))
+        B, N = x.shape[0], len(self.dashes)
+        speed = np.sqrt(vx * vx + vy * vy)
+        # directions (B, D) of both families and where their dashes begin
+        k_turn = self._turn_cycles(self.kick_offsets, self._turn_limits(speed * pt.player_decay))
+        n_turn = self._turn_cycles(self.turn_offsets, self._turn_limits(speed))
+        offs = np.concatenate([self.kick_offsets, self.side, self.turn_offsets])
+        Dk, Ds = len(self.kick_offsets), len(self.side)
+        begin = np.concatenate([1 + k_turn, np.zeros((B, Ds), np.int64), n_turn], axis=1)
+        ok = begin <= prm.max_turns + 1
+        ok[:, :Dk] = k_turn <= prm.max_turns
+        begin = np.minimum(begin, prm.max_turns + 1)
+        rate_d = np.concatenate([np.ones(Dk), self.side_rate, np.ones(len(self.turn_offsets))])
+        theta = body + offs[None, :]                                         # (B, D)
+        D = theta.shape[1]
+        # paths (B, D, N, T)
+        run = self.run[begin] * (rate_d[None, :] * effort)[..., None, None]
+        ct, st = np.cos(theta)[..., None, None], np.sin(theta)[..., None, None]
+        px = (x + vx * self.self_sum)[:, None, None, :] + ct * run
+        py = (y + vy * self.self_sum)[:, None, None, :] + st * run
+        Tc = self.lengths[begin]                                             # (B, D, N)
+        runT = self.run_end[begin] * (rate_d[None, :] * effort)[..., None]   # (B, D, N)
+        drift = self.self_sum[Tc - 1]
+        pTx = x[..., None] + vx[..., None] * drift + ct[..., 0] * runT
+        pTy = y[..., None] + vy[..., None] * drift + st[..., 0] * runT
+        g = self.ball_sum[Tc - 1]
+        # kicks: the trap point off the body at the plan's ball direction, the kick to it
+        kick = np.zeros(D, bool)
+        kick[:Dk] = True
+        ga = theta[..., :Dk, None] + ball_goal[..., None]
+        tx = pTx.copy()
+        ty = pTy.copy()
+        tx[:, :Dk] += prm.trap_distance * np.cos(ga)
+        ty[:, :Dk] += prm.trap_distance * np.sin(ga)
+        v1x = np.where(kick[:, None], (tx - bx[..., None]) / g, bvx[..., None])
+        v1y = np.where(kick[:, None], (ty - by[..., None]) / g, bvy[..., None])
+        ax_, ay_ = v1x - bvx[..., None], v1y - bvy[..., None]
+        acc = np.sqrt(ax_ * ax_ + ay_ * ay_)
+        power = acc / np.maximum(rate[..., None], 1e-9)
+        kick_ok = ((power <= sp.maxpower) & (acc <= sp.ball_accel_max) &
+                   (v1x * v1x + v1y * v1y <= sp.ball_speed_max ** 2))
+        # no kick: the ball's own path, met within the kickable area at T
+        qTx, qTy = bx[..., None] + v1x * g, by[..., None] + v1y * g
+        near = (qTx - pTx) ** 2 + (qTy - pTy) ** 2 <= (
+            pt.player_size + pt.kickable_margin + sp.ball_size - prm.control_margin) ** 2
+        valid = ok[..., None] & np.where(kick[:, None], kick_ok, near)
+        tx = np.where(kick[:, None], tx, qTx)
+        ty = np.where(kick[:, None], ty, qTy)
         hx, hy = sp.pitch_half_length - 1.0, sp.pitch_half_width - 1.0
         valid &= (np.abs(tx) <= hx) & (np.abs(ty) <= hy)
-        return theta, Tc, kind, a1, a2, valid, qx, qy, live, tx, ty
+        # the ball's path, no collision with the dribbler on the way
+        qx = bx[..., None, None] + v1x[..., None] * self.ball_sum
+        qy = by[..., None, None] + v1y[..., None] * self.ball_sum
+        before = self.t < Tc[..., None]
+        gap2 = (qx - px) ** 2 + (qy - py) ** 2
+        valid &= ~(before & (gap2 < (pt.player_size + sp.ball_size + 0.05) ** 2)).any(axis=-1)
+        # the defender's slack along the path
+        dcyc = self._cycles(qx, qy, self._defender(ox, oy, ovx, ovy, obody,
+                                                   np.arange(1, self.t_max + 1), 4))
+        live = self.t <= Tc[..., None]
+        slack = np.where(live, dcyc - self.t.astype(np.int64), 99).min(axis=-1)
+        # the first commands
+        moment = np.clip(_wrap(theta - body) * (1.0 + pt.inertia_moment * speed),
+                         sp.minmoment, sp.maxmoment)                       # (B, D)
+        first_turn = (begin > 0) & ~kick
+        kind = np.where(kick, KIND_KICK, np.where(first_turn, KIND_TURN, KIND_DASH))
+        a1 = np.where(kick[:, None], np.minimum(power, sp.maxpower),
+                      np.where(first_turn, moment, sp.maxpower)[..., None])
+        a2 = np.where(kick[:, None], _wrap(np.arctan2(ay_, ax_) - body[..., None]),
+                      np.where(first_turn, 0.0, _wrap(theta - body))[..., None])
+        # the plan's cost
+        derr = _wrap(theta - body_goal) / prm.dir_tolerance
+        cspeed = np.sqrt((tx - x[..., None]) ** 2 + (ty - y[..., None]) ** 2) / Tc
+        vmax = float(pt.player_speed_max)
+        short = np.maximum(prm.margin_goal - slack, 0)
+        cost = ((derr * derr)[..., None] +
+                prm.w_speed * ((cspeed - accel_frac[..., None] * vmax) / vmax) ** 2 +
+                prm.w_margin * short * short)
+        return Courses(theta, Tc, kind, a1, a2, valid, slack, cost)
 
     def choose(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
                kick_rate, body_goal, ball_goal, accel_frac) -> tuple:
         """For B states (each argument (B,)): the first command (kind, arg1, arg2) of the
-        chosen course or hold, whether there was any course or hold (a ball out of reach
-        has only the no-kick courses that meet it), whether it is safe, its T and margin
+        chosen course or hold, whether there was any course or hold to choose (a ball out of
+        reach has only the no-kick courses that meet it), whether it is safe, its T and slack
         (cycles), each (B,). ``kick_rate`` 0 (the ball not kickable) rules out the kicks."""
-        sp, pt, prm = self.sp, self.pt, self.params
-        B = np.shape(x)[0]
-        col = (slice(None), None)                                   # (B, 1)
-        x, y, vx, vy, body = (np.asarray(a, float)[col] for a in (x, y, vx, vy, body))
-        bx, by, bvx, bvy = (np.asarray(a, float)[col] for a in (bx, by, bvx, bvy))
-        ox, oy, ovx, ovy, obody = (np.asarray(a, float)[col] for a in (ox, oy, ovx, ovy, obody))
-        rate = np.asarray(kick_rate, float)[col]
-        effort = np.broadcast_to(np.asarray(effort, float), (B,))[col]
-        goal = np.asarray(ball_goal, float)[col]
-        fams = [self._family(x, y, vx, vy, body, effort, bx, by, bvx, bvy, rate, goal, k)
-                for k in (True, False)]
-        theta, Tc, kind, a1, a2, valid, qx, qy, live, tx, ty = (
-            np.concatenate(parts, axis=1) for parts in zip(*fams))
-        self.last = (theta, Tc, kind, a1, a2, valid)   # for inspection
-        tt = self.t[None, None, :]
-        dcyc = self.defender_cycles(qx, qy, ox[..., None], oy[..., None], ovx[..., None],
-                                    ovy[..., None], obody[..., None], tt)
-        at = live if prm.check_path else (tt == Tc[..., None])
-        slack = np.where(at, dcyc - tt, 99).min(axis=-1)            # (B, K)
-        safe = valid & (slack >= prm.min_margin)
-        # --- the plan's cost of each course
-        derr = _wrap(theta - np.asarray(body_goal, float)[col]) / prm.dir_tolerance
-        cspeed = np.sqrt((tx - x) ** 2 + (ty - y) ** 2) / Tc
-        vmax = float(pt.player_speed_max)
-        want = np.asarray(accel_frac, float)[col] * vmax
-        short = np.maximum(prm.margin_goal - slack, 0)
-        cost = (derr * derr + prm.w_speed * ((cspeed - want) / vmax) ** 2
-                + prm.w_margin * short * short)
-        plan_cost = cost
-        cost = np.where(safe, cost, np.inf)
-        self.last = self.last + (slack, cost)
-        best = cost.argmin(axis=1)
+        c = self.courses(x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy,
+                         obody, kick_rate, body_goal, ball_goal, accel_frac)
+        B, D, N = c.cost.shape
         rows = np.arange(B)
-        has_safe = np.isfinite(cost[rows, best])
+        valid, slack, cost = (a.reshape(B, D * N) for a in (c.valid, c.slack, c.cost))
+        safe = valid & (slack >= self.params.min_margin)
+        best = np.where(safe, cost, np.inf).argmin(axis=1)
+        has_safe = safe[rows, best]
         # no safe course: hold the ball; no hold either: the valid course of most slack
-        h_power, h_dir, h_ok, h_margin = self._hold(x, y, vx, vy, body, bx, by, bvx, bvy,
-                                                    ox, oy, ovx, ovy, obody, rate)
         # (among equal slack the plan's choice: 1e-3 keeps the slack first)
-        fb = np.where(valid, slack - 1e-3 * np.minimum(plan_cost, 100.0), -np.inf)
+        hold = self._hold(*(np.asarray(a, float)[:, None] for a in (
+            x, y, vx, vy, body, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody, kick_rate)))
+        fb = np.where(valid, slack - 1e-3 * np.minimum(cost, 100.0), -np.inf)
         fbest = fb.argmax(axis=1)
-        use_hold = ~has_safe & h_ok
+        use_hold = ~has_safe & hold[2]
         pick = np.where(has_safe, best, fbest)
-        out_kind = np.where(use_hold, KIND_KICK, kind[rows, pick])
-        out_a1 = np.where(use_hold, h_power, a1[rows, pick])
-        out_a2 = np.where(use_hold, h_dir, a2[rows, pick])
-        cycles = np.where(use_hold, 1, Tc[rows, pick])
-        margin = np.where(use_hold, h_margin, slack[rows, pick])
+        d, n = pick // N, pick % N
+        kind = np.where(use_hold, KIND_KICK, c.kind[rows, d])
+        a1 = np.where(use_hold, hold[0], c.arg1[rows, d, n])
+        a2 = np.where(use_hold, hold[1], c.arg2[rows, d, n])
+        cycles = np.where(use_hold, 1, c.cycles[rows, d, n])
+        slack = np.where(use_hold, hold[3], slack[rows, pick])
         usable = has_safe | use_hold | np.isfinite(fb[rows, fbest])
-        return out_kind, out_a1, out_a2, usable, has_safe, cycles, margin
+        return kind, a1, a2, usable, has_safe, cycles, slack
 
     def _hold(self, x, y, vx, vy, body, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody, rate):
-        """Hold kicks (B,): power, direction, whether one exists, the defender's slack."""
+        """Hold kicks, (B, 1) arrays in: power, direction (relative to the body), whether one
+        exists that the defender cannot reach next cycle, and its slack, each (B,)."""
         sp, pt, prm = self.sp, self.pt, self.params
-        nx, ny = x + vx, y + vy                                     # (B, 1) next position
+        nx, ny = x + vx, y + vy                                     # the next position
         phi = self.hold_dirs[None, :]                               # (1, H) field angles
         tx, ty = nx + prm.hold_distance * np.cos(phi), ny + prm.hold_distance * np.sin(phi)
-        v1x, v1y = tx - bx, ty - by                                 # reach it in one cycle
-        ax_, ay_ = v1x - bvx, v1y - bvy
+        ax_, ay_ = (tx - bx) - bvx, (ty - by) - bvy                 # there in one cycle
         acc = np.sqrt(ax_ * ax_ + ay_ * ay_)
         power = acc / np.maximum(rate, 1e-9)
         ok = (power <= sp.maxpower) & (acc <= sp.ball_accel_max)
-        # the ball must not pass through the body on its way: its straight segment from the
-        # ball to the target stays off the player's next position
+        # the ball's straight way to the target stays off the player's next position
         sx, sy = tx - bx, ty - by
-        L2 = np.maximum(sx * sx + sy * sy, 1e-12)
-        u = np.clip(((nx - bx) * sx + (ny - by) * sy) / L2, 0.0, 1.0)
+        u = np.clip(((nx - bx) * sx + (ny - by) * sy) / np.maximum(sx * sx + sy * sy, 1e-12),
+                    0.0, 1.0)
         cx, cy = bx + u * sx - nx, by + u * sy - ny
-        ok &= np.sqrt(cx * cx + cy * cy) >= pt.player_size + sp.ball_size + 0.05
-        hx, hy = sp.pitch_half_length - 0.5, sp.pitch_half_width - 0.5
-        ok &= (np.abs(tx) <= hx) & (np.abs(ty) <= hy)
-        # the defender at the next cycle: the distance from its reach (metres, not cycles)
-        f = self.def_sum[2]
-        ix, iy = ox + ovx * f, oy + ovy * f
-        room = np.sqrt((tx - ix) ** 2 + (ty - iy) ** 2) - self.reach - self.def_reach[1]
-        d1 = self.defender_cycles(tx, ty, ox, oy, ovx, ovy, obody, 1)
+        ok &= cx * cx + cy * cy >= (pt.player_size + sp.ball_size + 0.05) ** 2
+        ok &= (np.abs(tx) <= sp.pitch_half_length - 0.5) & (np.abs(ty) <= sp.pitch_half_width - 0.5)
+        d = self._defender(ox, oy, ovx, ovy, obody, 1, 2)
+        d1 = self._cycles(tx, ty, d)                                # (B, H)
+        ix, iy = d[0], d[1]
+        room = np.sqrt((tx - ix) ** 2 + (ty - iy) ** 2)
         score = np.where(ok, room, -np.inf)
         best = score.argmax(axis=1)
         rows = np.arange(len(best))
-        h_ok = np.isfinite(score[rows, best]) & (d1[rows, best] >= 1 + prm.min_margin)
-        h_power = power[rows, best]
+        h_ok = ok[rows, best] & (d1[rows, best] >= 1 + prm.min_margin)
         h_dir = _wrap(np.arctan2(ay_[rows, best], ax_[rows, best]) - body[:, 0])
-        return h_power, h_dir, h_ok, d1[rows, best] - 1
+        return power[rows, best], h_dir, h_ok, d1[rows, best] - 1
