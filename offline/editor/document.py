@@ -1,0 +1,243 @@
+"""The editor's document: a plan or a library as the page holds it, and back to `plans` objects.
+
+The page holds a document as plain JSON, angles in degrees as in the files::
+
+    {"kind": "plan", "name": "seed.yaml", "header": "...", "metadata": {...},
+     "nodes": [[x, y, accel, body_dir, ball_dir], ...]}
+    {"kind": "library", "name": "library.yaml", "header": "...", "metadata": {...},
+     "positions": [[x, y], ...],
+     "cells": [{"obstacle": [x, y], "metadata": {...}, "values": [[accel, body_dir, ball_dir], ...]}]}
+
+Validation goes through the same code and messages as `plans.load_plan` / `load_library`
+(the document is turned into the file's YAML document and read by `plans.io`'s own readers),
+so an invalid value reads e.g. ``seed.yaml: nodes[12].ball_dir: 120 deg is outside [-90, 90]
+deg``, exactly what loading a file with that value would say.
+"""
+from __future__ import annotations
+
+import math
+import re
+from typing import Any
+
+import numpy as np
+
+import plans
+from plans import PlanError, PlanLibrary, TrajectoryPlan
+from plans import io as plan_io
+
+NODE_KEYS = plan_io.NODE_KEYS
+
+
+class DocumentError(ValueError):
+    """A request's document is not shaped like a document (not a plan's fault: a client's)."""
+
+
+# ---------------------------------------------------------------- file -> document
+
+def read_header(text: str) -> str:
+    """The ``# `` comment lines at the top of a file, as `plans.save_plan`'s ``header``."""
+    lines = []
+    for line in text.splitlines():
+        if line.startswith("#"):
+            lines.append(line[2:] if line.startswith("# ") else line[1:])
+        else:
+            break
+    return "\n".join(lines)
+
+
+def to_document(obj: TrajectoryPlan | PlanLibrary, name: str, header: str = "") -> dict:
+    """A plan or library as the page's document (degrees, file rounding)."""
+    if isinstance(obj, TrajectoryPlan):
+        doc = plan_io.plan_document(obj)
+        return {"kind": "plan", "name": name, "header": header, "metadata": doc["metadata"],
+                "nodes": [[n[k] for k in NODE_KEYS] for n in doc["nodes"]]}
+    doc = plan_io.library_document(obj)
+    cells = doc["cells"]
+    positions = [[n["x"], n["y"]] for n in cells[0]["nodes"]]
+    return {"kind": "library", "name": name, "header": header, "metadata": doc["metadata"],
+            "positions": positions,
+            "cells": [{"obstacle": c["obstacle"], "metadata": c.get("metadata", {}),
+                       "values": [[n["accel"], n["body_dir"], n["ball_dir"]] for n in c["nodes"]]}
+                      for c in cells]}
+
+
+# ---------------------------------------------------------------- document -> file document
+
+def _rows(v: Any, width: int, what: str) -> list:
+    if not isinstance(v, list):
+        raise DocumentError(f"{what} must be a list of [{width} numbers] rows")
+    for i, r in enumerate(v):
+        if not isinstance(r, list) or len(r) != width:
+            raise DocumentError(f"{what}[{i}] must be a list of {width} values")
+    return v
+
+
+def _meta(doc: dict, key: str = "metadata") -> Any:
+    m = doc.get(key, {})
+    return {} if m is None else m
+
+
+def kind_of(doc: Any) -> str:
+    if not isinstance(doc, dict):
+        raise DocumentError("document must be a JSON object with kind 'plan' or 'library'")
+    kind = doc.get("kind")
+    if kind not in ("plan", "library"):
+        raise DocumentError(f"document kind must be 'plan' or 'library', got {kind!r}")
+    return kind
+
+
+def file_document(doc: dict) -> dict:
+    """The YAML document (as in the file) of a page document; shape errors raise DocumentError."""
+    kind = kind_of(doc)
+    if kind == "plan":
+        nodes = _rows(doc.get("nodes"), 5, "nodes")
+        return {"format": plan_io.FORMAT, "kind": "plan", "metadata": _meta(doc),
+                "nodes": [dict(zip(NODE_KEYS, r)) for r in nodes]}
+    positions = _rows(doc.get("positions"), 2, "positions")
+    cells = doc.get("cells")
+    if not isinstance(cells, list):
+        raise DocumentError("cells must be a list of {obstacle, metadata, values}")
+    out = []
+    for i, c in enumerate(cells):
+        if not isinstance(c, dict):
+            raise DocumentError(f"cells[{i}] must be an object with obstacle and values")
+        values = _rows(c.get("values"), 3, f"cells[{i}].values")
+        if len(values) != len(positions):
+            raise DocumentError(f"cells[{i}].values has {len(values)} rows but there are "
+                                f"{len(positions)} node positions")
+        cell = {"obstacle": c.get("obstacle")}
+        if _meta(c):
+            cell["metadata"] = _meta(c)
+        cell["nodes"] = [dict(zip(NODE_KEYS, list(p) + list(v))) for p, v in zip(positions, values)]
+        out.append(cell)
+    return {"format": plan_io.FORMAT, "kind": "library", "metadata": _meta(doc), "cells": out}
+
+
+# ---------------------------------------------------------------- validation (plans.io's readers)
+
+def plan_from_file_document(fdoc: dict, where: str) -> TrajectoryPlan:
+    """`plans.load_plan` after its YAML read: the same checks, the same messages."""
+    plan_io._check_header(fdoc, "plan", where)
+    plan_io._check_keys(fdoc, {"format", "kind", "metadata", "nodes"}, {"nodes"}, where, "")
+    return plan_io._plan_from(fdoc["nodes"], plan_io._metadata(fdoc, where, "metadata"), where, "nodes")
+
+
+def cell_plan(fdoc: dict, i: int, where: str) -> TrajectoryPlan:
+    """Cell ``i``'s plan of a library file document, checked as `plans.load_library` does."""
+    cell = fdoc["cells"][i]
+    key = f"cells[{i}]"
+    ob = cell["obstacle"]
+    if (not isinstance(ob, list) or len(ob) != 2
+            or not all(plan_io._is_number(v) and math.isfinite(v) for v in ob)):
+        raise PlanError(f"{where}: {key}.obstacle: must be [x, y], two finite numbers (metres)",
+                        path=where)
+    return plan_io._plan_from(cell["nodes"], plan_io._metadata(cell, where, key + ".metadata"),
+                              where, key + ".nodes")
+
+
+def library_from_file_document(fdoc: dict, where: str) -> PlanLibrary:
+    """`plans.load_library` after its YAML read: the same checks, the same messages."""
+    plan_io._check_header(fdoc, "library", where)
+    plan_io._check_keys(fdoc, {"format", "kind", "metadata", "cells"}, {"cells"}, where, "")
+    cells = fdoc["cells"]
+    if not isinstance(cells, list) or not cells:
+        raise PlanError(f"{where}: cells: must be a non-empty list of cells", path=where)
+    obstacles, cell_plans = [], []
+    for i in range(len(cells)):
+        plan = cell_plan(fdoc, i, where)
+        obstacles.append([float(v) for v in cells[i]["obstacle"]])
+        cell_plans.append(plan)
+    try:
+        return PlanLibrary(obstacles, cell_plans, plan_io._metadata(fdoc, where, "metadata"))
+    except PlanError as exc:
+        key = f"cells[{exc.node}].obstacle: " if exc.node is not None else ""
+        raise PlanError(f"{where}: {key}{exc}", path=where) from None
+
+
+def build(doc: dict) -> TrajectoryPlan | PlanLibrary:
+    """The validated plan or library of a page document (PlanError / DocumentError)."""
+    fdoc = file_document(doc)
+    where = str(doc.get("name") or "document")
+    if fdoc["kind"] == "plan":
+        return plan_from_file_document(fdoc, where)
+    return library_from_file_document(fdoc, where)
+
+
+def build_view_plan(doc: dict, cell: int | None = None, obstacle=None) -> TrajectoryPlan:
+    """The plan a view shows: the document's plan; a library's cell ``cell`` (only that cell
+    checked); or, with ``obstacle`` (field frame), the library's blend there."""
+    fdoc = file_document(doc)
+    where = str(doc.get("name") or "document")
+    if fdoc["kind"] == "plan":
+        return plan_from_file_document(fdoc, where)
+    if obstacle is not None:
+        return library_from_file_document(fdoc, where).blend(obstacle)
+    n = len(fdoc["cells"])
+    if not isinstance(cell, int) or isinstance(cell, bool) or not 0 <= cell < n:
+        raise DocumentError(f"cell must be an index in [0, {n - 1}], got {cell!r}")
+    return cell_plan(fdoc, cell, where)
+
+
+def error_json(exc: PlanError) -> dict:
+    """A PlanError for the page: the message, and the node index and field it names."""
+    msg = str(exc)
+    node, field = exc.node, exc.field
+    m = re.search(r"(?:nodes|\.nodes)\[(\d+)\]\.(\w+):", msg)
+    if m:
+        node, field = int(m.group(1)), m.group(2)
+    m2 = re.search(r"cells\[(\d+)\]", msg)
+    return {"message": msg, "node": node, "field": field,
+            "cell": int(m2.group(1)) if m2 else None}
+
+
+# ---------------------------------------------------------------- views
+
+def view(plan: TrajectoryPlan, spacing: float | None = None, max_points: int = 1600,
+         margin: float = 2.0) -> dict:
+    """What the page draws besides the nodes: the Delaunay triangles and the interpolated
+    plan (eq. 1) on a grid over the nodes' box plus ``margin`` m."""
+    tri = plan.triangulation
+    pos = plan.positions
+    lo = pos.min(axis=0) - margin
+    hi = pos.max(axis=0) + margin
+    w, h = hi - lo
+    if spacing is None:
+        spacing = max(math.sqrt(w * h / max_points), 0.25)
+    nx = max(int(w / spacing) + 1, 2)
+    ny = max(int(h / spacing) + 1, 2)
+    xs = lo[0] + spacing * (np.arange(nx) + 0.5 * (w / spacing - (nx - 1)))
+    ys = lo[1] + spacing * (np.arange(ny) + 0.5 * (h / spacing - (ny - 1)))
+    gx, gy = np.meshgrid(xs, ys)
+    pts = np.stack([gx.ravel(), gy.ravel()], axis=1)
+    v = plan.query(pts)
+    return {"triangles": tri.simplices.tolist(),
+            "field": {"x": pts[:, 0].tolist(), "y": pts[:, 1].tolist(),
+                      "accel": np.round(v.accel, 4).tolist(),
+                      "body_dir": np.round(np.degrees(v.body_dir), 2).tolist(),
+                      "ball_dir": np.round(np.degrees(v.ball_dir), 2).tolist(),
+                      "spacing": spacing}}
+
+
+def node_rows(plan: TrajectoryPlan) -> list:
+    """A plan's nodes as [x, y, accel, body_dir, ball_dir] rows (degrees, file rounding)."""
+    return [[n[k] for k in NODE_KEYS] for n in plan_io.plan_document(plan)["nodes"]]
+
+
+def query(plan: TrajectoryPlan, points) -> list:
+    """Interpolated [accel, body_dir, ball_dir] (degrees, file rounding) at plan-frame points."""
+    p = np.asarray(points, float).reshape(-1, 2)
+    v = plan.query(p)
+    return [[round(float(a), 6), round(math.degrees(b), 4), round(math.degrees(c), 4)]
+            for a, b, c in zip(v.accel, v.body_dir, v.ball_dir)]
+
+
+def save(doc: dict, path) -> TrajectoryPlan | PlanLibrary:
+    """Validate and write atomically with `plans.save_plan` / `save_library` (the file's
+    header kept); nothing is written when the document is invalid."""
+    obj = build(doc)
+    header = str(doc.get("header") or "")
+    if isinstance(obj, TrajectoryPlan):
+        plans.save_plan(obj, path, header=header)
+    else:
+        plans.save_library(obj, path, header=header)
+    return obj
