@@ -125,14 +125,17 @@ class DuelRow:
 
 def summarise_duels(name: str, defender: str, res) -> DuelRow:
     """A duel table row: both rates with Wilson intervals, the mean cycles of the successes and
-    the causes: the defender had the ball within its kickable distance, ball out, timeout (the
+    the causes: the defender had the ball within its kickable distance, the ball out of the field
+    (after a defender tackle touched it, or with no such tackle: the dribbler's doing), timeout (the
     non-strict outcome) and how many trials a defender tackle touched the ball in."""
     n, k, ks = len(res.outcome), int((res.outcome == SUCCESS).sum()), int(res.strict.sum())
     lo, hi = wilson_interval(k, n)
     slo, shi = wilson_interval(ks, n)
     cyc = res.cycles[res.outcome == SUCCESS]
+    out = (res.outcome == LOST) & (res.cause == 3)
     causes = {"defender reached ball": int(((res.outcome == LOST) & (res.cause == 1)).sum()),
-              "ball out": int(((res.outcome == LOST) & (res.cause == 3)).sum()),
+              "ball out after a touching tackle": int((out & res.touched).sum()),
+              "ball out by the dribbler": int((out & ~res.touched).sum()),
               "timeout": int((res.outcome == TIMEOUT).sum()),
               "tackle touched ball": int(res.touched.sum())}
     return DuelRow(name, defender, n, k, lo, hi, ks, slo, shi,

@@ -77,18 +77,20 @@ def test_tackle_touched():
 
 
 def test_duel_result_strict_and_rows():
-    res = DuelResult(np.array([SUCCESS, SUCCESS, LOST, TIMEOUT]), np.array([0, 0, LOST_KICK, 0]),
-                     np.array([20, 30, 5, 100]), np.zeros(4), np.array([False, True, True, False]))
-    assert res.strict.tolist() == [True, False, False, False]
+    res = DuelResult(np.array([SUCCESS, SUCCESS, LOST, TIMEOUT, LOST, LOST]),
+                     np.array([0, 0, LOST_KICK, 0, LOST_OUT, LOST_OUT]),
+                     np.array([20, 30, 5, 100, 9, 12]), np.zeros(6),
+                     np.array([False, True, True, False, True, False]))
+    assert res.strict.tolist() == [True, False, False, False, False, False]
     strict = res.as_rollouts(strict=True)
-    assert strict.outcome.tolist() == [SUCCESS, LOST, LOST, TIMEOUT]
-    assert strict.cause.tolist() == [0, LOST_TACKLE, LOST_KICK, 0]
+    assert strict.outcome.tolist() == [SUCCESS, LOST, LOST, TIMEOUT, LOST, LOST]
+    assert strict.cause.tolist() == [0, LOST_TACKLE, LOST_KICK, 0, LOST_OUT, LOST_OUT]
     row = summarise_duels("library", "chaser", res)
-    assert (row.trials, row.successes, row.strict) == (4, 2, 1)
-    assert row.causes == {"defender reached ball": 1, "ball out": 0, "timeout": 1,
-                          "tackle touched ball": 2}
+    assert (row.trials, row.successes, row.strict) == (6, 2, 1)
+    assert row.causes == {"defender reached ball": 1, "ball out after a touching tackle": 1,
+                          "ball out by the dribbler": 1, "timeout": 1, "tackle touched ball": 3}
     md = duel_markdown([row])
-    assert "| library | chaser | 4 | 50.0% (" in md and "| 25.0% (" in md
+    assert "| library | chaser | 6 | 33.3% (" in md and "| 16.7% (" in md
     assert "strict success (95% CI)" in md
 
 
