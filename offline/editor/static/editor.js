@@ -170,9 +170,9 @@
     for (const v of [0, 0.25, 0.5, 0.75, 1]) {
       const x = 10 + v * (cb.width - 21);
       c.fillRect(x, 16, 1, 3);
-      c.fillText(String(v), x - 7, 30);
+      c.fillText(String(v), v === 1 ? x - 8 : x - 3, 30);
     }
-    c.fillText("accel (fraction of max dash)", 105, 30);
+    c.fillText("accel: fraction of the maximum dash acceleration", 10, 44);
   }
 
   // ------------------------------------------------------------------ drawing
@@ -514,6 +514,7 @@
     if (i === null || !editable()) return;
     const k = FIELDS.indexOf(ev.target.dataset.field);
     const text = ev.target.value.trim();
+    if (text === "") { updatePanel(); return; }                // an emptied field changes nothing
     const num = Number(text);
     const value = text !== "" && isFinite(num) ? num : text;   // not a number: the server says so
     const n = node(i).slice();
