@@ -1,0 +1,192 @@
+"""The duel executor (agent.skills.duel): the defender's reach, courses that the physics plays
+as planned, safe choices that keep the plan's direction when they can, holds, and the skill's
+single-state and batch paths deciding alike."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import plans
+from agent import physics
+from agent.params import DEFAULT_PLAYER_TYPE as PT, DEFAULT_SERVER_PARAMS as SP
+from agent.physics import KIND_DASH, KIND_KICK, KIND_TURN, BallState, PlayerState
+from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill, DribbleState
+from agent.skills.duel import DuelParams, DuelPlanner
+from agent.skills.intercept import reach_table
+
+
+def a(*v):
+    return np.array(v, float)
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return DuelPlanner(DuelParams(), SP, PT)
+
+
+def cycles(planner, point, ob, ob_vel=(0.0, 0.0), ob_body=0.0, t=1):
+    return int(planner.defender_cycles(a(point[0]), a(point[1]), a(ob[0]), a(ob[1]),
+                                       a(ob_vel[0]), a(ob_vel[1]), a(ob_body), t)[0])
+
+
+def test_defender_cycles_follow_its_dash_reach(planner):
+    reach = reach_table(PT, 30)
+    for d in (3.0, 6.0, 10.0):       # straight ahead of a standing defender: a tackle
+        need = d - planner.reach - planner.params.safety_buffer
+        want = int(np.searchsorted(reach, need))
+        assert cycles(planner, (d, 0.0), (0.0, 0.0)) in (want - 1, want)   # the 1 cm grid
+    assert cycles(planner, (1.5, 0.0), (0.0, 0.0)) == 0          # in tackle reach now
+
+
+def test_a_ball_beside_or_behind_needs_turns_and_a_fast_defender_turns_slowly(planner):
+    ahead = cycles(planner, (5.0, 0.0), (0.0, 0.0))
+    behind = cycles(planner, (-5.0, 0.0), (0.0, 0.0))
+    assert behind == ahead + 1                                   # one turn at rest
+    beside = cycles(planner, (0.0, 1.5), (0.0, 0.0))             # not kickable, not ahead
+    assert beside >= 1
+    # running at full speed (server velocity after decay ~0.42) it needs more turn cycles
+    fast = cycles(planner, (-5.0, 0.0), (0.0, 0.0), ob_vel=(0.42, 0.0))
+    slow = cycles(planner, (-5.0, 0.0), (0.0, 0.0), ob_vel=(0.0, 0.0))
+    assert fast >= slow + 1      # 58 deg a cycle at that speed, 180 at rest: two turns, not one
+    fast_beside = cycles(planner, (0.0, 1.5), (0.0, 0.0), ob_vel=(0.42, 0.0))
+    assert fast_beside >= beside
+
+
+def state(ob=(8.0, 0.0), ob_vel=(0.0, 0.0), ob_body=math.pi, ball=(0.5, 0.0), vel=(0.0, 0.0),
+          body=0.0, me=(0.0, 0.0), ball_vel=(0.0, 0.0)):
+    return DribbleState(me, vel, body, 8000.0, ball, ball_vel, ob, ob_vel, obstacle_body=ob_body)
+
+
+def plan_skill(body_deg: float = 0.0) -> DribbleSkill:
+    seed = plans.seed_plan()
+    n = len(seed)
+    plan = seed.with_values(np.ones(n), np.full(n, math.radians(body_deg)), np.zeros(n), {})
+    return DribbleSkill(plan)
+
+
+def courses_of(skill: DribbleSkill, s: DribbleState):
+    """The planner's courses for one state, as the skill sees it (plan values included)."""
+    pt = skill.player_type
+    tc = skill._constants(pt)
+    sit = skill._situation_one(s, pt, tc)
+    args = [np.array([v], float) for v in (
+        sit.x, sit.y, sit.vx, sit.vy, sit.body, sit.effort, sit.bx, sit.by, sit.bvx, sit.bvy,
+        sit.ox, sit.oy, sit.ovx, sit.ovy, s.obstacle_body, sit.kick_rate, sit.body_goal,
+        sit.ball_goal, sit.accel_frac)]
+    planner = skill._duel_planner(pt)
+    return planner, args, planner.courses(*args)
+
+
+def test_kick_courses_meet_the_ball_where_the_physics_takes_it():
+    """Every valid kick course: its kick, played by the physics model (noise off), sends the
+    ball to where the planned run meets it, and the run (turns, then full dashes) gets there."""
+    skill = plan_skill()
+    s = state(ob=(30.0, 0.0), vel=(0.2, 0.0), ball_vel=(0.1, 0.0))
+    planner, args, c = courses_of(skill, s)
+    B, D, N = c.cost.shape
+    checked = 0
+    for d in range(D):
+        if c.kind[0, d] != KIND_KICK:
+            continue
+        for n in range(N):
+            if not c.valid[0, d, n]:
+                continue
+            me = PlayerState.create(np.array([s.self_pos]), np.array([s.self_vel]),
+                                    np.array([s.body_dir]), sp=SP, ptype=PT)
+            ball = BallState.create(np.array([s.ball_pos]), np.array([s.ball_vel]))
+            T = int(c.cycles[0, d, n])
+            theta = float(c.theta[0, d])
+            me, ball = physics.apply_commands(me, ball, np.array([KIND_KICK]),
+                                              np.array([c.arg1[0, d, n]]),
+                                              np.array([c.arg2[0, d, n]]), SP, PT)
+            for _ in range(T - 1):      # turns to theta, then full dashes along it
+                err = float(physics.normalize_angle(theta - me.body[0]))
+                if abs(err) > math.radians(1.0):
+                    speed = float(np.hypot(*me.vel[0]))
+                    kind, a1, a2 = KIND_TURN, err * (1 + PT.inertia_moment * speed), 0.0
+                else:
+                    kind, a1, a2 = KIND_DASH, 100.0, err
+                me, ball = physics.apply_commands(me, ball, np.array([kind]), np.array([a1]),
+                                                  np.array([a2]), SP, PT)
+            gap = float(np.hypot(*(ball.pos[0] - me.pos[0])))
+            assert gap <= PT.kickable_area(SP), (d, n, T, gap)
+            checked += 1
+    assert checked >= 10
+
+
+def test_far_from_the_defender_the_skill_plays_the_plan_executor():
+    skill = plan_skill()
+    s = state(ob=(40.0, 0.0))
+    plain = DribbleSkill(skill.library, DribbleParams(duel=DuelParams(enabled=False)))
+    assert skill.decide(s) == plain.decide(s)
+
+
+def test_with_the_defender_ahead_a_safe_course_is_chosen_and_it_avoids_it():
+    skill = plan_skill()
+    s = state(ob=(5.0, 0.0), ob_vel=(-0.3, 0.0))
+    planner, args, c = courses_of(skill, s)
+    kind, a1, a2, usable, safe, T, slack = planner.choose(*args)
+    assert usable[0] and safe[0] and slack[0] >= planner.params.min_margin
+    # a dash straight at the defender, kept for many cycles, is never safe
+    straight = int(np.argmin(np.abs(c.theta[0])))
+    assert not (c.valid[0, straight, -1] and c.slack[0, straight, -1] >= 1)
+
+
+def test_the_plan_direction_decides_among_safe_courses():
+    left, right = plan_skill(60.0), plan_skill(-60.0)
+    s = state(ob=(12.0, 0.0))
+    for skill, sign in ((left, 1), (right, -1)):
+        planner, args, c = courses_of(skill, s)
+        B, D, N = c.cost.shape
+        safe = c.valid & (c.slack >= planner.params.min_margin)
+        best = np.unravel_index(np.where(safe, c.cost, np.inf).argmin(), (B, D, N))
+        assert sign * c.theta[best[0], best[1]] > 0
+
+
+def test_a_hold_keeps_the_ball_in_reach_away_from_an_adjacent_defender(planner):
+    # defender 2.4 m to the right facing us, ball at the feet on its side
+    col = [np.array([[v]], float) for v in (0.0, 0.0, 0.0, 0.0, 0.0, 0.4, -0.2, 0.0, 0.0,
+                                              0.2, -2.4, 0.0, 0.0, math.pi / 2,
+                                              PT.kick_power_rate * 0.9)]
+    power, direction, ok, slack = planner._hold(*col)
+    assert ok[0] and slack[0] >= planner.params.min_margin
+    me = PlayerState.create(np.zeros((1, 2)), np.zeros((1, 2)), np.zeros(1), sp=SP, ptype=PT)
+    ball = BallState.create(np.array([[0.4, -0.2]]), np.zeros((1, 2)))
+    me, ball = physics.apply_commands(me, ball, np.array([KIND_KICK]), power, direction, SP, PT)
+    assert np.hypot(*(ball.pos[0] - me.pos[0])) <= PT.kickable_area(SP)
+    # away from the defender: the ball ends farther from it than it was
+    assert np.hypot(*(ball.pos[0] - [0.2, -2.4])) > np.hypot(0.2, 2.2) + 0.5
+
+
+def test_decide_and_decide_batch_agree_in_duels():
+    skill = DribbleSkill()
+    rng = np.random.default_rng(3)
+    states = []
+    for _ in range(60):
+        me = rng.uniform([-40, -25], [40, 25])
+        body = rng.uniform(-math.pi, math.pi)
+        ang = body + rng.uniform(-1, 1)
+        ball = me + rng.uniform(0.3, 0.9) * np.array([math.cos(ang), math.sin(ang)])
+        ob = me + rng.uniform(1.5, 9.0) * np.array([math.cos(ang + rng.uniform(-1, 1)),
+                                                   math.sin(ang + rng.uniform(-1, 1))])
+        states.append(DribbleState(me, rng.uniform(-0.3, 0.3, 2), body, 8000.0, ball,
+                                   rng.uniform(-0.3, 0.3, 2), ob, rng.uniform(-0.3, 0.3, 2),
+                                   obstacle_body=rng.uniform(-math.pi, math.pi)))
+    batch = skill.decide_batch(DribbleBatch.of(states))
+    kinds = 0
+    for i, s in enumerate(states):
+        one = skill.decide(s)
+        want = batch.command(i)
+        assert type(one) is type(want), i
+        assert one == want, (i, one, want)
+        kinds += isinstance(one, type(batch.command(0)))
+    assert kinds >= 1
+
+
+def test_an_unseen_defender_body_is_taken_as_facing_the_ball():
+    skill = DribbleSkill()
+    s = state(ob=(4.0, 0.5), ob_body=None)
+    facing = state(ob=(4.0, 0.5), ob_body=math.atan2(0.0 - 0.5, 0.5 - 4.0))
+    assert skill.decide(s) == skill.decide(facing)
