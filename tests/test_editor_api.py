@@ -115,9 +115,13 @@ def test_view_is_the_plans_triangulation_and_interpolation(server, folder):
     plan = plans.load_plan(folder / "seed.yaml")
     assert v["triangles"] == plan.triangulation.simplices.tolist()
     f = v["field"]
-    q = plan.query(np.stack([f["x"], f["y"]], axis=1))
-    assert np.allclose(f["accel"], q.accel, atol=1e-4)
-    assert np.allclose(f["body_dir"], np.degrees(q.body_dir), atol=0.01)
+    k = np.arange(f["nx"] * f["ny"])
+    pts = np.stack([f["x0"] + (k % f["nx"]) * f["spacing"], f["y0"] + (k // f["nx"]) * f["spacing"]], axis=1)
+    assert pts[:, 0].min() < plan.positions[:, 0].min() and pts[:, 1].max() > plan.positions[:, 1].max()
+    q = plan.query(pts)
+    assert np.allclose(f["accel"], q.accel, atol=6e-4)
+    assert np.allclose(f["body_dir"], np.degrees(q.body_dir), atol=0.06)
+    assert np.allclose(f["ball_dir"], np.degrees(q.ball_dir), atol=0.06)
 
 
 def test_insert_reads_the_interpolation_and_delete(server, folder):

@@ -24,6 +24,8 @@ import numpy as np
 import plans
 from plans import PlanError, PlanLibrary, TrajectoryPlan
 from plans import io as plan_io
+from plans import model as plan_model
+from plans.triangulation import Triangulation
 
 NODE_KEYS = plan_io.NODE_KEYS
 
@@ -113,16 +115,85 @@ def file_document(doc: dict) -> dict:
     return {"format": plan_io.FORMAT, "kind": "library", "metadata": _meta(doc), "cells": out}
 
 
+# ---------------------------------------------------------------- a quick plan for drawing
+
+class QuickTriangulation(Triangulation):
+    """The same Delaunay triangulation and weights as `plans.Triangulation`, without its
+    point-location grid: that grid makes a query fast but costs ~100 ms to build for 200 nodes,
+    and every move of a node makes a new node set. Points are located with scipy's
+    ``find_simplex`` instead (a point exactly on an edge may take the neighbouring triangle,
+    where eq. (1), not continuous across edges, differs). Drawing only: saving, PLAY and
+    EVOLVE use `plans.TrajectoryPlan` as it is."""
+
+    def _build_grid(self) -> None:
+        pass
+
+    def _locate(self, q, bary: bool = True):
+        simplex = self._delaunay.find_simplex(q).astype(np.intp)
+        if not bary:
+            return simplex, None
+        b = np.zeros((len(q), 3))
+        inside = simplex >= 0
+        b[inside] = self._barycentric(q[inside], simplex[inside])
+        return simplex, b
+
+    def _weights_exact_one(self, x, y, method="idw"):
+        return None                       # the batch path (no grid here)
+
+    def weights_one(self, x, y, method="idw"):
+        idx, w = self.weights(np.array([[x, y]], float), method)
+        return tuple(int(i) for i in idx[0]), tuple(float(v) for v in w[0])
+
+
+def quick_plan(positions, accel, body_dir, ball_dir, metadata=None) -> TrajectoryPlan:
+    """`TrajectoryPlan(...)`'s checks and messages (`plans.model`), on a `QuickTriangulation`."""
+    pos = plan_model._array("positions", positions, 2)
+    arrays = {f: plan_model._array(f, v, 1)
+              for f, v in zip(plan_model.FIELDS, (accel, body_dir, ball_dir))}
+    for f, a in arrays.items():
+        if len(a) != len(pos):
+            raise PlanError(f"{f} has {len(a)} values but there are {len(pos)} nodes", field=f)
+    plan_model._validate(pos, arrays)
+    return TrajectoryPlan._trusted(QuickTriangulation(pos), arrays["accel"], arrays["body_dir"],
+                                   arrays["ball_dir"], metadata)
+
+
+def _plan_from(nodes, metadata, where: str, key: str, quick: bool = False) -> TrajectoryPlan:
+    """`plans.io._plan_from` (the same checks and messages); ``quick``: on `quick_plan`."""
+    if not quick:
+        return plan_io._plan_from(nodes, metadata, where, key)
+    if not isinstance(nodes, list):
+        raise PlanError(f"{where}: {key}: must be a list of nodes", path=where)
+    rows = np.empty((len(nodes), 5))
+    for i, node in enumerate(nodes):
+        nk = f"{key}[{i}]"
+        if not isinstance(node, dict):
+            raise PlanError(f"{where}: {nk}: must be a mapping with {', '.join(NODE_KEYS)}", path=where)
+        plan_io._check_keys(node, set(NODE_KEYS), set(NODE_KEYS), where, nk + ".")
+        for j, f in enumerate(NODE_KEYS):
+            v = node[f]
+            if not plan_io._is_number(v):
+                raise PlanError(f"{where}: {nk}.{f}: must be a number, got {v!r}", path=where)
+            rows[i, j] = v
+    try:
+        return quick_plan(rows[:, :2], rows[:, 2], np.radians(rows[:, 3]), np.radians(rows[:, 4]),
+                          metadata)
+    except PlanError as exc:
+        at = f"{key}[{exc.node}].{exc.field}" if exc.node is not None else key
+        raise PlanError(f"{where}: {at}: {exc.detail}", path=where, node=exc.node,
+                        field=exc.field, detail=exc.detail) from None
+
+
 # ---------------------------------------------------------------- validation (plans.io's readers)
 
-def plan_from_file_document(fdoc: dict, where: str) -> TrajectoryPlan:
+def plan_from_file_document(fdoc: dict, where: str, quick: bool = False) -> TrajectoryPlan:
     """`plans.load_plan` after its YAML read: the same checks, the same messages."""
     plan_io._check_header(fdoc, "plan", where)
     plan_io._check_keys(fdoc, {"format", "kind", "metadata", "nodes"}, {"nodes"}, where, "")
-    return plan_io._plan_from(fdoc["nodes"], plan_io._metadata(fdoc, where, "metadata"), where, "nodes")
+    return _plan_from(fdoc["nodes"], plan_io._metadata(fdoc, where, "metadata"), where, "nodes", quick)
 
 
-def cell_plan(fdoc: dict, i: int, where: str) -> TrajectoryPlan:
+def cell_plan(fdoc: dict, i: int, where: str, quick: bool = False) -> TrajectoryPlan:
     """Cell ``i``'s plan of a library file document, checked as `plans.load_library` does."""
     cell = fdoc["cells"][i]
     key = f"cells[{i}]"
@@ -131,8 +202,8 @@ def cell_plan(fdoc: dict, i: int, where: str) -> TrajectoryPlan:
             or not all(plan_io._is_number(v) and math.isfinite(v) for v in ob)):
         raise PlanError(f"{where}: {key}.obstacle: must be [x, y], two finite numbers (metres)",
                         path=where)
-    return plan_io._plan_from(cell["nodes"], plan_io._metadata(cell, where, key + ".metadata"),
-                              where, key + ".nodes")
+    return _plan_from(cell["nodes"], plan_io._metadata(cell, where, key + ".metadata"),
+                      where, key + ".nodes", quick)
 
 
 def library_from_file_document(fdoc: dict, where: str) -> PlanLibrary:
@@ -163,19 +234,21 @@ def build(doc: dict) -> TrajectoryPlan | PlanLibrary:
     return library_from_file_document(fdoc, where)
 
 
-def build_view_plan(doc: dict, cell: int | None = None, obstacle=None) -> TrajectoryPlan:
+def build_view_plan(doc: dict, cell: int | None = None, obstacle=None,
+                    quick: bool = False) -> TrajectoryPlan:
     """The plan a view shows: the document's plan; a library's cell ``cell`` (only that cell
-    checked); or, with ``obstacle`` (field frame), the library's blend there."""
+    checked); or, with ``obstacle`` (field frame), the library's blend there. ``quick``: on a
+    `QuickTriangulation` (for drawing)."""
     fdoc = file_document(doc)
     where = str(doc.get("name") or "document")
     if fdoc["kind"] == "plan":
-        return plan_from_file_document(fdoc, where)
+        return plan_from_file_document(fdoc, where, quick)
     if obstacle is not None:
         return library_from_file_document(fdoc, where).blend(obstacle)
     n = len(fdoc["cells"])
     if not isinstance(cell, int) or isinstance(cell, bool) or not 0 <= cell < n:
         raise DocumentError(f"cell must be an index in [0, {n - 1}], got {cell!r}")
-    return cell_plan(fdoc, cell, where)
+    return cell_plan(fdoc, cell, where, quick)
 
 
 def error_json(exc: PlanError) -> dict:
@@ -205,17 +278,17 @@ def view(plan: TrajectoryPlan, spacing: float | None = None, max_points: int = 1
         spacing = max(math.sqrt(w * h / max_points), 0.25)
     nx = max(int(w / spacing) + 1, 2)
     ny = max(int(h / spacing) + 1, 2)
-    xs = lo[0] + spacing * (np.arange(nx) + 0.5 * (w / spacing - (nx - 1)))
-    ys = lo[1] + spacing * (np.arange(ny) + 0.5 * (h / spacing - (ny - 1)))
+    xs = lo[0] + 0.5 * (w - spacing * (nx - 1)) + spacing * np.arange(nx)
+    ys = lo[1] + 0.5 * (h - spacing * (ny - 1)) + spacing * np.arange(ny)
     gx, gy = np.meshgrid(xs, ys)
     pts = np.stack([gx.ravel(), gy.ravel()], axis=1)
     v = plan.query(pts)
     return {"triangles": tri.simplices.tolist(),
-            "field": {"x": pts[:, 0].tolist(), "y": pts[:, 1].tolist(),
-                      "accel": np.round(v.accel, 4).tolist(),
-                      "body_dir": np.round(np.degrees(v.body_dir), 2).tolist(),
-                      "ball_dir": np.round(np.degrees(v.ball_dir), 2).tolist(),
-                      "spacing": spacing}}
+            "field": {"x0": float(xs[0]), "y0": float(ys[0]), "nx": nx, "ny": ny,
+                      "spacing": spacing,          # point k = (x0 + (k % nx) * spacing, y0 + (k // nx) * spacing)
+                      "accel": np.round(v.accel, 3).tolist(),
+                      "body_dir": np.round(np.degrees(v.body_dir), 1).tolist(),
+                      "ball_dir": np.round(np.degrees(v.ball_dir), 1).tolist()}}
 
 
 def node_rows(plan: TrajectoryPlan) -> list:

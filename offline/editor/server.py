@@ -440,19 +440,19 @@ class Handler(BaseHTTPRequestHandler):
             raise DocumentError("obstacle must be [x, y] (field frame, metres)")
         return body.get("cell"), ob
 
-    def _plan_for(self, body: dict):
+    def _plan_for(self, body: dict, quick: bool = False):
         doc = self._doc(body)
         cell, ob = self._where(body)
         blend = bool(body.get("blend"))
         if doc["kind"] == "library" and not blend:
-            return docmod.build_view_plan(doc, cell=cell if cell is not None else 0)
-        return docmod.build_view_plan(doc, obstacle=ob if blend else None)
+            return docmod.build_view_plan(doc, cell=cell if cell is not None else 0, quick=quick)
+        return docmod.build_view_plan(doc, obstacle=ob if blend else None, quick=quick)
 
     def _view(self, body: dict) -> None:
         t0 = time.perf_counter()
         docmod = _mods()["doc"]
         try:
-            plan = self._plan_for(body)
+            plan = self._plan_for(body, quick=True)
         except _mods()["plans"].PlanError as exc:
             return self._json(200, {"ok": False, "error": docmod.error_json(exc)})
         out = docmod.view(plan)

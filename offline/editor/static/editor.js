@@ -222,9 +222,9 @@
     const kind = $("fieldkind").value;
     if (v && kind !== "off") {
       const f = v.field, L = 0.7 * f.spacing * px;
-      for (let k = 0; k < f.x.length; k++) {
+      for (let k = 0; k < f.accel.length; k++) {
         const a = (kind === "body" ? f.body_dir[k] : f.body_dir[k] + f.ball_dir[k]) * D2R;
-        const [sx, sy] = toScreen(f.x[k], f.y[k]);
+        const [sx, sy] = toScreen(f.x0 + (k % f.nx) * f.spacing, f.y0 + Math.floor(k / f.nx) * f.spacing);
         const dx = 0.5 * L * Math.cos(a), dy = -0.5 * L * Math.sin(a);
         arrow(ctx, sx - dx, sy - dy, sx + dx, sy + dy, accelColour(f.accel[k], 0.55 * dim), 1.2, false, Math.max(3, L * 0.3));
       }
