@@ -38,7 +38,9 @@ from agent import physics
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.physics import BallState, PlayerState
 from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill
-from agent.skills.intercept import go_to, intercept
+from agent.skills.intercept import go_to, intercept  # noqa: F401 (re-exported)
+
+from .sim_defender import believed_ball, move_command, view_ages
 
 SUCCESS, LOST, TIMEOUT = 1, 2, 3
 OUTCOMES = {SUCCESS: "success", LOST: "lost", TIMEOUT: "timeout"}
@@ -95,12 +97,47 @@ class RolloutConfig:
     turn_threshold: float = math.radians(20)
     intercept_horizon: int = 30
     defender_type: PlayerType = DEFAULT_PLAYER_TYPE
+    # the defender's rule (`offline.sim_defender`): "intercept" (the original one, our own
+    # player's) or "chaser" (agent.defenders.chaser's, on arrays); a see every view_period
+    # cycles (information 0..view_period-1 cycles older than reaction_delay); tackle only when
+    # the dribbler has the ball (our player's rule); tackle direction clipped to +-90 deg of the
+    # body (the chaser) or straight at its goal (our player)
+    defender_rule: str = "intercept"
+    view_period: int = 1
+    tackle_needs_owner: bool = False
+    tackle_clip: bool = True
 
     def __post_init__(self) -> None:
         if self.cycles < 1:
             raise ValueError("RolloutConfig.cycles must be at least 1")
         if self.reaction_delay < 0:
             raise ValueError("RolloutConfig.reaction_delay must be >= 0")
+        if self.view_period < 1:
+            raise ValueError("RolloutConfig.view_period must be >= 1")
+        if self.defender_rule not in ("intercept", "chaser"):
+            raise ValueError("RolloutConfig.defender_rule must be 'intercept' or 'chaser'")
+
+    @classmethod
+    def chaser(cls, **kw) -> "RolloutConfig":
+        """The defender fitted to the real `agent.defenders.chaser` (perfect information):
+        its own rule and knobs, acting on the current state (`offline.fit_defender`)."""
+        base = dict(defender_rule="chaser", reaction_delay=0, view_period=1,
+                    turn_threshold=math.radians(25), tackle_threshold=0.5, intercept_horizon=50,
+                    tackle_needs_owner=False, tackle_clip=True)
+        base.update(kw)
+        return cls(**base)
+
+    @classmethod
+    def player(cls, **kw) -> "RolloutConfig":
+        """The defender fitted to our own player as the defender (``defender="player"`` in
+        real trials: `agent.behaviours.Brain`, own vision): intercept and go_to at 20 deg,
+        tackles at p >= 0.8 only at the dribbler's ball, from what it saw
+        (`offline.fit_defender`)."""
+        base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
+                    turn_threshold=math.radians(20), tackle_threshold=0.8, intercept_horizon=30,
+                    tackle_needs_owner=True, tackle_clip=False)
+        base.update(kw)
+        return cls(**base)
         if not 0.0 <= self.tackle_threshold <= 1.0:
             raise ValueError("RolloutConfig.tackle_threshold must be in [0, 1]")
 
@@ -181,7 +218,10 @@ class Simulator:
         traces = {k: np.full((cfg.cycles + 1, R, 2), np.nan) for k in ("self", "defender", "ball")} \
             if record else {}
         active = np.arange(R)
-        seen = [ball] * (cfg.reaction_delay + 1)           # the defender's view: ball k cycles ago
+        period = cfg.view_period
+        seen = [ball] * (cfg.reaction_delay + period)      # the defender's view: ball k cycles ago
+        phase = (rng.integers(0, period, R) if rng is not None else np.zeros(R, int)) \
+            if period > 1 else None
         d_area = dt.player_size + dt.kickable_margin + sp.ball_size
 
         for t in range(cfg.cycles + 1):
@@ -198,6 +238,10 @@ class Simulator:
             d_kick = (np.hypot(*(ball.pos - de.pos).T) <= d_area) & (frozen == 0)
             p_tackle = physics.tackle_probability(de, ball, sp)
             try_tackle = (p_tackle >= cfg.tackle_threshold) & (frozen == 0) & ~d_kick
+            if cfg.tackle_needs_owner:     # our player's rule: only at an opponent's ball
+                owner = np.hypot(*(ball.pos - me.pos).T) <= \
+                    pt.player_size + pt.kickable_margin + sp.ball_size + 0.2
+                try_tackle &= owner
             if rng is None:
                 tackled = try_tackle
             else:
@@ -221,6 +265,8 @@ class Simulator:
                     break
                 me, de, ball, frozen = me[keep], de[keep], ball[keep], frozen[keep]
                 seen = [b[keep] for b in seen]
+                if phase is not None:
+                    phase = phase[keep]
             # --- dribbler: the online skill
             batch = DribbleBatch(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel,
                                  de.pos, de.vel)
@@ -229,7 +275,11 @@ class Simulator:
             me, m_acc, b_acc = physics.command_effects(me, ball, dec.kind, dec.arg1, dec.arg2, sp, pt,
                                                       rng)
             # --- defender
-            de, d_acc = self._defender(de, seen[0], ball, frozen, rng)
+            # the ball it believes in: as seen reaction_delay cycles ago (plus, with a see every
+            # `period` cycles, the cycles since the last one), carried along its free path
+            ages = cfg.reaction_delay if phase is None else \
+                view_ages(t, cfg.reaction_delay, period, phase)
+            de, d_acc = self._defender(de, believed_ball(seen, ages, sp), ball, frozen, rng)
             (me, de), ball = physics.step_players([me, de], [pt, dt], ball, [m_acc, d_acc], b_acc,
                                                   sp, rng)
             seen = seen[1:] + [ball]
@@ -237,15 +287,11 @@ class Simulator:
 
     def _defender(self, de: PlayerState, seen: BallState, ball: BallState, frozen: np.ndarray,
                   rng: np.random.Generator | None) -> tuple[PlayerState, np.ndarray]:
-        """The defender's command effects: to the earliest reachable point of the path of the
-        ball as it saw it (``seen``, reaction_delay cycles old); ``ball`` is the true ball."""
+        """The defender's command effects: by ``defender_rule`` (`offline.sim_defender`),
+        towards the ball it believes in (``seen``: as it saw it, carried forward along its free
+        path); ``ball`` is the true ball."""
         cfg, sp, dt = self.config, self.server, self.config.defender_type
-        delay = cfg.reaction_delay
-        now = BallState(*physics.ball_trajectory(seen, delay, sp)) if delay else seen
-        if delay:
-            now = BallState(now.pos[-1], now.vel[-1])
-        _, target = intercept(de.pos, now, dt, cfg.intercept_horizon, sp)
-        kind, a1, a2 = go_to(de.pos, de.vel, de.body, target, dt, cfg.turn_threshold, arrive=0.0)
+        kind, a1, a2 = move_command(cfg, de, seen, sp)
         kind = np.where(frozen > 0, 0, kind)
         de, acc, _ = physics.command_effects(de, ball, kind, a1, a2, sp, dt, rng)
         return de, acc

@@ -1,0 +1,227 @@
+"""The duel set of issue 13 in the simulator, under the real trials' rules.
+
+`simulate_duels(skill, duels, config)` plays every duel of an `offline.real_trials.Duels` set
+(each with its own obstacle) in one batch on `agent.physics`, the dribbler driven as our full
+player drives it (`brain_commands`: the skill's ``decide_batch`` with the ball kickable, a shot
+near the goal, an intercept without the ball; on the exact state, the defender's body included), the defender
+by `offline.sim_defender` with the RolloutConfig's defender parameters (see the presets
+`offline.simulate.RolloutConfig.chaser` and ``.player``), and judges them as
+`offline.real_trials.run_duel_set` does (`offline.real_trials.DuelConfig`):
+
+- start: the defender standing at the obstacle facing the dribbler, the dribbler standing with
+  the ball at its feet (`offline.simulate.start_arrays`), both rested;
+- each cycle both decide on the current state (the defender on what it believes,
+  `sim_defender.view_ages`), the commands act (kick, dash, turn; a defender tackle succeeds with
+  its probability and pushes the ball, and freezes the defender for tackle_cycles - 1 further
+  cycles either way), the world moves (noise with ``seed``, collisions);
+- after each cycle: LOST (cause LOST_OUT) once the ball is out of the field, LOST (LOST_KICK)
+  with the ball within the defender's kickable area, SUCCESS once the ball is ``beyond`` m past
+  the defender's START along the duel axis with the dribbler within ``control_distance``;
+  TIMEOUT after ``cycles``; ``touched`` when a defender tackle succeeded (touched the ball)
+  before the end, so ``strict`` = success without a touch.
+
+Without ``seed`` there is no noise and a tackle succeeds when its probability is at least 0.5.
+The frames (N, T+1, F) have the columns of `offline.duel_traces.COLUMNS`, so the real traces'
+analysis (`offline.fit_defender`) applies to simulated duels unchanged.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from agent import physics
+from agent.behaviours import BrainParams
+from agent.params import DEFAULT_SERVER_PARAMS, ServerParams
+from agent.physics import KIND_NONE, BallState, PlayerState
+from agent.skills.dribble import DribbleBatch, DribbleSkill
+from agent.skills.intercept import go_to, intercept
+
+from .duel_traces import COL, COLUMNS
+from .real_trials import DuelConfig, DuelResult, Duels
+from .sim_defender import believed_ball, move_command, tackle_decision, view_ages
+from .simulate import LOST, LOST_KICK, LOST_OUT, SUCCESS, TIMEOUT, RolloutConfig, start_arrays
+
+
+@dataclass
+class SimDuels:
+    """A simulated duel set: the DuelResult and, when recorded, the frames (N, T+1, F) by
+    `offline.duel_traces.COLUMNS` and their valid ``length`` (N,)."""
+
+    result: DuelResult
+    frames: np.ndarray | None = None
+    length: np.ndarray | None = None
+
+
+def duel_arrays(duels: Duels, sp: ServerParams = DEFAULT_SERVER_PARAMS):
+    """Per duel: dribbler position (N, 2), velocity (N, 2), body (N,), ball (N, 2), the duel
+    axis (N, 2) and the defender's body facing the dribbler (N,), as `run_duel_set` places
+    them."""
+    N = len(duels)
+    pos, vel, body, ball = (np.zeros((N, 2)), np.zeros((N, 2)), np.zeros(N), np.zeros((N, 2)))
+    for i in range(N):
+        one = type(duels.starts)(duels.starts.self_pos[i:i + 1], duels.starts.speed[i:i + 1],
+                                 duels.starts.ball_offset[i:i + 1])
+        p, v, b, bl = start_arrays(one, duels.obstacles[i], sp)
+        pos[i], vel[i], body[i], ball[i] = p[0], v[0], b[0], bl[0]
+    axis = np.stack([np.cos(body), np.sin(body)], axis=1)
+    ob = np.asarray(duels.obstacles, float)
+    to_me = np.arctan2(pos[:, 1] - ob[:, 1], pos[:, 0] - ob[:, 0])
+    return pos, vel, body, ball, axis, to_me
+
+
+def _row(me: PlayerState, de: PlayerState, ball: BallState, tackling, kicked) -> np.ndarray:
+    n = len(me.body)
+    out = np.empty((n, len(COLUMNS)))
+    out[:, COL["bx"]:COL["bvy"] + 1] = np.concatenate([ball.pos, ball.vel], axis=1)
+    out[:, COL["ax"]:COL["avy"] + 1] = np.concatenate([me.pos, me.vel], axis=1)
+    out[:, COL["abody"]] = me.body
+    out[:, COL["dx"]:COL["dvy"] + 1] = np.concatenate([de.pos, de.vel], axis=1)
+    out[:, COL["dbody"]] = de.body
+    out[:, COL["dtackle"]] = tackling
+    out[:, COL["akick"]] = kicked
+    out[:, COL["dkick"]] = 0.0
+    return out
+
+
+def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: PlayerState,
+                   sp: ServerParams = DEFAULT_SERVER_PARAMS, brain: BrainParams = BrainParams()):
+    """The dribbler's body command (kind, arg1, arg2), (B,) each, as our full player
+    (`agent.behaviours.Brain._attack`, play_on) gives it on the exact state: with the ball
+    kickable, a full-power shot at (52.5, 5) within ``shoot_distance`` of the goal centre, else
+    the skill (the defender as the obstacle within ``dribble_reach`` of the ball, else a virtual
+    one ``free_space_ahead`` towards the goal); without it, intercept (the earliest reachable
+    point of the ball's path, go_to at full power), facing the ball when there."""
+    pt = skill.player_type
+    B = len(me.body)
+    kind = np.zeros(B, dtype=np.int64)
+    a1, a2 = np.zeros(B), np.zeros(B)
+    area = pt.player_size + pt.kickable_margin + sp.ball_size
+    rel = ball.pos - me.pos
+    kickable = np.hypot(rel[:, 0], rel[:, 1]) <= area
+    goal = np.array([sp.pitch_half_length, 0.0])
+    to_goal = goal - ball.pos
+    shoot = kickable & (np.hypot(to_goal[:, 0], to_goal[:, 1]) < brain.shoot_distance)
+    drib = kickable & ~shoot
+    if drib.any():
+        i = np.flatnonzero(drib)
+        ob, ov, obody = de.pos[i].copy(), de.vel[i].copy(), de.body[i].copy()
+        far = np.hypot(*(ob - ball.pos[i]).T) > brain.dribble_reach
+        if far.any():
+            ahead = to_goal[i][far] / np.maximum(np.hypot(*to_goal[i][far].T), 1e-6)[:, None]
+            ob[far] = ball.pos[i][far] + ahead * brain.free_space_ahead
+            ov[far], obody[far] = 0.0, np.nan
+        dec = skill.decide_batch(DribbleBatch(me.pos[i], me.vel[i], me.body[i], me.stamina[i],
+                                              ball.pos[i], ball.vel[i], ob, ov, obody),
+                                 effort=me.effort[i])
+        kind[i], a1[i], a2[i] = dec.kind, dec.arg1, dec.arg2
+    if shoot.any():
+        i = np.flatnonzero(shoot)
+        aim = np.array([sp.pitch_half_length, 5.0]) - ball.pos[i]
+        kind[i], a1[i] = physics.KIND_KICK, 100.0
+        a2[i] = physics.normalize_angle(np.arctan2(aim[:, 1], aim[:, 0]) - me.body[i])
+    chase = ~kickable
+    if chase.any():
+        i = np.flatnonzero(chase)
+        _, target = intercept(me.pos[i], ball[i], pt, 30, sp)
+        k, x1, x2 = go_to(me.pos[i], me.vel[i], me.body[i], target, pt, arrive=0.0, power=100.0)
+        there = k == KIND_NONE      # on the point: face the ball
+        if there.any():
+            r = ball.pos[i] - me.pos[i]
+            ang = physics.normalize_angle(np.arctan2(r[:, 1], r[:, 0]) - me.body[i])
+            face = np.abs(ang) > math.radians(10)
+            k = np.where(there, np.where(face, physics.KIND_TURN, physics.KIND_DASH), k)
+            x1 = np.where(there, np.where(face, ang, 0.0), x1)
+            x2 = np.where(there, 0.0, x2)
+        kind[i], a1[i], a2[i] = k, x1, x2
+    return kind, a1, a2
+
+
+def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | None = None,
+                   duel: DuelConfig = DuelConfig(), seed: int | None = None, record: bool = False,
+                   server: ServerParams = DEFAULT_SERVER_PARAMS,
+                   brain: BrainParams = BrainParams()) -> SimDuels:
+    """Every duel once (see the module docstring); ``config`` defaults to
+    ``RolloutConfig.chaser()``; only its defender fields are used (the rules are ``duel``'s)."""
+    cfg = RolloutConfig.chaser() if config is None else config
+    sp = server
+    pt, dt = skill.player_type, cfg.defender_type
+    rng = None if seed is None else np.random.default_rng(seed)
+    N = len(duels)
+    T = duel.cycles
+    pos0, vel0, body0, ball0, axis, to_me = duel_arrays(duels, sp)
+    ob = np.asarray(duels.obstacles, float)
+    me = PlayerState.create(pos0, vel0, body0, sp=sp, ptype=pt)
+    de = PlayerState.create(ob.copy(), np.zeros((N, 2)), to_me, sp=sp, ptype=dt)
+    ball = BallState.create(ball0, vel0)
+    area = dt.player_size + dt.kickable_margin + sp.ball_size
+    frozen = np.zeros(N, dtype=int)
+    tackling = np.zeros(N)
+    phase = rng.integers(0, max(1, cfg.view_period), N) if rng is not None else np.zeros(N, int)
+    depth = cfg.reaction_delay + max(1, cfg.view_period)
+    hist_ball = [ball] * depth            # ends with the current ball
+    hist_me = [me.pos] * depth
+
+    outcome, cause = np.full(N, TIMEOUT), np.zeros(N, dtype=int)
+    cycles, progress = np.full(N, T), np.zeros(N)
+    touched = np.zeros(N, dtype=bool)
+    x0 = np.einsum("ij,ij->i", ball.pos, axis)
+    frames = np.full((N, T + 1, len(COLUMNS)), np.nan) if record else None
+    length = np.ones(N, dtype=int) * (T + 1)
+    if record:
+        frames[:, 0] = _row(me, de, ball, tackling, np.zeros(N))
+    active = np.arange(N)
+    for t in range(1, T + 1):
+        # --- the dribbler: the online skill on the exact state
+        mk, m1, m2 = brain_commands(skill, me, ball, de, sp, brain)
+        me, m_acc, b_acc = physics.command_effects(me, ball, mk, m1, m2, sp, pt, rng)
+        kicked = (mk == physics.KIND_KICK).astype(float)
+        # --- the defender: on the ball it believes in (frozen after a tackle)
+        frozen = np.maximum(frozen - 1, 0)
+        ages = np.minimum(view_ages(t - 1, cfg.reaction_delay, cfg.view_period, phase[active]),
+                          depth - 1)
+        seen = believed_ball(hist_ball, ages, sp)
+        seen_me = np.stack([hist_me[-1 - a][i] for i, a in enumerate(ages)]) if np.any(ages) \
+            else hist_me[-1]
+        kind, a1, a2 = move_command(cfg, de, seen, sp)
+        wants, p, tdir = tackle_decision(cfg, de, ball, seen_me, seen, sp, pt)
+        wants &= frozen == 0
+        kind = np.where((frozen > 0) | wants, KIND_NONE, kind)
+        de_before = de
+        de, d_acc, _ = physics.command_effects(de, ball, kind, a1, a2, sp, dt, rng)
+        if wants.any():
+            ok = wants & ((rng.random(len(active)) < p) if rng is not None else (p >= 0.5))
+            t_acc = physics.tackle_accel(de_before, ball, tdir, sp, dt, rng)
+            b_acc = b_acc + np.where(ok[:, None], t_acc, 0.0)
+            touched[active[ok]] = True
+            frozen = np.where(wants, sp.tackle_cycles, frozen)
+        tackling = (frozen > 0).astype(float)
+        (me, de), ball = physics.step_players([me, de], [pt, dt], ball, [m_acc, d_acc], b_acc, sp, rng)
+        hist_ball = hist_ball[1:] + [ball]
+        hist_me = hist_me[1:] + [me.pos]
+        if record:
+            frames[active, t] = _row(me, de, ball, tackling, kicked)
+        # --- the referee
+        b = ball.pos
+        progress[active] = np.einsum("ij,ij->i", b, axis[active]) - x0[active]
+        out = ~physics.in_field(b, sp)
+        d_kick = np.hypot(*(b - de.pos).T) <= area
+        won = (np.einsum("ij,ij->i", b - ob[active], axis[active]) >= duel.beyond) & \
+            (np.hypot(*(b - me.pos).T) <= duel.control_distance)
+        done = out | d_kick | won
+        if done.any():
+            idx = active[done]
+            outcome[idx] = np.where(out[done] | d_kick[done], LOST, SUCCESS)
+            cause[idx] = np.where(out[done], LOST_OUT, np.where(d_kick[done], LOST_KICK, 0))
+            cycles[idx] = t
+            length[idx] = t + 1
+            keep = ~done
+            active = active[keep]
+            if active.size == 0:
+                break
+            me, de, ball = me[keep], de[keep], ball[keep]
+            frozen, tackling = frozen[keep], tackling[keep]
+            hist_ball = [h[keep] for h in hist_ball]
+            hist_me = [h[keep] for h in hist_me]
+    return SimDuels(DuelResult(outcome, cause, cycles, progress, touched), frames, length)
