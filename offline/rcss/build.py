@@ -343,6 +343,9 @@ class _Stage:
         self.dir = Path(tempfile.mkdtemp(prefix=f".stage-{key}-", dir=root))
 
     def commit(self) -> Path:
+        if read_manifest(self.final) is not None:   # another build of the same source won
+            self.discard()
+            return self.final
         if self.final.exists():      # an incomplete leftover (complete ones are never rebuilt)
             trash = Path(tempfile.mkdtemp(prefix=f".trash-{self.final.name}-", dir=self.final.parent))
             os.replace(self.final, trash / "old")

@@ -12,8 +12,9 @@ names another source). Each server gets fresh free UDP ports (``server::port``,
 directory, and writes no logs unless asked. After start :func:`start_real_server` checks (from
 ``/proc``) that every socket of the process is bound to 127.0.0.1. The server runs in its own
 session (a Ctrl-C in the terminal does not reach it) and is stopped by its own pid (SIGTERM, then
-SIGKILL): by :meth:`RealServer.stop`, by :func:`running_real_server` on leaving, and at the
-latest when the Python process exits (``atexit``).
+SIGKILL): by :meth:`RealServer.stop`, by :func:`running_real_server` on leaving, at the latest
+when the Python process exits (``atexit``), and by the kernel (``PR_SET_PDEATHSIG``) when the
+process that started it is killed outright.
 
     with running_real_server(tmp_dir, synch_mode=True, auto_mode=True) as srv:
         ...  # players to (srv.host, srv.port), trainer to srv.coach_port
@@ -28,6 +29,7 @@ import signal
 import socket
 import struct
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -354,6 +356,25 @@ def _wait_bound(proc: subprocess.Popen, ports: Sequence[int], timeout_s: float) 
     raise RealServerError(f"rcssserver (pid {proc.pid}) did not bind ports {sorted(want)} within {timeout_s} s")
 
 
+def _die_with_parent(parent_pid: int):
+    """A preexec_fn asking Linux to SIGTERM the child when the thread that started it dies (a
+    test process killed with SIGKILL, which runs no cleanup). Best effort; None off Linux."""
+    try:
+        import ctypes
+        libc = ctypes.CDLL(None, use_errno=True)
+        prctl = libc.prctl
+    except (OSError, AttributeError):
+        return None
+    if not sys.platform.startswith("linux"):
+        return None
+
+    def preexec() -> None:
+        prctl(1, signal.SIGTERM, 0, 0, 0)       # PR_SET_PDEATHSIG
+        if os.getppid() != parent_pid:          # the parent died before prctl
+            os._exit(1)
+    return preexec
+
+
 def start_real_server(work_dir: Path, shim: Path | None = None, *, synch_mode: bool = True,
                       coach: bool = True, referee: bool = False, auto_mode: bool = False,
                       extra_args: Sequence[str] = (), executable: str | None = None,
@@ -389,7 +410,8 @@ def start_real_server(work_dir: Path, shim: Path | None = None, *, synch_mode: b
                             auto_mode=auto_mode)
         with open(log_path, "wb") as log:
             proc = subprocess.Popen([exe, *args], cwd=work_dir, env=env, stdin=subprocess.DEVNULL,
-                                    stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+                                    stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                                    preexec_fn=_die_with_parent(os.getpid()))
         server = RealServer(LOOPBACK, ports[0], ports[1], ports[2], synch_mode, work_dir,
                             log_path, tuple(args), proc)
         _remember(server)
