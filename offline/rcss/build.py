@@ -192,12 +192,18 @@ class Steps:
             f.write(f"$ {' '.join(cmd)}\n# cwd {cwd}\n")
             f.flush()
             try:
-                res = subprocess.run(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
-                                     stdout=f, stderr=subprocess.STDOUT)
+                # its own process group, so that an interrupt stops make and the compilers too
+                proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
+                                        stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
             except OSError as exc:
                 raise BuildError(f"step {step!r} failed: {_one_line(exc)} (log: {log})") from None
-        if res.returncode != 0:
-            raise BuildError(f"step {step!r} failed with exit code {res.returncode} (log: {log})")
+            try:
+                code = proc.wait()
+            except BaseException:
+                _kill_group(proc)
+                raise
+        if code != 0:
+            raise BuildError(f"step {step!r} failed with exit code {code} (log: {log})")
         if not self.quiet:
             print(f"  {step}: ok ({time.monotonic() - t0:.0f} s)", flush=True)
 
@@ -213,6 +219,26 @@ class Steps:
             with open(log, "a") as f:
                 f.write(f"error: {exc!r}\n")
             raise BuildError(f"step {step!r} failed: {_one_line(exc)} (log: {log})") from None
+
+
+def _kill_group(proc: subprocess.Popen) -> None:
+    """SIGTERM, then SIGKILL, to the step's process group (started with its own session)."""
+    import signal
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(proc.pid, sig)
+        except ProcessLookupError:
+            break
+        try:
+            proc.wait(timeout=5)
+            break
+        except subprocess.TimeoutExpired:
+            continue
+    time.sleep(0.2)
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)   # anything the leader left behind
+    except ProcessLookupError:
+        pass
 
 
 def _one_line(exc: BaseException, limit: int = 200) -> str:
