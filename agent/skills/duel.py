@@ -68,6 +68,7 @@ class DuelParams:
     w_speed: float = 0.5
     w_margin: float = 0.5          # per (cycle short of margin_goal)^2
     margin_goal: int = 4           # the defender's slack a course should leave (cycles)
+    w_progress: float = 2.0        # per metre the ball advances along the plan's direction
     hold_directions: int = 12
     hold_distance: float = 0.65    # m from the body centre where a hold kick leaves the ball
 
@@ -309,9 +310,11 @@ class DuelPlanner:
         cspeed = np.sqrt((tx - x[..., None]) ** 2 + (ty - y[..., None]) ** 2) / Tc
         vmax = float(pt.player_speed_max)
         short = np.maximum(prm.margin_goal - slack, 0)
+        gx, gy = np.cos(body_goal)[..., None], np.sin(body_goal)[..., None]
+        progress = (tx - bx[..., None]) * gx + (ty - by[..., None]) * gy
         cost = ((derr * derr)[..., None] +
                 prm.w_speed * ((cspeed - accel_frac[..., None] * vmax) / vmax) ** 2 +
-                prm.w_margin * short * short)
+                prm.w_margin * short * short - prm.w_progress * progress)
         return Courses(theta, Tc, kind, a1, a2, valid, slack, cost)
 
     def choose(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
