@@ -424,3 +424,15 @@ def test_cli_prints_the_url_and_refuses_bad_files(tmp_path):
     finally:
         p.terminate()
         p.wait(timeout=30)
+
+
+def test_opening_a_bad_file_says_what_load_plan_says(server, folder):
+    text = (folder / "seed.yaml").read_text().replace("ball_dir: -0.1}", "ball_dir: 120}", 1)
+    (folder / "bad.yaml").write_text(text)
+    with pytest.raises(plans.PlanError) as exc:
+        plans.load_plan(folder / "bad.yaml")
+    st, r = call(server, "GET", "/api/open?name=bad.yaml")
+    assert st == 422 and r["error"] == str(exc.value).replace(str(folder / "bad.yaml"), "bad.yaml")
+    (folder / "bad2.yaml").write_text("format: 1\nkind: plan\nnodes: [\n")
+    st, r = call(server, "GET", "/api/open?name=bad2.yaml")
+    assert st == 422 and r["error"].startswith("bad2.yaml: not valid YAML at line")

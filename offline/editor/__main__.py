@@ -2,8 +2,16 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
+
+# One BLAS thread (unless the user says otherwise), set before numpy loads: scipy's Delaunay
+# computes its barycentric transforms with LAPACK, and OpenBLAS's thread pool on a busy machine
+# turned a 0.5 ms transform for 200 nodes into 200-1600 ms (measured on this project's 2-core
+# machine under load). The editor triangulates anew on every move of a node.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
 
 def main(argv=None) -> int:

@@ -63,6 +63,28 @@ def to_document(obj: TrajectoryPlan | PlanLibrary, name: str, header: str = "") 
                       for c in cells]}
 
 
+def read_document(path, name: str) -> dict:
+    """A file as a page document, checked by `plans.io`'s readers (the same messages as
+    `plans.load`, naming the file by ``name``); plans on `QuickTriangulation` (no grid to build:
+    the page opens sooner)."""
+    from pathlib import Path
+    try:
+        fdoc = plan_io._read(path)
+    except PlanError as exc:             # named by the file name, as the rest
+        msg = str(exc)
+        raise PlanError(name + msg[len(str(path)):] if msg.startswith(str(path)) else msg,
+                        path=name) from None
+    text = Path(path).read_text(encoding="utf-8")
+    kind = fdoc.get("kind")
+    if kind == "plan":
+        obj = plan_from_file_document(fdoc, name, quick=True)
+    elif kind == "library":
+        obj = library_from_file_document(fdoc, name, quick=True)
+    else:
+        raise PlanError(f"{name}: kind: must be 'plan' or 'library', got {kind!r}", path=name)
+    return to_document(obj, name, read_header(text))
+
+
 # ---------------------------------------------------------------- document -> file document
 
 def _rows(v: Any, width: int, what: str) -> list:
@@ -206,7 +228,7 @@ def cell_plan(fdoc: dict, i: int, where: str, quick: bool = False) -> Trajectory
                       where, key + ".nodes", quick)
 
 
-def library_from_file_document(fdoc: dict, where: str) -> PlanLibrary:
+def library_from_file_document(fdoc: dict, where: str, quick: bool = False) -> PlanLibrary:
     """`plans.load_library` after its YAML read: the same checks, the same messages."""
     plan_io._check_header(fdoc, "library", where)
     plan_io._check_keys(fdoc, {"format", "kind", "metadata", "cells"}, {"cells"}, where, "")
@@ -215,7 +237,13 @@ def library_from_file_document(fdoc: dict, where: str) -> PlanLibrary:
         raise PlanError(f"{where}: cells: must be a non-empty list of cells", path=where)
     obstacles, cell_plans = [], []
     for i in range(len(cells)):
-        plan = cell_plan(fdoc, i, where)
+        plan = cell_plan(fdoc, i, where, quick)
+        if cell_plans and not np.array_equal(plan.positions, cell_plans[0].positions):
+            p0 = cell_plans[0].positions
+            j = int(np.argmax((plan.positions != p0).any(axis=1))) if len(plan) == len(p0) \
+                else min(len(plan), len(p0))
+            raise PlanError(f"{where}: cells[{i}].nodes[{j}]: node positions differ from cells[0]'s; "
+                            "all cells of a library share one node set", path=where)
         obstacles.append([float(v) for v in cells[i]["obstacle"]])
         cell_plans.append(plan)
     try:

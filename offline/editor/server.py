@@ -346,9 +346,7 @@ class Handler(BaseHTTPRequestHandler):
             doc = docmod.to_document(plans.seed_plan(), name)
             doc["metadata"] = {"source": "new plan, from the seed plan"}
             return {"document": doc, "new": True}
-        text = p.read_text(encoding="utf-8")
-        obj = plans.load(p)
-        return {"document": docmod.to_document(obj, p.name, docmod.read_header(text)), "new": False}
+        return {"document": docmod.read_document(p, p.name), "new": False}
 
     def _files(self) -> dict:
         folder = self.server.folder
