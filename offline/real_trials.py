@@ -122,6 +122,11 @@ class DuelConfig:
     touch_accel: float = 0.3
 
 
+# the dribbler of the duels never shoots: a shot near the goal (the duel set reaches x = 50)
+# ended as "ball out by the dribbler" though the dribble had got past (seen against HELIOS)
+DUEL_BRAIN = BrainParams(shoot_distance=0.0)
+
+
 class Duels(NamedTuple):
     """N duel starts: ``obstacles`` (N, 2), the defenders' field positions, and ``starts``
     (N) in each one's plan frame (trial i pairs obstacles[i] with starts[i])."""
@@ -506,7 +511,7 @@ def _check_fullstate(sides: _Sides) -> None:
 def run_duels(skill: DribbleSkill, duels: Duels, port: int, coach_port: int,
               host: str = "127.0.0.1", defender: str = "chaser",
               config: DuelConfig = DuelConfig(), settle_cycles: int = 2,
-              brain_params: BrainParams = BrainParams(), log_dir=None) -> DuelResult:
+              brain_params: BrainParams | None = None, log_dir=None) -> DuelResult:
     """The duel set on a running server (``server::coach=true``; synch mode advised; for the
     chaser ``server::fullstate_r=true``): one trial per duel, judged by `judge_duel` and
     `tackle_touched`."""
@@ -517,7 +522,7 @@ def run_duels(skill: DribbleSkill, duels: Duels, port: int, coach_port: int,
 def run_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: int, coach_port: int,
                  host: str = "127.0.0.1", defender: str = "chaser",
                  config: DuelConfig = DuelConfig(), settle_cycles: int = 2,
-                 brain_params: BrainParams = BrainParams(), log_dir=None) -> dict[str, DuelResult]:
+                 brain_params: BrainParams | None = None, log_dir=None) -> dict[str, DuelResult]:
     """`run_duels` for several controllers in one session (one trainer, dribbler and defender:
     the dribbler's skill is swapped between controllers), in the order given."""
     sp = DEFAULT_SERVER_PARAMS
@@ -525,6 +530,8 @@ def run_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: int, 
     N = len(duels)
     out: dict[str, DuelResult] = {}
     first = next(iter(controllers.values()))
+    if brain_params is None:     # a duel measures the dribble: near the goal no shot
+        brain_params = DUEL_BRAIN
     sides = _Sides(first, port, coach_port, host, defender, brain_params, log_dir)
     try:
         sides.trainer.step(3)
