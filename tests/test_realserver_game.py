@@ -162,7 +162,7 @@ def _play(real_server_factory, tmp_path: Path, right_team) -> dict:
         return {"game_s": game_s, "left": left, "right": right, "score": (left_team, right_name, ls, rs),
                 "server_log": log}
     finally:
-        leftovers = {g.cmd[-1] if g.cmd else "?": g.stop() for g in groups}
+        leftovers = {g.log_path.stem: g.stop() for g in groups}   # pids still there, per side
         server.stop()
         assert all(not v for v in leftovers.values()), f"processes left over: {leftovers}"
 
