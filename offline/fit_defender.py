@@ -245,6 +245,15 @@ def command_match(tr: DuelTraces, cfg: RolloutConfig, ages=(0, 1, 2, 3),
     return out
 
 
+def start_miss_of(tr: DuelTraces) -> float:
+    """The share of duels in which the real defender did nothing visible in the first cycle
+    (released a cycle late by the trial harness): `RolloutConfig.start_miss`, measured."""
+    f0, f1 = tr.frames[:, 0], tr.frames[:, 1]
+    turned = np.abs(normalize_angle(f1[:, COL["dbody"]] - f0[:, COL["dbody"]])) > math.radians(0.5)
+    moved = np.hypot(f1[:, COL["dvx"]], f1[:, COL["dvy"]]) > 0.02
+    return float((~turned & ~moved).mean())
+
+
 # ------------------------------------------------------------------ fitting
 
 def fit_score(rows) -> float:
@@ -307,7 +316,10 @@ def main(argv=None) -> int:
               f"-> {skill_hash()}): simulated and real controllers may differ", file=sys.stderr)
     cfg = RolloutConfig() if args.before else PRESETS[args.defender]()
     over = dict(kv.split("=", 1) for kv in args.set)
+    if not args.before and "start_miss" not in over:     # measured, not fitted
+        cfg = replace(cfg, start_miss=round(float(np.mean([start_miss_of(t) for t in r1.values()])), 3))
     cfg = replace(cfg, **{k: _parse_value(v) for k, v in over.items()})
+    print(f"config: {cfg}", file=sys.stderr)
     seeds = tuple(range(1, args.seeds + 1))
     label = "before (RolloutConfig())" if args.before else f"RolloutConfig.{args.defender}()"
     if args.fit is not None:

@@ -85,14 +85,36 @@ def _row(me: PlayerState, de: PlayerState, ball: BallState, tackling, kicked) ->
     return out
 
 
+def judge_arrays(ball_pos, dribbler_pos, defender_pos, start_defender, axis,
+                 duel: DuelConfig = DuelConfig(), sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                 area: float | None = None):
+    """`offline.real_trials.judge_duel` on arrays (B, 2): (out, kick, won), (B,) bool each;
+    the verdict is LOST_OUT where out, else LOST_KICK where kick, else SUCCESS where won."""
+    if area is None:
+        from agent.params import DEFAULT_PLAYER_TYPE as _pt
+        area = _pt.player_size + _pt.kickable_margin + sp.ball_size
+    b = np.asarray(ball_pos, float)
+    out = ~physics.in_field(b, sp)
+    kick = np.hypot(*(b - defender_pos).T) <= area
+    won = (np.einsum("ij,ij->i", b - start_defender, axis) >= duel.beyond) & \
+        (np.hypot(*(b - dribbler_pos).T) <= duel.control_distance)
+    return out, kick & ~out, won & ~out & ~kick
+
+
 def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: PlayerState,
-                   sp: ServerParams = DEFAULT_SERVER_PARAMS, brain: BrainParams = BrainParams()):
+                   sp: ServerParams = DEFAULT_SERVER_PARAMS, brain: BrainParams = BrainParams(),
+                   chase_ball: BallState | None = None, de_area: float | None = None,
+                   obstacle_noise: float = 0.0, rng: np.random.Generator | None = None):
     """The dribbler's body command (kind, arg1, arg2), (B,) each, as our full player
     (`agent.behaviours.Brain._attack`, play_on) gives it on the exact state: with the ball
     kickable, a full-power shot at (52.5, 5) within ``shoot_distance`` of the goal centre, else
     the skill (the defender as the obstacle within ``dribble_reach`` of the ball, else a virtual
     one ``free_space_ahead`` towards the goal); without it, intercept (the earliest reachable
-    point of the ball's path, go_to at full power), facing the ball when there."""
+    point of the ball's path, go_to at full power), facing the ball when there; towards
+    ``chase_ball`` when given (the ball it believes in), else the true ball; or a tackle at the
+    goal when the defender has the ball (within ``de_area`` + 0.2 m) and the tackle's success
+    probability is at least ``brain.tackle_probability``. Returns kind, arg1, arg2, the tackle
+    mask and its direction (B,) each (a tackle's kind is KIND_NONE)."""
     pt = skill.player_type
     B = len(me.body)
     kind = np.zeros(B, dtype=np.int64)
@@ -107,6 +129,9 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
     if drib.any():
         i = np.flatnonzero(drib)
         ob, ov, obody = de.pos[i].copy(), de.vel[i].copy(), de.body[i].copy()
+        if obstacle_noise > 0.0 and rng is not None:     # what its own vision makes of it
+            ob += rng.normal(0.0, obstacle_noise, ob.shape)
+            ov += rng.normal(0.0, 0.25 * obstacle_noise, ov.shape)
         far = np.hypot(*(ob - ball.pos[i]).T) > brain.dribble_reach
         if far.any():
             ahead = to_goal[i][far] / np.maximum(np.hypot(*to_goal[i][far].T), 1e-6)[:, None]
@@ -121,21 +146,30 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
         aim = np.array([sp.pitch_half_length, 5.0]) - ball.pos[i]
         kind[i], a1[i] = physics.KIND_KICK, 100.0
         a2[i] = physics.normalize_angle(np.arctan2(aim[:, 1], aim[:, 0]) - me.body[i])
-    chase = ~kickable
+    # without the ball: tackle when the defender has it (within its kickable area + 0.2 m) and
+    # our tackle succeeds with p >= brain.tackle_probability (`Brain._should_tackle`), at the goal
+    d_area = de_area if de_area is not None else area
+    owner = ~kickable & (np.hypot(*(ball.pos - de.pos).T) <= d_area + 0.2)
+    tackle = np.zeros(B, dtype=bool)
+    if owner.any():
+        tackle = owner & (physics.tackle_probability(me, ball, sp) >= brain.tackle_probability)
+    chase = ~kickable & ~tackle
     if chase.any():
         i = np.flatnonzero(chase)
-        _, target = intercept(me.pos[i], ball[i], pt, 30, sp)
+        cb = ball if chase_ball is None else chase_ball
+        _, target = intercept(me.pos[i], cb[i], pt, 30, sp)
         k, x1, x2 = go_to(me.pos[i], me.vel[i], me.body[i], target, pt, arrive=0.0, power=100.0)
         there = k == KIND_NONE      # on the point: face the ball
         if there.any():
-            r = ball.pos[i] - me.pos[i]
+            r = cb.pos[i] - me.pos[i]
             ang = physics.normalize_angle(np.arctan2(r[:, 1], r[:, 0]) - me.body[i])
             face = np.abs(ang) > math.radians(10)
             k = np.where(there, np.where(face, physics.KIND_TURN, physics.KIND_DASH), k)
             x1 = np.where(there, np.where(face, ang, 0.0), x1)
             x2 = np.where(there, 0.0, x2)
         kind[i], a1[i], a2[i] = k, x1, x2
-    return kind, a1, a2
+    tdir = physics.normalize_angle(np.arctan2(goal[1] - me.pos[:, 1], goal[0] - me.pos[:, 0]) - me.body)
+    return kind, a1, a2, tackle, tdir
 
 
 def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | None = None,
@@ -157,9 +191,10 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
     ball = BallState.create(ball0, vel0)
     area = dt.player_size + dt.kickable_margin + sp.ball_size
     frozen = np.zeros(N, dtype=int)
+    m_frozen = np.zeros(N, dtype=int)         # our dribbler's own tackle lock
     tackling = np.zeros(N)
     phase = rng.integers(0, max(1, cfg.view_period), N) if rng is not None else np.zeros(N, int)
-    depth = cfg.reaction_delay + max(1, cfg.view_period)
+    depth = max(cfg.reaction_delay + max(1, cfg.view_period), cfg.dribbler_delay + 1)
     hist_ball = [ball] * depth            # ends with the current ball
     hist_me = [me.pos] * depth
 
@@ -174,11 +209,31 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
     active = np.arange(N)
     for t in range(1, T + 1):
         # --- the dribbler: the online skill on the exact state
-        mk, m1, m2 = brain_commands(skill, me, ball, de, sp, brain)
+        chase = believed_ball(hist_ball, cfg.dribbler_delay, sp) if cfg.dribbler_delay else None
+        mk, m1, m2, m_tackle, m_tdir = brain_commands(skill, me, ball, de, sp, brain, chase, area,
+                                                      cfg.obstacle_noise, rng)
+        m_frozen = np.maximum(m_frozen - 1, 0)
+        if cfg.dribbler_miss > 0.0 and rng is not None:   # a cycle lost while chasing
+            free = np.hypot(*(ball.pos - me.pos).T) > pt.player_size + pt.kickable_margin + sp.ball_size
+            lost_cycle = free & (rng.random(len(active)) < cfg.dribbler_miss)
+            m_tackle &= ~lost_cycle
+            mk = np.where(lost_cycle, KIND_NONE, mk)
+        m_tackle &= m_frozen == 0
+        mk = np.where((m_frozen > 0) | m_tackle, KIND_NONE, mk)
+        me_before = me
         me, m_acc, b_acc = physics.command_effects(me, ball, mk, m1, m2, sp, pt, rng)
+        if m_tackle.any():       # our tackle: succeeds with its probability, freezes us
+            pm = physics.tackle_probability(me_before, ball, sp)
+            ok = m_tackle & ((rng.random(len(active)) < pm) if rng is not None else (pm >= 0.5))
+            b_acc = b_acc + np.where(ok[:, None], physics.tackle_accel(me_before, ball, m_tdir, sp, pt, rng), 0.0)
+            m_frozen = np.where(m_tackle, sp.tackle_cycles, m_frozen)
         kicked = (mk == physics.KIND_KICK).astype(float)
         # --- the defender: on the ball it believes in (frozen after a tackle)
         frozen = np.maximum(frozen - 1, 0)
+        hold = np.zeros(len(active), dtype=bool)
+        if t == 1 and cfg.start_miss > 0.0:       # released a cycle late
+            hold = (rng.random(N) < cfg.start_miss) if rng is not None else \
+                np.full(N, cfg.start_miss >= 0.5)
         ages = np.minimum(view_ages(t - 1, cfg.reaction_delay, cfg.view_period, phase[active]),
                           depth - 1)
         seen = believed_ball(hist_ball, ages, sp)
@@ -186,8 +241,8 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
             else hist_me[-1]
         kind, a1, a2 = move_command(cfg, de, seen, sp)
         wants, p, tdir = tackle_decision(cfg, de, ball, seen_me, seen, sp, pt)
-        wants &= frozen == 0
-        kind = np.where((frozen > 0) | wants, KIND_NONE, kind)
+        wants &= (frozen == 0) & ~hold
+        kind = np.where((frozen > 0) | wants | hold, KIND_NONE, kind)
         de_before = de
         de, d_acc, _ = physics.command_effects(de, ball, kind, a1, a2, sp, dt, rng)
         if wants.any():
@@ -203,12 +258,8 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
         if record:
             frames[active, t] = _row(me, de, ball, tackling, kicked)
         # --- the referee
-        b = ball.pos
-        progress[active] = np.einsum("ij,ij->i", b, axis[active]) - x0[active]
-        out = ~physics.in_field(b, sp)
-        d_kick = np.hypot(*(b - de.pos).T) <= area
-        won = (np.einsum("ij,ij->i", b - ob[active], axis[active]) >= duel.beyond) & \
-            (np.hypot(*(b - me.pos).T) <= duel.control_distance)
+        progress[active] = np.einsum("ij,ij->i", ball.pos, axis[active]) - x0[active]
+        out, d_kick, won = judge_arrays(ball.pos, me.pos, de.pos, ob[active], axis[active], duel, sp, area)
         done = out | d_kick | won
         if done.any():
             idx = active[done]
@@ -221,7 +272,7 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
             if active.size == 0:
                 break
             me, de, ball = me[keep], de[keep], ball[keep]
-            frozen, tackling = frozen[keep], tackling[keep]
+            frozen, tackling, m_frozen = frozen[keep], tackling[keep], m_frozen[keep]
             hist_ball = [h[keep] for h in hist_ball]
             hist_me = [h[keep] for h in hist_me]
     return SimDuels(DuelResult(outcome, cause, cycles, progress, touched), frames, length)

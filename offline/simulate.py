@@ -106,6 +106,15 @@ class RolloutConfig:
     view_period: int = 1
     tackle_needs_owner: bool = False
     tackle_clip: bool = True
+    # duel mode only (`offline.sim_duels`): the chance that the defender loses the trial's first
+    # cycle (real trials release it a cycle late about half the time), and how old (cycles) our
+    # dribbler's information on the ball is while it chases it (its own vision: a ball kicked
+    # or tackled away is seen late)
+    start_miss: float = 0.0
+    dribbler_delay: int = 0
+    dribbler_miss: float = 0.0       # chance per cycle without the ball that it sends nothing
+    obstacle_noise: float = 0.0      # m: error of the defender's position it dribbles against
+                                     # (velocity error a quarter of it per cycle)
 
     def __post_init__(self) -> None:
         if self.cycles < 1:
