@@ -18,14 +18,10 @@ from dataclasses import replace
 
 import numpy as np
 
-from plans import PlanLibrary, TrajectoryPlan
-from plans.frames import field_to_plan
-
-from agent.skills.dribble import DribbleSkill
-from offline.simulate import (LOSS_CAUSES, OUTCOMES, RolloutConfig, Simulator, StartStates,
-                              paper_starts)
-
 from .document import DocumentError
+
+# The simulator (offline.simulate, agent) is imported on the first PLAY, not with this module:
+# the page's first requests need only DEFENDERS, and the page should open fast.
 
 #: name -> (label, RolloutConfig changes, moves)
 DEFENDERS = {
@@ -40,14 +36,20 @@ MAX_STARTS = 64
 MAX_CYCLES = 300
 
 
-class _StandingSimulator(Simulator):
-    def _defender(self, de, seen, ball, frozen, rng):
-        from agent import physics
-        kind = np.zeros(len(de.pos), dtype=int)
-        z = np.zeros(len(de.pos))
-        de, acc, _ = physics.command_effects(de, ball, kind, z, z, self.server,
-                                             self.config.defender_type, rng)
-        return de, acc
+def _standing_simulator():
+    from agent import physics
+    from offline.simulate import Simulator
+
+    class StandingSimulator(Simulator):
+        """The simulator with a defender that never moves (it still kicks and tackles)."""
+
+        def _defender(self, de, seen, ball, frozen, rng):
+            kind = np.zeros(len(de.pos), dtype=int)
+            z = np.zeros(len(de.pos))
+            de, acc, _ = physics.command_effects(de, ball, kind, z, z, self.server,
+                                                 self.config.defender_type, rng)
+            return de, acc
+    return StandingSimulator
 
 
 def _number(v, what: str, lo: float | None = None, hi: float | None = None) -> float:
@@ -58,9 +60,11 @@ def _number(v, what: str, lo: float | None = None, hi: float | None = None) -> f
     return float(v)
 
 
-def parse_starts(spec) -> StartStates:
+def parse_starts(spec):
     """``"paper"`` or a list of {x, y, speed?, ball?: [dx, dy]} in the plan frame (the body
-    faces +x; speed m/cycle along +x, default 0.2; ball offset default [0.5, 0])."""
+    faces +x; speed m/cycle along +x, default 0.2; ball offset default [0.5, 0]): a
+    `offline.simulate.StartStates`."""
+    from offline.simulate import StartStates, paper_starts
     if spec is None or spec == "paper":
         return paper_starts()
     if not isinstance(spec, list) or not spec:
@@ -82,9 +86,13 @@ def parse_starts(spec) -> StartStates:
     return StartStates(np.array(pos), np.array(speed), np.array(ball))
 
 
-def play(plan: TrajectoryPlan | PlanLibrary, obstacle_xy, starts: StartStates,
-         defender: str = "simulator", cycles: int = 80, seed: int | None = None) -> dict:
-    """Simulated dribbles; traces (T+1, R, 2) in the plan frame of the obstacle's start."""
+def play(plan, obstacle_xy, starts, defender: str = "simulator", cycles: int = 80,
+         seed: int | None = None) -> dict:
+    """Simulated dribbles of a plan or library from `StartStates`; traces (T+1, R, 2) in the
+    plan frame of the obstacle's start."""
+    from plans.frames import field_to_plan
+    from agent.skills.dribble import DribbleSkill
+    from offline.simulate import LOSS_CAUSES, OUTCOMES, RolloutConfig, Simulator
     if defender not in DEFENDERS:
         raise DocumentError(f"defender must be one of {', '.join(DEFENDERS)}, got {defender!r}")
     if isinstance(cycles, bool) or not isinstance(cycles, int) or not 1 <= cycles <= MAX_CYCLES:
@@ -93,7 +101,7 @@ def play(plan: TrajectoryPlan | PlanLibrary, obstacle_xy, starts: StartStates,
                    _number(obstacle_xy[1], "obstacle[1]", -40, 40)])
     _, changes, moves = DEFENDERS[defender]
     config = replace(RolloutConfig(cycles=cycles), **changes)
-    cls = Simulator if moves else _StandingSimulator
+    cls = Simulator if moves else _standing_simulator()
     sim = cls(DribbleSkill(plan), config)
     res = sim.run(ob, starts, seed=seed, record=True)
     T = int(res.cycles.max()) + 1

@@ -54,6 +54,21 @@ def _mods():
     return _MODULES
 
 
+_WARM = threading.Event()
+
+
+def _warm_simulator() -> None:
+    """Import the simulator in the background once the page has its first view (PLAY then
+    answers without the import's second)."""
+    if not _WARM.is_set():
+        _WARM.set()
+
+        def imp() -> None:
+            import offline.simulate  # noqa: F401
+            import agent.skills.dribble  # noqa: F401
+        threading.Thread(target=imp, daemon=True).start()
+
+
 class _Lazy:
     def __init__(self, key: str) -> None:
         self._key = key
@@ -455,6 +470,7 @@ class Handler(BaseHTTPRequestHandler):
             return self._json(200, {"ok": False, "error": docmod.error_json(exc)})
         out = docmod.view(plan)
         out["ok"] = True
+        _warm_simulator()
         if body.get("blend"):
             out["nodes"] = docmod.node_rows(plan)
         out["ms"] = round(1000 * (time.perf_counter() - t0), 2)

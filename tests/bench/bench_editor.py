@@ -60,6 +60,15 @@ def start_server(path: Path):
     return p, url
 
 
+def _cpu_ms(pid: int) -> float:
+    """User + system CPU time of a running process so far (Linux /proc), ms."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        return 1000 * (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return float("nan")
+
+
 def wait_ready(drv, timeout: float = 30.0) -> None:
     t0 = time.time()
     while not drv.execute_script("return document.body && document.body.dataset.ready === '1'"):
@@ -82,7 +91,7 @@ def main() -> int:
     try:
         drv.get("about:blank")
         # --- cold start: launch the server, load the page, until the plan is drawn
-        cold, page = [], []
+        cold, page, cpu = [], [], []
         for _ in range(7):
             t0 = time.perf_counter()
             proc, url = start_server(path)
@@ -90,6 +99,7 @@ def main() -> int:
                 drv.get(url)
                 wait_ready(drv)
                 cold.append(1000 * (time.perf_counter() - t0))
+                cpu.append(_cpu_ms(proc.pid))
                 page.append(drv.execute_script(
                     "return window.editor.state.stats.readyMs"))     # from navigation start
             finally:
@@ -133,6 +143,9 @@ def main() -> int:
         line("PLAY, 8 starts (request -> answer in the page)", play, 1000)
         line("cold start: server launch -> page shows the plan", cold, 1000)
         print(f"{'  of which the page (navigation -> ready)':<52} {stats(page)}")
+        print(f"{'  server CPU time until ready (user + sys)':<52} {stats(cpu)}")
+        print(f"  (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores: wall times include "
+              "waiting for the CPU)")
     finally:
         drv.quit()
         shutil.rmtree(profile, ignore_errors=True)
