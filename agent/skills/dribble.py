@@ -44,7 +44,7 @@ from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType,
 from agent.physics import KIND_DASH, KIND_KICK, KIND_NONE, KIND_TURN
 from agent.skills.dribble_input import check_batch, check_state
 from agent.skills.duel import DuelParams, DuelPlanner
-from agent.skills.intercept import reach_table
+from agent.skills.intercept import go_to, intercept, reach_table
 from agent.xp import ARRAYS, FLOATS
 
 _Vec = Sequence[float] | np.ndarray
@@ -386,7 +386,7 @@ class DribbleSkill:
     def _duel_batch(self, plan: "_Prepared", batch: DribbleBatch, pt: PlayerType,
                     kind: np.ndarray, arg1: np.ndarray, arg2: np.ndarray) -> None:
         """Override, in place, the decisions of the states where the defender threatens the
-        ball by the duel executor's (`agent.skills.duel`) when it finds a course."""
+        ball by the duel executor's (`_duel`)."""
         me, ball, ob = plan.me, plan.ball_pos, plan.ob
         rate, _, _ = _kick_now(ARRAYS, me[:, 0], me[:, 1], plan.body, ball[:, 0], ball[:, 1],
                                self.server, pt)
@@ -408,23 +408,35 @@ class DribbleSkill:
     def _duel(self, pt: PlayerType, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx,
               ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac):
         """The duel executor on (n,) arrays of states (``kick_rate`` 0 where the ball is not
-        kickable): (active (n,): threatened and a course found, and the body command's kind,
-        arg1, arg2 (n,) where active), or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing the ball."""
+        kickable): (active (n,): threatened and, with the ball in reach, a course found; and
+        the body command's kind, arg1, arg2 (n,) where active: the course's first command,
+        or with the ball away the interception the player makes, `agent.skills.intercept`),
+        or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing the ball."""
         planner = self._duel_planner(pt)
         ob_body = np.where(np.isnan(ob_body), np.arctan2(by - oy, bx - ox), ob_body)
         active = planner.threat(bx, by, ox, oy, ovx, ovy, ob_body)
         if not active.any():
             return None
-        i = np.flatnonzero(active)
-        k, a1, a2, usable, _, _, _ = planner.choose(*(a[i] for a in (
-            x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, ob_body, kick_rate,
-            body_goal, ball_goal, accel_frac)))
-        active[i] = usable
-        i = i[usable]
-        k, a1, a2 = k[usable], a1[usable], a2[usable]
         n = len(active)
         k_out, a1_out, a2_out = np.zeros(n, dtype=np.int64), np.zeros(n), np.zeros(n)
-        k_out[i], a1_out[i], a2_out[i] = k, a1, a2
+        # the ball in reach: the courses
+        i = np.flatnonzero(active & (kick_rate > 0.0))
+        if i.size:
+            k, a1, a2, usable, _, _, _ = planner.choose(*(a[i] for a in (
+                x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, ob_body,
+                kick_rate, body_goal, ball_goal, accel_frac)))
+            active[i] = usable
+            i = i[usable]
+            k_out[i], a1_out[i], a2_out[i] = k[usable], a1[usable], a2[usable]
+        # the ball away: intercept it as fast as possible, as the player does
+        j = np.flatnonzero(active & (kick_rate <= 0.0))
+        if j.size:
+            me = np.stack([x[j], y[j]], axis=1)
+            vel = np.stack([vx[j], vy[j]], axis=1)
+            ball = physics.BallState.create(np.stack([bx[j], by[j]], axis=1),
+                                            np.stack([bvx[j], bvy[j]], axis=1))
+            _, target = intercept(me, ball, pt, 30, self.server)
+            k_out[j], a1_out[j], a2_out[j] = go_to(me, vel, body[j], target, pt, arrive=0.0)
         return active, k_out, a1_out, a2_out
 
     def _duel_planner(self, pt: PlayerType) -> DuelPlanner:
