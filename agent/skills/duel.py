@@ -9,9 +9,9 @@ tell a kick the defender will intercept from one it will not. Here, as in HELIOS
 - a kick now, then ``n_turn`` turns and ``n_dash`` full-power dashes along a direction theta,
   the kick sending the ball to where the dribbler will be after ``T = 1 + n_turn + n_dash``
   cycles, ``trap_distance`` off its body at the plan's ball direction;
-- no kick: dashes along the body or v19 side dashes (the dash direction's power rate), or
-  turns to theta and then dashes, that meet the ball on its own path within the kickable area
-  (how a course goes on after its kick, and how a loose ball is met).
+- no kick: full-power dashes along the body or v19 side dashes (at the dash direction's
+  power rate) that meet the ball on its own path within the kickable area (how a dribble
+  keeps the ball between kicks).
 
 A course is *safe* when at every cycle t = 1..T of the ball's path the defender needs more
 than ``t + min_margin - 1`` cycles to have that ball in reach (`DuelPlanner.defender_cycles`):
@@ -43,7 +43,7 @@ import numpy as np
 
 from agent import physics
 from agent.params import PlayerType, ServerParams
-from agent.physics import KIND_DASH, KIND_KICK, KIND_TURN
+from agent.physics import KIND_DASH, KIND_KICK
 from agent.skills.intercept import reach_table
 
 
@@ -56,7 +56,6 @@ class DuelParams:
     directions: int = 16           # kick courses' directions, evenly spaced around the body
     dash_counts: tuple[int, ...] = (1, 2, 3, 5, 8)
     side_dashes: tuple[float, ...] = (0.0, -45.0, 45.0, -90.0, 90.0)   # deg, no-kick dashes
-    turn_directions: int = 8       # no-kick courses that turn first, evenly spaced
     max_turns: int = 2             # courses needing more turn cycles are not generated
     trap_distance: float = 0.55    # m ahead of the body where a kick course meets the ball
     control_margin: float = 0.15   # m inside the kickable area where a no-kick course ends
@@ -69,13 +68,13 @@ class DuelParams:
     w_margin: float = 0.5          # per (cycle short of margin_goal)^2
     margin_goal: int = 4           # the defender's slack a course should leave (cycles)
     w_progress: float = 2.0        # per metre the ball advances along the plan's direction
+    candidates: int = 24           # the cheapest valid courses of a state checked cycle by cycle
     hold_directions: int = 12
     hold_distance: float = 0.65    # m from the body centre where a hold kick leaves the ball
 
     def __post_init__(self) -> None:
-        if min(self.directions, self.turn_directions, self.hold_directions) < 1:
-            raise ValueError("DuelParams.directions, turn_directions and hold_directions "
-                             "must be at least 1")
+        if min(self.directions, self.hold_directions) < 1:
+            raise ValueError("DuelParams.directions and hold_directions must be at least 1")
         if not self.dash_counts or min(self.dash_counts) < 1:
             raise ValueError("DuelParams.dash_counts must list dash counts >= 1")
         if self.threat_cycles < 1 or self.max_turns < 0:
@@ -146,8 +145,6 @@ class DuelPlanner:
         self.kick_offsets = _evenly(prm.directions)
         self.side = np.radians(np.asarray(prm.side_dashes, float))
         self.side_rate = physics._dash_dir_rate(self.side, sp, np)
-        turns = _evenly(prm.turn_directions)
-        self.turn_offsets = turns[np.abs(turns) > math.radians(1.0)]
         self.hold_dirs = _evenly(prm.hold_directions)
 
     # ------------------------------------------------------------------ defender
@@ -240,26 +237,22 @@ class DuelPlanner:
         speed = np.sqrt(vx * vx + vy * vy)
         # directions (B, D) of both families and where their dashes begin
         k_turn = self._turn_cycles(self.kick_offsets, self._turn_limits(speed * pt.player_decay))
-        n_turn = self._turn_cycles(self.turn_offsets, self._turn_limits(speed))
-        offs = np.concatenate([self.kick_offsets, self.side, self.turn_offsets])
+        offs = np.concatenate([self.kick_offsets, self.side])
         Dk, Ds = len(self.kick_offsets), len(self.side)
-        begin = np.concatenate([1 + k_turn, np.zeros((B, Ds), np.int64), n_turn], axis=1)
-        ok = begin <= prm.max_turns + 1
-        ok[:, :Dk] = k_turn <= prm.max_turns
-        begin = np.minimum(begin, prm.max_turns + 1)
-        rate_d = np.concatenate([np.ones(Dk), self.side_rate, np.ones(len(self.turn_offsets))])
+        ok = np.concatenate([k_turn <= prm.max_turns, np.ones((B, Ds), bool)], axis=1)
+        begin = np.concatenate([1 + np.minimum(k_turn, prm.max_turns),
+                                np.zeros((B, Ds), np.int64)], axis=1)
+        rate_d = np.concatenate([np.ones(Dk), self.side_rate])
         theta = body + offs[None, :]                                         # (B, D)
         D = theta.shape[1]
-        # paths (B, D, N, T)
-        run = self.run[begin] * (rate_d[None, :] * effort)[..., None, None]
-        ct, st = np.cos(theta)[..., None, None], np.sin(theta)[..., None, None]
-        px = (x + vx * self.self_sum)[:, None, None, :] + ct * run
-        py = (y + vy * self.self_sum)[:, None, None, :] + st * run
-        Tc = self.lengths[begin]                                             # (B, D, N)
-        runT = self.run_end[begin] * (rate_d[None, :] * effort)[..., None]   # (B, D, N)
+        # where each course ends (B, D, N)
+        eff_d = rate_d[None, :] * effort                                     # (B, D)
+        ct, st = np.cos(theta), np.sin(theta)
+        Tc = self.lengths[begin]
+        runT = self.run_end[begin] * eff_d[..., None]
         drift = self.self_sum[Tc - 1]
-        pTx = x[..., None] + vx[..., None] * drift + ct[..., 0] * runT
-        pTy = y[..., None] + vy[..., None] * drift + st[..., 0] * runT
+        pTx = x[..., None] + vx[..., None] * drift + ct[..., None] * runT
+        pTy = y[..., None] + vy[..., None] * drift + st[..., None] * runT
         g = self.ball_sum[Tc - 1]
         # kicks: the trap point off the body at the plan's ball direction, the kick to it
         kick = np.zeros(D, bool)
@@ -285,36 +278,52 @@ class DuelPlanner:
         ty = np.where(kick[:, None], ty, qTy)
         hx, hy = sp.pitch_half_length - 1.0, sp.pitch_half_width - 1.0
         valid &= (np.abs(tx) <= hx) & (np.abs(ty) <= hy)
-        # the ball's path, no collision with the dribbler on the way
-        qx = bx[..., None, None] + v1x[..., None] * self.ball_sum
-        qy = by[..., None, None] + v1y[..., None] * self.ball_sum
-        before = self.t < Tc[..., None]
-        gap2 = (qx - px) ** 2 + (qy - py) ** 2
-        valid &= ~(before & (gap2 < (pt.player_size + sp.ball_size + 0.05) ** 2)).any(axis=-1)
-        # the defender's slack along the path
-        dcyc = self._cycles(qx, qy, self._defender(ox, oy, ovx, ovy, obody,
-                                                   np.arange(1, self.t_max + 1), 4))
-        live = self.t <= Tc[..., None]
-        slack = np.where(live, dcyc - self.t.astype(np.int64), 99).min(axis=-1)
-        # the first commands
-        moment = np.clip(_wrap(theta - body) * (1.0 + pt.inertia_moment * speed),
-                         sp.minmoment, sp.maxmoment)                       # (B, D)
-        first_turn = (begin > 0) & ~kick
-        kind = np.where(kick, KIND_KICK, np.where(first_turn, KIND_TURN, KIND_DASH))
-        a1 = np.where(kick[:, None], np.minimum(power, sp.maxpower),
-                      np.where(first_turn, moment, sp.maxpower)[..., None])
-        a2 = np.where(kick[:, None], _wrap(np.arctan2(ay_, ax_) - body[..., None]),
-                      np.where(first_turn, 0.0, _wrap(theta - body))[..., None])
-        # the plan's cost
+        # the plan's cost before the defender's margin (B, D, N)
         derr = _wrap(theta - body_goal) / prm.dir_tolerance
         cspeed = np.sqrt((tx - x[..., None]) ** 2 + (ty - y[..., None]) ** 2) / Tc
         vmax = float(pt.player_speed_max)
-        short = np.maximum(prm.margin_goal - slack, 0)
         gx, gy = np.cos(body_goal)[..., None], np.sin(body_goal)[..., None]
         progress = (tx - bx[..., None]) * gx + (ty - by[..., None]) * gy
         cost = ((derr * derr)[..., None] +
-                prm.w_speed * ((cspeed - accel_frac[..., None] * vmax) / vmax) ** 2 +
-                prm.w_margin * short * short - prm.w_progress * progress)
+                prm.w_speed * ((cspeed - accel_frac[..., None] * vmax) / vmax) ** 2 -
+                prm.w_progress * progress)
+        # cycle by cycle (M, T), only for each state's ``candidates`` cheapest valid courses
+        # (the rest are dropped): the dribbler's run, the ball's path, no collision on the
+        # way, the defender's slack
+        K = D * N
+        flat_cost = np.where(valid, cost, np.inf).reshape(B, K)
+        if prm.candidates < K:
+            top = np.argpartition(flat_cost, prm.candidates - 1, axis=1)[:, :prm.candidates]
+            keep = np.zeros((B, K), bool)
+            keep[np.arange(B)[:, None], top] = True
+            valid &= keep.reshape(B, D, N)
+        slack = np.full((B, D, N), -99, dtype=np.int64)
+        m = np.flatnonzero(valid)
+        if m.size:
+            b, d = m // K, (m // N) % D
+            n = m % N
+            run = self.run[begin[b, d], n] * eff_d[b, d][:, None]           # (M, T)
+            px = (x[b] + vx[b] * self.self_sum) + ct[b, d][:, None] * run
+            py = (y[b] + vy[b] * self.self_sum) + st[b, d][:, None] * run
+            w1x, w1y = v1x.reshape(-1)[m][:, None], v1y.reshape(-1)[m][:, None]
+            qx = bx[b] + w1x * self.ball_sum
+            qy = by[b] + w1y * self.ball_sum
+            T_m = Tc.reshape(-1)[m][:, None]
+            gap2 = (qx - px) ** 2 + (qy - py) ** 2
+            hit = ((self.t < T_m) & (gap2 < (pt.player_size + sp.ball_size + 0.05) ** 2)).any(axis=1)
+            t_int = np.arange(1, self.t_max + 1)
+            dcyc = self._cycles(qx, qy, self._defender(ox[b, 0], oy[b, 0], ovx[b, 0], ovy[b, 0],
+                                                       obody[b, 0], t_int, 2))
+            sl = np.where(self.t <= T_m, dcyc - t_int, 99).min(axis=1)
+            slack.reshape(-1)[m] = np.where(hit, -99, sl)
+            valid.reshape(-1)[m] = ~hit
+        short = np.maximum(prm.margin_goal - slack, 0)
+        cost = cost + prm.w_margin * short * short
+        # the first commands: the kick, or the dash (along the body or to its side)
+        kind = np.broadcast_to(np.where(kick, KIND_KICK, KIND_DASH), (B, D))
+        a1 = np.where(kick[:, None], np.minimum(power, sp.maxpower), sp.maxpower)
+        a2 = np.where(kick[:, None], _wrap(np.arctan2(ay_, ax_) - body[..., None]),
+                      _wrap(theta - body)[..., None])
         return Courses(theta, Tc, kind, a1, a2, valid, slack, cost)
 
     def choose(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
