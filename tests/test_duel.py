@@ -148,9 +148,9 @@ def test_the_plan_direction_decides_among_safe_courses():
 def test_a_hold_keeps_the_ball_in_reach_away_from_an_adjacent_defender(planner):
     # defender 2.4 m to the right facing us, ball at the feet on its side
     col = [np.array([[v]], float) for v in (0.0, 0.0, 0.0, 0.0, 0.0, 0.4, -0.2, 0.0, 0.0,
-                                              0.2, -2.4, 0.0, 0.0, math.pi / 2,
                                               PT.kick_power_rate * 0.9)]
-    power, direction, ok, slack = planner._hold(*col)
+    defender = planner._defender(a(0.2), a(-2.4), a(0.0), a(0.0), a(math.pi / 2))
+    power, direction, ok, slack = planner._hold(*col, defender)
     assert ok[0] and slack[0] >= planner.params.min_margin
     me = PlayerState.create(np.zeros((1, 2)), np.zeros((1, 2)), np.zeros(1), sp=SP, ptype=PT)
     ball = BallState.create(np.array([[0.4, -0.2]]), np.zeros((1, 2)))

@@ -414,7 +414,8 @@ class DribbleSkill:
         or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing the ball."""
         planner = self._duel_planner(pt)
         ob_body = np.where(np.isnan(ob_body), np.arctan2(by - oy, bx - ox), ob_body)
-        active = planner.threat(bx, by, ox, oy, ovx, ovy, ob_body)
+        defender = planner._defender(ox, oy, ovx, ovy, ob_body)
+        active = planner.threat(bx, by, defender)
         if not active.any():
             return None
         n = len(active)
@@ -424,7 +425,7 @@ class DribbleSkill:
         if i.size:
             k, a1, a2, usable, _, _, _ = planner.choose(*(a[i] for a in (
                 x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, ob_body,
-                kick_rate, body_goal, ball_goal, accel_frac)))
+                kick_rate, body_goal, ball_goal, accel_frac)), defender=defender.take(i))
             active[i] = usable
             i = i[usable]
             k_out[i], a1_out[i], a2_out[i] = k[usable], a1[usable], a2[usable]

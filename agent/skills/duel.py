@@ -81,6 +81,23 @@ class DuelParams:
             raise ValueError("DuelParams.threat_cycles must be >= 1 and max_turns >= 0")
 
 
+class _Defender(NamedTuple):
+    """The defender of B states for the reach tests (`DuelPlanner._defender`), (B,) each
+    but the turn cosines (B, 3)."""
+
+    x: np.ndarray
+    y: np.ndarray
+    vx: np.ndarray
+    vy: np.ndarray
+    ux: np.ndarray
+    uy: np.ndarray
+    cos_lim: np.ndarray
+
+    def take(self, rows) -> "_Defender":
+        """The defender of the states ``rows``."""
+        return _Defender(*(v[rows] for v in self))
+
+
 class Courses(NamedTuple):
     """Every course of B states by direction (D) and dash count (N): running direction theta
     (B, D) (field frame) and first command kind (B, D); length T (cycles), first command's
@@ -149,25 +166,36 @@ class DuelPlanner:
 
     # ------------------------------------------------------------------ defender
 
-    def _defender(self, ox, oy, ovx, ovy, obody, t, ndim: int):
-        """The defender's terms for `_cycles`, from (B, 1) arrays: its inertia point at the
-        cycle(s) ``t`` (an int, or an int array for a trailing cycle axis) and its body unit
-        vector, shaped to broadcast against (B, ...) points of ``ndim`` dimensions, and the
-        cosines (B, 1...) beyond which it needs 1, 2 and 3 turn cycles (its speed decays
-        while it turns)."""
+    def _defender(self, ox, oy, ovx, ovy, obody) -> "_Defender":
+        """What the reach tests need of the defender, from (B,) arrays: its position,
+        velocity, body unit vector and the cosines (B, 3) beyond which it needs 1, 2 and 3
+        turn cycles (180 deg / (1 + inertia_moment * speed) a cycle beyond defender_turn,
+        its speed decaying while it turns)."""
         prm, sp, dt = self.params, self.sp, self.dt
-        f = self.def_sum[np.minimum(t, self.horizon)]
-        shape = (len(ox),) + (1,) * (ndim - 1)
-        fx = np.reshape(f, (1,) * (ndim - 1) + (-1,)) if np.ndim(t) else f
-        ix = ox.reshape(shape) + ovx.reshape(shape) * fx
-        iy = oy.reshape(shape) + ovy.reshape(shape) * fx
-        speed = np.sqrt(ovx * ovx + ovy * ovy).reshape(shape)
-        lim, cos_lim = np.full(shape, prm.defender_turn), []
+        ox, oy, ovx, ovy, obody = (np.asarray(v, float).reshape(-1)
+                                   for v in (ox, oy, ovx, ovy, obody))
+        speed = np.sqrt(ovx * ovx + ovy * ovy)
+        lim, cos_lim = np.full(speed.shape, prm.defender_turn), []
         for _ in range(3):
             cos_lim.append(np.where(lim < math.pi, np.cos(np.minimum(lim, math.pi)), -2.0))
             lim = lim + sp.maxmoment / (1.0 + dt.inertia_moment * speed)
             speed = speed * dt.player_decay
-        return ix, iy, np.cos(obody).reshape(shape), np.sin(obody).reshape(shape), cos_lim
+        return _Defender(ox, oy, ovx, ovy, np.cos(obody), np.sin(obody),
+                         np.stack(cos_lim, axis=1))
+
+    def _at(self, d: "_Defender", t, ndim: int, rows=None) -> tuple:
+        """`_cycles`' terms of defender ``d`` (its ``rows``, or all) at the cycle(s) ``t``
+        (an int, or an int array for a trailing cycle axis), shaped to broadcast against
+        (rows, ...) points of ``ndim`` dimensions: its inertia point then, body unit vector
+        and turn cosines."""
+        if rows is not None:
+            d = d.take(rows)
+        f = self.def_sum[np.minimum(t, self.horizon)]
+        shape = (len(d.x),) + (1,) * (ndim - 1)
+        fx = np.reshape(f, (1,) * (ndim - 1) + (-1,)) if np.ndim(t) else f
+        r = lambda v: v.reshape(shape)                               # noqa: E731
+        return (r(d.x) + r(d.vx) * fx, r(d.y) + r(d.vy) * fx, r(d.ux), r(d.uy),
+                [r(d.cos_lim[:, j]) for j in range(3)])
 
     def _cycles(self, qx, qy, d) -> np.ndarray:
         """The defender's cycles (int, shaped like qx) to have a ball at (qx, qy) in reach,
@@ -193,13 +221,15 @@ class DuelPlanner:
     def defender_cycles(self, px, py, ox, oy, ovx, ovy, obody, t: int) -> np.ndarray:
         """Cycles (B,) the defender needs to have a ball at (px, py) (B,) in reach, the point
         taken at cycle ``t`` (its inertia point then)."""
-        ox, oy, ovx, ovy, obody, px, py = (np.asarray(a, float).reshape(-1) for a in
-                                           (ox, oy, ovx, ovy, obody, px, py))
-        return self._cycles(px, py, self._defender(ox, oy, ovx, ovy, obody, int(t), 1))
+        d = self._defender(ox, oy, ovx, ovy, obody)
+        return self._cycles(np.asarray(px, float).reshape(-1), np.asarray(py, float).reshape(-1),
+                            self._at(d, int(t), 1))
 
-    def threat(self, bx, by, ox, oy, ovx, ovy, obody) -> np.ndarray:
-        """(B,) whether the defender can reach the ball's current spot within threat_cycles."""
-        return self.defender_cycles(bx, by, ox, oy, ovx, ovy, obody, 1) <= self.params.threat_cycles
+    def threat(self, bx, by, defender: "_Defender") -> np.ndarray:
+        """(B,) whether the defender (`_defender`) can reach the ball's current spot (bx, by)
+        (B,) within threat_cycles."""
+        c = self._cycles(np.asarray(bx, float), np.asarray(by, float), self._at(defender, 1, 1))
+        return c <= self.params.threat_cycles
 
     # ------------------------------------------------------------------ courses
 
@@ -224,10 +254,14 @@ class DuelPlanner:
         return n
 
     def courses(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
-                kick_rate, body_goal, ball_goal, accel_frac) -> Courses:
+                kick_rate, body_goal, ball_goal, accel_frac,
+                defender: "_Defender | None" = None) -> Courses:
         """Every course of B states (each argument (B,); ``kick_rate`` 0 where the ball is
-        not kickable, which rules out the kicks), with the defender's slack and plan cost."""
+        not kickable, which rules out the kicks), with the defender's slack and plan cost
+        (``defender``: `_defender` of the same states, when already made)."""
         sp, pt, prm = self.sp, self.pt, self.params
+        if defender is None:
+            defender = self._defender(ox, oy, ovx, ovy, obody)
         col = (slice(None), None)
         x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody, rate, \
             body_goal, ball_goal, accel_frac = (np.asarray(a, float)[col] for a in (
@@ -312,8 +346,7 @@ class DuelPlanner:
             gap2 = (qx - px) ** 2 + (qy - py) ** 2
             hit = ((self.t < T_m) & (gap2 < (pt.player_size + sp.ball_size + 0.05) ** 2)).any(axis=1)
             t_int = np.arange(1, self.t_max + 1)
-            dcyc = self._cycles(qx, qy, self._defender(ox[b, 0], oy[b, 0], ovx[b, 0], ovy[b, 0],
-                                                       obody[b, 0], t_int, 2))
+            dcyc = self._cycles(qx, qy, self._at(defender, t_int, 2, rows=b))
             sl = np.where(self.t <= T_m, dcyc - t_int, 99).min(axis=1)
             slack.reshape(-1)[m] = np.where(hit, -99, sl)
             valid.reshape(-1)[m] = ~hit
@@ -327,39 +360,46 @@ class DuelPlanner:
         return Courses(theta, Tc, kind, a1, a2, valid, slack, cost)
 
     def choose(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
-               kick_rate, body_goal, ball_goal, accel_frac) -> tuple:
+               kick_rate, body_goal, ball_goal, accel_frac,
+               defender: "_Defender | None" = None) -> tuple:
         """For B states (each argument (B,)): the first command (kind, arg1, arg2) of the
         chosen course or hold, whether there was any course or hold to choose (a ball out of
         reach has only the no-kick courses that meet it), whether it is safe, its T and slack
         (cycles), each (B,). ``kick_rate`` 0 (the ball not kickable) rules out the kicks."""
+        if defender is None:
+            defender = self._defender(ox, oy, ovx, ovy, obody)
         c = self.courses(x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy,
-                         obody, kick_rate, body_goal, ball_goal, accel_frac)
+                         obody, kick_rate, body_goal, ball_goal, accel_frac, defender)
         B, D, N = c.cost.shape
         rows = np.arange(B)
         valid, slack, cost = (a.reshape(B, D * N) for a in (c.valid, c.slack, c.cost))
         safe = valid & (slack >= self.params.min_margin)
         best = np.where(safe, cost, np.inf).argmin(axis=1)
         has_safe = safe[rows, best]
-        # no safe course: hold the ball; no hold either: the valid course of most slack
-        # (among equal slack the plan's choice: 1e-3 keeps the slack first)
-        hold = self._hold(*(np.asarray(a, float)[:, None] for a in (
-            x, y, vx, vy, body, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody, kick_rate)))
+        # no safe course: the valid course of most slack (among equal slack the plan's
+        # choice: 1e-3 keeps the slack first), unless a hold keeps the ball
         fb = np.where(valid, slack - 1e-3 * np.minimum(cost, 100.0), -np.inf)
-        fbest = fb.argmax(axis=1)
-        use_hold = ~has_safe & hold[2]
-        pick = np.where(has_safe, best, fbest)
+        pick = np.where(has_safe, best, fb.argmax(axis=1))
         d, n = pick // N, pick % N
-        kind = np.where(use_hold, KIND_KICK, c.kind[rows, d])
-        a1 = np.where(use_hold, hold[0], c.arg1[rows, d, n])
-        a2 = np.where(use_hold, hold[1], c.arg2[rows, d, n])
-        cycles = np.where(use_hold, 1, c.cycles[rows, d, n])
-        slack = np.where(use_hold, hold[3], slack[rows, pick])
-        usable = has_safe | use_hold | np.isfinite(fb[rows, fbest])
+        kind = c.kind[rows, d].copy()
+        a1, a2 = c.arg1[rows, d, n], c.arg2[rows, d, n]
+        cycles, slack = c.cycles[rows, d, n], slack[rows, pick]
+        usable = has_safe | np.isfinite(fb[rows, pick])
+        h = np.flatnonzero(~has_safe)
+        if h.size:
+            col = lambda v: np.asarray(v, float)[h, None]           # noqa: E731
+            power, direction, ok, h_slack = self._hold(
+                *map(col, (x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)),
+                defender.take(h))
+            h = h[ok]
+            kind[h], a1[h], a2[h] = KIND_KICK, power[ok], direction[ok]
+            cycles[h], slack[h], usable[h] = 1, h_slack[ok], True
         return kind, a1, a2, usable, has_safe, cycles, slack
 
-    def _hold(self, x, y, vx, vy, body, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody, rate):
-        """Hold kicks, (B, 1) arrays in: power, direction (relative to the body), whether one
-        exists that the defender cannot reach next cycle, and its slack, each (B,)."""
+    def _hold(self, x, y, vx, vy, body, bx, by, bvx, bvy, rate, defender: "_Defender"):
+        """Hold kicks, (B, 1) arrays in (``defender`` of the same B states): power,
+        direction (relative to the body), whether one exists that the defender cannot reach
+        next cycle, and its slack, each (B,)."""
         sp, pt, prm = self.sp, self.pt, self.params
         nx, ny = x + vx, y + vy                                     # the next position
         phi = self.hold_dirs[None, :]                               # (1, H) field angles
@@ -375,7 +415,7 @@ class DuelPlanner:
         cx, cy = bx + u * sx - nx, by + u * sy - ny
         ok &= cx * cx + cy * cy >= (pt.player_size + sp.ball_size + 0.05) ** 2
         ok &= (np.abs(tx) <= sp.pitch_half_length - 0.5) & (np.abs(ty) <= sp.pitch_half_width - 0.5)
-        d = self._defender(ox, oy, ovx, ovy, obody, 1, 2)
+        d = self._at(defender, 1, 2)
         d1 = self._cycles(tx, ty, d)                                # (B, H)
         ix, iy = d[0], d[1]
         room = np.sqrt((tx - ix) ** 2 + (ty - iy) ** 2)
