@@ -11,8 +11,11 @@ a fixed set the GA never sees), with the server's noise on:
 Writes a Markdown table and a CSV: success rate with its 95% Wilson interval, mean cycles of
 the successful dribbles with a 95% t interval, and the causes of the failures.
 
-With ``--real-server HOST:PORT:COACH_PORT`` the same controllers also play the duel set of
-issue 13 on that running rcssserver 19 (started with ``server::coach=true``, synch mode advised,
+Then the same controllers play the duel set of issue 13 on a real rcssserver 19: by default one
+this command starts (the built one, `offline.rcss`, or ``rcssserver`` on PATH; 127.0.0.1, free
+ports, synch mode, coach on, fullstate for the defenders; stopped when done; skipped with one
+line when there is none; ``--no-real`` skips it), or with ``--real-server HOST:PORT:COACH_PORT``
+a running one (started with ``server::coach=true``, synch mode advised,
 ``server::fullstate_r=true`` for the chaser), placed and watched through its trainer port
 (`offline.real_trials.duel_starts` / `run_duels`: ``--real-starts`` held-out duels), against each
 ``--defender`` (``chaser``, ``player``, ``helios``; several at once): one table per defender,
@@ -25,6 +28,7 @@ import argparse
 import csv
 import io
 import sys
+import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -220,6 +224,29 @@ def to_csv(rows: list[Row]) -> str:
     return buf.getvalue()
 
 
+# the chaser plays from the server's fullstate; the dribblers (side l) see as players do
+FULLSTATE_FLAGS = ("server::fullstate_r=true",)
+
+
+def _real_tables(tables: dict, controllers: dict[str, DribbleSkill], args, real,
+                 where: str) -> bool:
+    """Play the duel set on the server ``real`` (host, port, coach port) against each
+    defender of ``args.defender``, adding a table each to ``tables``; True after an error
+    (printed, naming the defender and the server)."""
+    from .real_trials import HeliosUnavailable
+    for defender in dict.fromkeys(args.defender):
+        try:
+            tables[f"real_results_{defender}"] = evaluate_duels(controllers, args.real_starts,
+                                                                *real, defender=defender)
+        except HeliosUnavailable as exc:
+            print(f"real-server trials against helios skipped: {exc}", file=sys.stderr)
+        except (OSError, RuntimeError) as exc:
+            print(f"error: real-server trials against {defender} on {where}: {exc}",
+                  file=sys.stderr)
+            return True
+    return False
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m offline.evaluate", description=__doc__.splitlines()[0])
     ap.add_argument("--library", default=None, help="evolved library YAML (default: the shipped one)")
@@ -227,7 +254,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=7, help="noise seed (default 7)")
     ap.add_argument("--out", default=None, help="folder for results.md and results.csv (default: print)")
     ap.add_argument("--real-server", metavar="HOST:PORT:COACH_PORT", default=None,
-                    help="also run trials on this running rcssserver (server::coach=true)")
+                    help="play the duels on this running rcssserver (server::coach=true; the "
+                    "chaser needs server::fullstate_r=true) instead of one started here")
+    ap.add_argument("--no-real", action="store_true",
+                    help="simulated dribbles only: no real-server duels (by default they run "
+                    "on an rcssserver started here when one is built or on PATH)")
     ap.add_argument("--real-starts", type=int, default=40,
                     help="held-out duels for the real-server trials (default 40)")
     ap.add_argument("--defender", nargs="+", choices=("chaser", "player", "helios"),
@@ -252,16 +283,29 @@ def main(argv: list[str] | None = None) -> int:
                    "straight (no plan)": straight_skill()}
     tables = {"results": evaluate(controllers, obstacles, args.starts, args.seed)}
     if real is not None:
-        from .real_trials import HeliosUnavailable
-        for defender in dict.fromkeys(args.defender):
+        if _real_tables(tables, controllers, args, real, args.real_server):
+            return 1
+    elif not args.no_real:
+        from .rcss.server import RealServerError, RealServerUnavailable, find_rcssserver, \
+            running_real_server
+        try:
+            found = find_rcssserver()
+        except RealServerUnavailable as exc:
+            found, why = None, str(exc)
+        else:
+            why = "no rcssserver built or on PATH (python -m offline.rcss build)"
+        if found is None:
+            print(f"real-server duels skipped: {why}", file=sys.stderr)
+        else:
             try:
-                tables[f"real_results_{defender}"] = evaluate_duels(controllers, args.real_starts,
-                                                                    *real, defender=defender)
-            except HeliosUnavailable as exc:
-                print(f"real-server trials against helios skipped: {exc}", file=sys.stderr)
-            except (OSError, RuntimeError) as exc:
-                print(f"error: real-server trials against {defender} on {args.real_server}: {exc}",
-                      file=sys.stderr)
+                with tempfile.TemporaryDirectory(prefix="rcss-evaluate-") as tmp, \
+                        running_real_server(Path(tmp), extra_args=FULLSTATE_FLAGS) as srv:
+                    where = f"the rcssserver started here ({srv.host}:{srv.port})"
+                    if _real_tables(tables, controllers, args,
+                                    (srv.host, srv.port, srv.coach_port), where):
+                        return 1
+            except (RealServerError, RealServerUnavailable) as exc:
+                print(f"error: could not start rcssserver: {exc}", file=sys.stderr)
                 return 1
     for name, rows in tables.items():
         duel = name.startswith("real_results_")

@@ -39,8 +39,11 @@ def test_summarise_counts_outcomes_and_causes():
     assert to_csv([row]).splitlines()[1].startswith("x,12,4,0.3333")
 
 
+pytest_plugins = ["realserver"]
+
+
 def test_evaluate_command_writes_table(tmp_path, capsys):
-    assert main(["--starts", "2", "--out", str(tmp_path)]) == 0
+    assert main(["--starts", "2", "--out", str(tmp_path), "--no-real"]) == 0
     text = (tmp_path / "results.md").read_text()
     for name in ("seed plan", "evolved library", "straight (no plan)"):
         assert name in text
@@ -52,3 +55,14 @@ def test_evaluate_bad_library_is_a_clear_error(tmp_path, capsys):
     bad.write_text("format: 1\nkind: library\ncells: []\n")
     assert main(["--library", str(bad)]) == 1
     assert "cells: must be a non-empty list" in capsys.readouterr().err
+
+
+@pytest.mark.realserver
+def test_evaluate_starts_its_own_server_for_the_duels(loopback_shim, tmp_path, capsys):
+    """Without --real-server the duels run on an rcssserver the command starts (and stops)."""
+    assert main(["--starts", "1", "--real-starts", "2", "--defender", "chaser",
+                 "--out", str(tmp_path)]) == 0
+    text = (tmp_path / "real_results_chaser.md").read_text()
+    for name in ("seed plan", "evolved library", "straight (no plan)"):
+        assert f"| {name} | chaser | 2 |" in text
+    assert "real rcssserver duels against the chaser" in capsys.readouterr().out
