@@ -1,0 +1,48 @@
+"""A regression test of the dribble on the real server: held-out duels against the chaser.
+
+The bar comes from measured rates (real rcssserver 19.0.0, the duel set of `offline.real_trials`,
+2026-12-17): the shipped skill won 24.5-30.0% of duels 0-199 against the chaser in five runs
+(each interval about +-6 points), the kick-and-run controller (the no-plan baseline with the plan
+executor alone: kick ahead, run after it) 0-1% of 300. Here 80 other duels of the set (220-299,
+never used for tuning): at p = 0.25 the skill falls below 10 successes with probability ~0.3%,
+while kick-and-run at p = 0.01 reaches 6 with probability < 1e-4. So the test fails when the skill
+loses most of what it has gained over kick-and-run, and not by chance.
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from agent.skills.dribble import DribbleSkill
+from agent.skills.duel import DuelParams
+from offline.evaluate import straight_skill
+from offline.real_trials import SUCCESS, Duels, duel_starts, run_duel_set
+from offline.simulate import StartStates
+
+pytest.register_assert_rewrite("realserver")
+pytest_plugins = ["realserver"]
+
+FIRST, COUNT = 220, 80
+
+
+def held_out_duels() -> Duels:
+    d = duel_starts(300)
+    s = slice(FIRST, FIRST + COUNT)
+    return Duels(d.obstacles[s], StartStates(d.starts.self_pos[s], d.starts.speed[s],
+                                             d.starts.ball_offset[s]))
+
+
+@pytest.mark.realserver
+def test_the_skill_beats_kick_and_run_against_the_chaser(real_server_factory):
+    srv = real_server_factory(synch_mode=True, extra_args=["server::fullstate_r=true"])
+    base = straight_skill()
+    kick_and_run = DribbleSkill(base.library, replace(base.params, duel=DuelParams(enabled=False)))
+    out = run_duel_set({"skill": DribbleSkill(), "kick and run": kick_and_run}, held_out_duels(),
+                       srv.port, srv.coach_port, defender="chaser")
+    won = {name: int((r.outcome == SUCCESS).sum()) for name, r in out.items()}
+    print(f"\nduels {FIRST}-{FIRST + COUNT - 1} against the chaser: "
+          + ", ".join(f"{k} {v}/{COUNT}" for k, v in won.items()))
+    assert won["skill"] >= 10, won
+    assert won["kick and run"] <= 5, won
+    assert won["skill"] - won["kick and run"] >= 6, won
