@@ -16,7 +16,18 @@ simulator's original defender, ``RolloutConfig()``) and prints:
   (ball information ``age`` cycles old), picks the command the real defender executed
   (turn or dash, and the dash direction), per age: the reaction delay the traces show;
 - with ``--fit``: a grid over the named parameters, ranked by |success sim - real| and
-  agreement.
+  agreement (`fit_score`).
+
+``start_miss`` (the trial harness releasing the defender a cycle late) is measured from the
+traces (`start_miss_of`) unless ``--set`` gives it. What the recorded traces showed (300 duels x
+3 controllers x 2 runs per defender, rcssserver 19): both real defenders follow their rules on
+fresh information (the chaser exactly, our player in 92% of cycles); the simulator's original
+defender (delay 2, tackle at 0.8, no tackle push, no freeze) made the duels far too easy
+(70% simulated vs 16% real against the chaser); what remained after the exact defender was on
+our dribbler's side (its own vision: after a tackle the real dribbler is slower to the ball and
+kicks less often in the tackle cycle), absorbed by ``dribbler_delay`` and ``obstacle_noise``.
+Per-start outcomes of two real runs agree barely above chance (Cohen's kappa about 0): a duel's
+outcome is decided by noise, not by its start, so agreement is bounded by the rates.
 """
 from __future__ import annotations
 

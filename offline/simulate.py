@@ -128,27 +128,40 @@ class RolloutConfig:
 
     @classmethod
     def chaser(cls, **kw) -> "RolloutConfig":
-        """The defender fitted to the real `agent.defenders.chaser` (perfect information):
-        its own rule and knobs, acting on the current state (`offline.fit_defender`)."""
+        """The defender fitted to the real `agent.defenders.chaser` (perfect information),
+        recorded on rcssserver 19 (`offline.fit_defender`): its own rule on arrays
+        (`offline.sim_defender.chaser_go`; on the recorded states it picks the command the real
+        chaser executed in 100% of 12,000 free cycles at information age 0, dash direction
+        within 2.4 deg median), turn 25 deg, tackle at p >= 0.5, no delay. Duel mode only
+        (`offline.sim_duels`): the trial harness releases it a cycle late in ~47% of duels
+        (start_miss, measured), and our dribbler's own vision, fitted to the outcomes: its
+        information on a ball it chases 4 cycles old, the defender's position 0.25 m off
+        (velocity 0.06 m/cycle). Fitted on the first 300 duels of `duel_starts` against 3
+        controllers: success within 4 points of real for each."""
         base = dict(defender_rule="chaser", reaction_delay=0, view_period=1,
                     turn_threshold=math.radians(25), tackle_threshold=0.5, intercept_horizon=50,
-                    tackle_needs_owner=False, tackle_clip=True)
+                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.47, dribbler_delay=4,
+                    obstacle_noise=0.25)
         base.update(kw)
         return cls(**base)
 
     @classmethod
     def player(cls, **kw) -> "RolloutConfig":
         """The defender fitted to our own player as the defender (``defender="player"`` in
-        real trials: `agent.behaviours.Brain`, own vision): intercept and go_to at 20 deg,
-        tackles at p >= 0.8 only at the dribbler's ball, from what it saw
-        (`offline.fit_defender`)."""
+        real trials: `agent.behaviours.Brain`, own vision), recorded on rcssserver 19
+        (`offline.fit_defender`): intercept and go_to at 20 deg (the rule picks its executed
+        command in 92% of free cycles at information age 0, 91% at age 1, 86% at 2), a see
+        every 2 cycles (age 0 or 1), tackles at p >= 0.8 only at the dribbler's ball, straight at
+        its goal. Duel mode only (`offline.sim_duels`): released a cycle late in ~32% of duels
+        (start_miss, measured); our dribbler's vision fitted to the outcomes: information on a
+        ball it chases 1 cycle old, the defender's position 0.25 m off. Fitted on the first 300
+        duels of `duel_starts` against 3 controllers: success within 3 points of real for each."""
         base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
                     turn_threshold=math.radians(20), tackle_threshold=0.8, intercept_horizon=30,
-                    tackle_needs_owner=True, tackle_clip=False)
+                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.32, dribbler_delay=1,
+                    obstacle_noise=0.25)
         base.update(kw)
         return cls(**base)
-        if not 0.0 <= self.tackle_threshold <= 1.0:
-            raise ValueError("RolloutConfig.tackle_threshold must be in [0, 1]")
 
 
 @dataclass
