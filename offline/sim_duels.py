@@ -41,7 +41,8 @@ from agent.skills.intercept import go_to, intercept
 from .duel_traces import COL, COLUMNS
 from .real_trials import DuelConfig, DuelResult, Duels
 from .sim_defender import believed_ball, move_command, tackle_decision, view_ages
-from .simulate import LOST, LOST_KICK, LOST_OUT, SUCCESS, TIMEOUT, RolloutConfig, start_arrays
+from .simulate import (LOST, LOST_KICK, LOST_OUT, SUCCESS, TIMEOUT, RolloutConfig, StartStates,
+                       start_arrays)
 
 
 @dataclass
@@ -104,7 +105,8 @@ def judge_arrays(ball_pos, dribbler_pos, defender_pos, start_defender, axis,
 def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: PlayerState,
                    sp: ServerParams = DEFAULT_SERVER_PARAMS, brain: BrainParams = BrainParams(),
                    chase_ball: BallState | None = None, de_area: float | None = None,
-                   obstacle_noise: float = 0.0, rng: np.random.Generator | None = None):
+                   obstacle_noise: float = 0.0, rng: np.random.Generator | None = None,
+                   tables: np.ndarray | None = None, table_index: np.ndarray | None = None):
     """The dribbler's body command (kind, arg1, arg2), (B,) each, as our full player
     (`agent.behaviours.Brain._attack`, play_on) gives it on the exact state: with the ball
     kickable, a full-power shot at (52.5, 5) within ``shoot_distance`` of the goal centre, else
@@ -139,6 +141,7 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
             ov[far], obody[far] = 0.0, np.nan
         dec = skill.decide_batch(DribbleBatch(me.pos[i], me.vel[i], me.body[i], me.stamina[i],
                                               ball.pos[i], ball.vel[i], ob, ov, obody),
+                                 tables, None if tables is None else table_index[i],
                                  effort=me.effort[i])
         kind[i], a1[i], a2[i] = dec.kind, dec.arg1, dec.arg2
     if shoot.any():
@@ -175,17 +178,21 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
 def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | None = None,
                    duel: DuelConfig = DuelConfig(), seed: int | None = None, record: bool = False,
                    server: ServerParams = DEFAULT_SERVER_PARAMS,
-                   brain: BrainParams = BrainParams()) -> SimDuels:
+                   brain: BrainParams = BrainParams(), tables: np.ndarray | None = None) -> SimDuels:
     """Every duel once (see the module docstring); ``config`` defaults to
-    ``RolloutConfig.chaser()``; only its defender fields are used (the rules are ``duel``'s)."""
+    ``RolloutConfig.chaser()``; only its defender fields are used (the rules are ``duel``'s).
+    ``tables`` (P, n, 5) node tables (one plan per individual, `offline.simulate.genome_tables`;
+    None: the skill's library): every duel for every plan, P * N duels, index p * N + i."""
     cfg = RolloutConfig.chaser() if config is None else config
     sp = server
     pt, dt = skill.player_type, cfg.defender_type
     rng = None if seed is None else np.random.default_rng(seed)
-    N = len(duels)
+    P = 1 if tables is None else len(tables)
     T = duel.cycles
-    pos0, vel0, body0, ball0, axis, to_me = duel_arrays(duels, sp)
-    ob = np.asarray(duels.obstacles, float)
+    pos0, vel0, body0, ball0, axis, to_me = (np.concatenate([a] * P) for a in duel_arrays(duels, sp))
+    ob = np.concatenate([np.asarray(duels.obstacles, float)] * P)
+    N = len(ob)
+    table_index = np.repeat(np.arange(P), len(duels))
     me = PlayerState.create(pos0, vel0, body0, sp=sp, ptype=pt)
     de = PlayerState.create(ob.copy(), np.zeros((N, 2)), to_me, sp=sp, ptype=dt)
     ball = BallState.create(ball0, vel0)
@@ -211,7 +218,8 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
         # --- the dribbler: the online skill on the exact state
         chase = believed_ball(hist_ball, cfg.dribbler_delay, sp) if cfg.dribbler_delay else None
         mk, m1, m2, m_tackle, m_tdir = brain_commands(skill, me, ball, de, sp, brain, chase, area,
-                                                      cfg.obstacle_noise, rng)
+                                                      cfg.obstacle_noise, rng, tables,
+                                                      table_index[active])
         m_frozen = np.maximum(m_frozen - 1, 0)
         if cfg.dribbler_miss > 0.0 and rng is not None:   # a cycle lost while chasing
             free = np.hypot(*(ball.pos - me.pos).T) > pt.player_size + pt.kickable_margin + sp.ball_size
@@ -276,3 +284,46 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
             hist_ball = [h[keep] for h in hist_ball]
             hist_me = [h[keep] for h in hist_me]
     return SimDuels(DuelResult(outcome, cause, cycles, progress, touched), frames, length)
+
+
+def duel_score(result: DuelResult, n_plans: int, n_duels: int, cycles: int) -> np.ndarray:
+    """Fitness per plan (P,) from its duels, as `offline.simulate.rollout_score`: a success
+    scores 1 + 0.25 * the fraction of cycles left, a failure up to 0.3 for the metres the ball
+    advanced along the duel axis (12 m = full)."""
+    succ = result.outcome == SUCCESS
+    per = np.where(succ, 1.0 + 0.25 * (1.0 - result.cycles / cycles),
+                   0.3 * np.clip(result.progress / 12.0, 0.0, 1.0))
+    return per.reshape(n_plans, n_duels).mean(axis=1)
+
+
+class DuelRolloutFitness:
+    """A cell's rollout fitness in duel mode: genomes (P, n, 3) -> (P,) by `duel_score` over
+    duels against the obstacle at ``obstacle_xy`` with the real duel set's rules and a fitted
+    defender (``config``: `RolloutConfig.chaser()` or ``.player()``). ``starts``: plan-frame
+    duel starts, by default 16 drawn as `offline.real_trials.duel_starts` draws them but from
+    the training seed (never the held-out set's). ``seed``: the noise (the same for every plan
+    of a call)."""
+
+    def __init__(self, nodes, obstacle_xy, starts: StartStates | None = None,
+                 config: RolloutConfig | None = None, params=None, seed: int | None = None,
+                 duel: DuelConfig = DuelConfig()) -> None:
+        from plans import PlanLibrary, TrajectoryPlan
+        from agent.skills.dribble import DribbleParams
+        from .real_trials import duel_starts
+        from .simulate import TRAINING_STARTS_SEED
+        nodes = np.asarray(nodes, float)
+        dummy = TrajectoryPlan(nodes, np.ones(len(nodes)), np.zeros(len(nodes)), np.zeros(len(nodes)))
+        self.skill = DribbleSkill(PlanLibrary([obstacle_xy], [dummy]), params or DribbleParams())
+        self.obstacle_xy = np.asarray(obstacle_xy, float)
+        self.starts = starts if starts is not None else duel_starts(16, seed=TRAINING_STARTS_SEED).starts
+        self.duels = Duels(np.tile(self.obstacle_xy, (len(self.starts), 1)), self.starts)
+        self.config = RolloutConfig.chaser() if config is None else config
+        self.duel = duel
+        self.seed = seed
+
+    def __call__(self, genomes: np.ndarray) -> np.ndarray:
+        from .simulate import genome_tables
+        g = np.asarray(genomes, float)
+        res = simulate_duels(self.skill, self.duels, self.config, self.duel, seed=self.seed,
+                             tables=genome_tables(g)).result
+        return duel_score(res, len(g), len(self.duels), self.duel.cycles)

@@ -362,14 +362,29 @@ TRAINING_STARTS_SEED = 1009   # "random" training starts: never the held-out set
 
 def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles: int = 80,
                          starts: str = "paper", n_starts: int = 16, noise: bool = False,
-                         **params) -> RolloutFitness:
+                         defender: str | None = None, **params):
     """The factory `offline.fitness.make_fitness` calls for ``rollout`` and ``mixed``.
 
     ``cycles``: rollout length; ``starts``: ``"paper"`` (the paper's 8 starts at x = -12),
     ``"random"`` (``n_starts`` drawn like the held-out set but from another seed, so the GA
     never sees the evaluation's starts) or ``"held_out"`` (the evaluation's own, for tests);
     ``noise``: the server's noise on, with ``seed`` (the same noise for every plan of a call:
-    comparable; off by default); other keywords are `DribbleParams` fields."""
+    comparable; off by default); other keywords are `DribbleParams` fields.
+
+    ``defender``: ``"chaser"`` or ``"player"`` plays duels instead (`offline.sim_duels`:
+    the real duel set's rules, our full player's brain, the defender fitted to real trials,
+    ``RolloutConfig.chaser()`` / ``.player()``), ``n_starts`` duel starts drawn as the
+    held-out duel set's but from the training seed (``starts`` and ``cycles`` then unused:
+    the duel rules' 100 cycles); None (the default): the rollouts above."""
+    if defender is not None:
+        from .real_trials import duel_starts
+        from .sim_duels import DuelRolloutFitness
+        presets = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}
+        if defender not in presets:
+            raise ValueError(f"rollout defender must be 'chaser' or 'player', not {defender!r}")
+        return DuelRolloutFitness(nodes, obstacle_xy, duel_starts(n_starts, seed=TRAINING_STARTS_SEED).starts,
+                                  presets[defender](), DribbleParams(**params),
+                                  seed=(seed if noise else None))
     if starts == "paper":
         st = paper_starts()
     elif starts == "random":

@@ -171,3 +171,38 @@ def test_kappa():
     a = np.array([1, 1, 0, 0], bool)
     assert fd.kappa(a, a) == pytest.approx(1.0)
     assert fd.kappa(a, ~a) == pytest.approx(-1.0)
+
+
+def test_plan_tables_batch_equals_single_and_the_duel_fitness():
+    import plans
+    from offline.simulate import genome_tables
+    from offline.sim_duels import DuelRolloutFitness
+    seed = plans.seed_plan()
+    g = np.stack([seed.accel, seed.body_dir, seed.ball_dir], -1)
+    g2 = g.copy()
+    g2[:, 1] = np.clip(g2[:, 1] + 0.3, -np.pi / 2, np.pi / 2)
+    ob = (10.0, 5.0)
+    fit = DuelRolloutFitness(seed.positions, ob, config=RolloutConfig.chaser())
+    d = fit.duels
+    skill = DribbleSkill(plans.PlanLibrary([ob], [seed]))
+    both = simulate_duels(skill, d, RolloutConfig.chaser(), tables=genome_tables(np.stack([g, g2]))).result
+    one = simulate_duels(skill, d, RolloutConfig.chaser(), tables=genome_tables(g2[None])).result
+    lib = simulate_duels(skill, d, RolloutConfig.chaser()).result
+    n = len(d)
+    np.testing.assert_array_equal(both.outcome[n:], one.outcome)
+    np.testing.assert_array_equal(both.cycles[n:], one.cycles)
+    np.testing.assert_array_equal(both.outcome[:n], lib.outcome)     # the seed's own table
+    scores = fit(np.stack([g, g2]))
+    assert scores.shape == (2,) and np.isfinite(scores).all() and (scores >= 0).all()
+
+
+def test_make_rollout_fitness_plays_duels_when_asked():
+    import plans
+    from offline.simulate import make_rollout_fitness
+    from offline.sim_duels import DuelRolloutFitness
+    seed = plans.seed_plan()
+    fit = make_rollout_fitness(seed.positions, (0.0, 0.0), seed=3, defender="player", n_starts=4, noise=True)
+    assert isinstance(fit, DuelRolloutFitness) and len(fit.duels) == 4 and fit.seed == 3
+    assert fit.config.tackle_needs_owner
+    with pytest.raises(ValueError):
+        make_rollout_fitness(seed.positions, (0.0, 0.0), defender="helios")
