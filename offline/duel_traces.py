@@ -239,11 +239,14 @@ def main(argv=None) -> int:
     ap.add_argument("--controllers", default="lib,seed,straight")
     ap.add_argument("--out", required=True, help="folder for <controller>-<defender>-<tag>.npz")
     ap.add_argument("--tag", default="r1")
+    ap.add_argument("--set-seed", type=int, default=None,
+                    help="draw the duels from this seed instead of the held-out set's (1913)")
     args = ap.parse_args(argv)
     names = args.controllers.split(",")
     ctrl = controllers_by_name(names)
-    all_duels = duel_starts(300)
-    sel = np.arange(args.first, min(300, args.first + args.duels))
+    all_duels = duel_starts(300) if args.set_seed is None else \
+        duel_starts(max(300, args.first + args.duels), seed=args.set_seed)
+    sel = np.arange(args.first, min(len(all_duels), args.first + args.duels))
     duels = Duels(all_duels.obstacles[sel],
                   StartStates(all_duels.starts.self_pos[sel], all_duels.starts.speed[sel],
                               all_duels.starts.ball_offset[sel]))
@@ -254,6 +257,7 @@ def main(argv=None) -> int:
                               index=sel)
     for name, tr in rec.items():
         tr.meta["tag"] = args.tag
+        tr.meta["set_seed"] = 1913 if args.set_seed is None else args.set_seed
         p = save_traces(Path(args.out) / f"{name}-{args.defender}-{args.tag}.npz", tr)
         r = tr.result
         print(f"{name:9s} {args.defender}: success {int((r.outcome == 1).sum())}/{len(tr)} "

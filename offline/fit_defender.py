@@ -101,17 +101,19 @@ def simulate_set(controllers: dict, duels: Duels, cfg: RolloutConfig, seeds=(1,)
             for name, sk in controllers.items()}
 
 
-def outcome_rows(real: dict[str, dict[str, DuelTraces]], sims: dict[str, list]) -> list[dict]:
-    """One row per controller: real (tag r1) vs simulated (mean over seeds), and the real
-    ceiling (r1 vs r2) when both tags are there."""
+def outcome_rows(real: dict[str, dict[str, DuelTraces]], sims: dict[str, list],
+                 tags=("r1", "r2")) -> list[dict]:
+    """One row per controller: real (the first tag's run) vs simulated (mean over seeds), and
+    the real ceiling (the first run vs the second) when both are there."""
     rows = []
-    for name, tags in real.items():
-        r1 = tags.get("r1") or next(iter(tags.values()))
+    first, second = tags[0], (tags[1] if len(tags) > 1 else None)
+    for name, runs in real.items():
+        r1 = runs.get(first) or next(iter(runs.values()))
         cs = [compare(r1.result, s.result) for s in sims[name]]
         row = {k: float(np.mean([c[k] for c in cs])) for k in cs[0]}
         row["controller"] = name
-        if "r2" in tags and "r1" in tags:
-            c = compare(tags["r1"].result, tags["r2"].result)
+        if second in runs and first in runs:
+            c = compare(runs[first].result, runs[second].result)
             row.update(ceil_agree=c["agree"], ceil_agree3=c["agree3"], ceil_kappa=c["kappa"],
                        real2=c["sim"])
         rows.append(row)
@@ -302,6 +304,8 @@ def main(argv=None) -> int:
     ap.add_argument("--data", default=str(DEFAULT_DATA), help="folder of the recorded traces")
     ap.add_argument("--controllers", default="lib,seed,straight")
     ap.add_argument("--seeds", type=int, default=2, help="simulated runs per duel (noise seeds)")
+    ap.add_argument("--tags", default="r1,r2", help="the real runs: compared with the first, "
+                    "the second for the real-real ceiling (h1: a held-out duel set, seed 77)")
     ap.add_argument("--before", action="store_true", help="the simulator's original defender")
     ap.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
                     help="RolloutConfig overrides (angles as 25deg)")
@@ -311,14 +315,15 @@ def main(argv=None) -> int:
                     help="grid over these parameters (e.g. reaction_delay=0,1,2 view_period=1,2)")
     args = ap.parse_args(argv)
     names = args.controllers.split(",")
-    real = load_set(args.data, args.defender, names, duels=args.duels)
+    tags = tuple(args.tags.split(","))
+    real = load_set(args.data, args.defender, names, tags=tags, duels=args.duels)
     if not real:
         print(f"error: no traces for {args.defender} in {args.data} "
               f"(record them: python -m offline.duel_traces --defender {args.defender} --out {args.data})",
               file=sys.stderr)
         return 1
     ctrl = controllers_by_name([n for n in names if n in real])
-    r1 = {n: (t.get("r1") or next(iter(t.values()))) for n, t in real.items()}
+    r1 = {n: (t.get(tags[0]) or next(iter(t.values()))) for n, t in real.items()}
     duels = duels_of(next(iter(r1.values())))
     hashes = {t.meta.get("skill_hash") for tags in real.values() for t in tags.values()}
     from .duel_traces import skill_hash
@@ -337,7 +342,7 @@ def main(argv=None) -> int:
         spec = {kv.split("=")[0]: [_parse_value(v) for v in kv.split("=")[1].split(",")] for kv in args.fit}
         ranked = []
         for vals, c in grid(cfg, spec):
-            rows = outcome_rows(real, simulate_set(ctrl, duels, c, seeds))
+            rows = outcome_rows(real, simulate_set(ctrl, duels, c, seeds), tags)
             ranked.append((fit_score(rows), vals, rows))
             print(f"{fit_score(rows):7.1f}  {vals}  " + "  ".join(
                 f"{r['controller']}: {100 * r['sim']:.1f} vs {100 * r['real']:.1f} agree {100 * r['agree']:.0f}"
@@ -347,7 +352,7 @@ def main(argv=None) -> int:
         print(outcome_table(ranked[0][2], f"\n{args.defender}, {len(duels)} duels, best of the grid"))
         return 0
     sims = simulate_set(ctrl, duels, cfg, seeds, record=args.profile)
-    print(outcome_table(outcome_rows(real, sims),
+    print(outcome_table(outcome_rows(real, sims, tags),
                         f"{args.defender}: real vs simulated ({label}; {len(duels)} duels, {len(seeds)} seeds)"))
     if args.profile:
         for n in ctrl:

@@ -206,3 +206,13 @@ def test_make_rollout_fitness_plays_duels_when_asked():
     assert fit.config.tackle_needs_owner
     with pytest.raises(ValueError):
         make_rollout_fitness(seed.positions, (0.0, 0.0), defender="helios")
+
+
+def test_fit_defender_command_on_the_sample(tmp_path, capsys):
+    import shutil
+    shutil.copy(SAMPLE, tmp_path / "lib-chaser-r1.npz")
+    assert fd.main(["--data", str(tmp_path), "--duels", "3", "--seeds", "1", "--controllers", "lib",
+                    "--profile", "--match"]) == 0
+    out = capsys.readouterr().out
+    assert "| lib | 3 |" in out and "tackles_per_duel" in out and "age 0" in out
+    assert fd.main(["--data", str(tmp_path), "--defender", "player", "--controllers", "lib"]) == 1
