@@ -216,3 +216,12 @@ def test_fit_defender_command_on_the_sample(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "| lib | 3 |" in out and "tackles_per_duel" in out and "age 0" in out
     assert fd.main(["--data", str(tmp_path), "--defender", "player", "--controllers", "lib"]) == 1
+
+
+def test_the_presets_run_in_the_builds_simulator():
+    from offline.simulate import Simulator, held_out_starts
+    for cfg in (RolloutConfig.chaser(), RolloutConfig.player()):
+        a = Simulator(config=cfg).run((0.0, 0.0), held_out_starts(6), seed=2)
+        b = Simulator(config=cfg).run((0.0, 0.0), held_out_starts(6), seed=2)
+        np.testing.assert_array_equal(a.outcome, b.outcome)
+        np.testing.assert_array_equal(a.progress, b.progress)
