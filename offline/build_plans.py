@@ -461,16 +461,19 @@ class BuildError(RuntimeError):
 
 # ---------------------------------------------------------------- command line
 
-#: The build's default generation count. Table I's 1000 generations with the rollout fitness
-#: (about 0.25 s a generation) would take over an hour for the 7x5 grid on 2 cores; this keeps
-#: the default build within 10 minutes. `offline.ga.GAConfig` keeps Table I's 1000.
-BUILD_GENERATIONS = 100
+#: The build's default generation count and population. Each evaluated plan plays duels against
+#: the simulated chaser (below), which costs ~40 ms a plan (the duel executor weighs ~100
+#: courses a decision): 20 individuals x 30 generations keep the default 7x5 build within 10
+#: minutes on 2 cores. `offline.ga.GAConfig` keeps Table I's 1000 generations (population 50).
+BUILD_GENERATIONS = 30
+BUILD_POPULATION = 20
 
-#: The build's default rollout options: 16 random start states (drawn like the evaluation's
-#: held-out set, from another seed) with the server's noise on (the same noise for every plan of
-#: a generation). Trained on the paper's 8 noise-free starts, plans overfit them (held-out
-#: success 9% against 11% this way, on a 2x2 grid). A config file's ``rollout`` replaces it.
-BUILD_ROLLOUT = {"starts": "random", "n_starts": 16, "noise": True}
+#: The build's default rollout options: duels against the simulated defender fitted to the real
+#: chaser (`RolloutConfig.chaser`, `offline.sim_duels`: the real duel set's rules, our player's
+#: brain), 6 duel starts drawn as the held-out duel set's but from the training seed, the
+#: server's noise on (the same noise for every plan of a generation). A config file's
+#: ``rollout`` replaces it.
+BUILD_ROLLOUT = {"defender": "chaser", "n_starts": 6, "noise": True}
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -487,7 +490,8 @@ def _parser() -> argparse.ArgumentParser:
                     help=f"generation count per cell (default {BUILD_GENERATIONS}: the rollout "
                          "fitness fits the whole grid in 10 minutes on 2 cores; Table I's 1000 "
                          "with --generations 1000)")
-    ap.add_argument("--population", type=int, metavar="N", help="population size (default 50)")
+    ap.add_argument("--population", type=int, metavar="N",
+                    help=f"population size (default {BUILD_POPULATION})")
     ap.add_argument("--selection", choices=SELECTIONS,
                     help="parent selection: roulette wheel (Table I), rank, stochastic universal "
                          "sampling, tournament")
@@ -520,6 +524,7 @@ def settings_from_args(args: argparse.Namespace) -> BuildConfig:
              "fitness": args.fitness, "seed": args.seed}
     values.update({k: v for k, v in flags.items() if v is not None})
     values.setdefault("generations", BUILD_GENERATIONS)
+    values.setdefault("population_size", BUILD_POPULATION)
     values.setdefault("rollout", dict(BUILD_ROLLOUT))
     return build_config(values)
 
