@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -28,9 +27,9 @@ from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
 from agent.skills.dribble import DribbleSkill
 from agent.trainer import find
 
-from .real_trials import (DEFENDERS, DRIBBLERS, DuelConfig, DuelResult, Duels, _check_fullstate,
-                          _frame, _Sides, _start_trial, judge_duel, tackle_touched)
-from .simulate import TIMEOUT, StartStates, start_arrays
+from .real_trials import (DEFENDERS, DRIBBLERS, DuelConfig, DuelResult, Duels, _frame, _Sides,
+                          _start_duel, judge_duel, tackle_touched)
+from .simulate import TIMEOUT, StartStates
 
 COLUMNS = ("bx", "by", "bvx", "bvy",
            "ax", "ay", "avx", "avy", "abody",          # the dribbler (attacker)
@@ -127,13 +126,7 @@ def record_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: in
             frames = np.full((N, T + 1, len(COLUMNS)), np.nan)
             length = np.zeros(N, dtype=int)
             for i in range(N):
-                ob = np.asarray(duels.obstacles[i], float)
-                one = StartStates(duels.starts.self_pos[i:i + 1], duels.starts.speed[i:i + 1],
-                                  duels.starts.ball_offset[i:i + 1])
-                pos, vel, body, ball = (a[0] for a in start_arrays(one, ob, sp))
-                axis = np.array([math.cos(body), math.sin(body)])
-                seen = _start_trial(sides, pos, vel, body, ball, ob, settle_cycles)
-                _check_fullstate(sides)
+                axis, seen = _start_duel(sides, duels, i, settle_cycles, sp)
                 frames[i, 0] = _row(seen, sides.mu, sides.du)
                 before = _frame(seen, sides.mu, sides.du)
                 d0, x0 = before.defender.copy(), before.ball @ axis

@@ -81,6 +81,20 @@ class Frame(NamedTuple):
                    np.array([ball.vx, ball.vy]), defender.body, "k" in dribbler.markers)
 
 
+def _ball_lost(now: Frame, sp, area: float | None) -> tuple[int, int] | None:
+    """(LOST, LOST_OUT) once the ball is out of the field, (LOST, LOST_KICK) with the ball
+    within the defender's kickable ``area`` (None: the default type's), else None."""
+    if area is None:
+        area = DEFAULT_PLAYER_TYPE.player_size + DEFAULT_PLAYER_TYPE.kickable_margin + sp.ball_size
+    b = now.ball
+    if abs(b[0]) > sp.pitch_half_length + sp.ball_size or \
+            abs(b[1]) > sp.pitch_half_width + sp.ball_size:
+        return LOST, LOST_OUT
+    if np.hypot(*(b - now.defender)) <= area:
+        return LOST, LOST_KICK
+    return None
+
+
 def judge(before: Frame, now: Frame, axis: np.ndarray, config: RolloutConfig,
           sp=DEFAULT_SERVER_PARAMS, area: float | None = None) -> tuple[int, int] | None:
     """The outcome after the observed cycle ``now`` (``before`` the one before it), with the
@@ -90,14 +104,10 @@ def judge(before: Frame, now: Frame, axis: np.ndarray, config: RolloutConfig,
     ball away at once, in the cycle before its tackle marker appeared; (SUCCESS, 0) with ball
     and dribbler ``pass_distance`` past the defender along ``axis`` and the ball within
     ``control_distance`` of the dribbler; None while undecided."""
-    if area is None:
-        area = DEFAULT_PLAYER_TYPE.player_size + DEFAULT_PLAYER_TYPE.kickable_margin + sp.ball_size
+    lost = _ball_lost(now, sp, area)
+    if lost is not None:
+        return lost
     b, a, d = now.ball, now.dribbler, now.defender
-    if abs(b[0]) > sp.pitch_half_length + sp.ball_size or \
-            abs(b[1]) > sp.pitch_half_width + sp.ball_size:
-        return LOST, LOST_OUT
-    if np.hypot(*(b - d)) <= area:
-        return LOST, LOST_KICK
     if now.tackling and (np.hypot(*(b - d)) <= sp.tackle_dist or (
             not before.tackling and np.hypot(*(before.ball - before.defender)) <= sp.tackle_dist)):
         return LOST, LOST_TACKLE
@@ -190,14 +200,10 @@ def judge_duel(now: Frame, start_defender: np.ndarray, axis: np.ndarray,
     ``area``; (SUCCESS, 0) with the ball ``beyond`` m past ``start_defender`` along ``axis``
     and within ``control_distance`` of the dribbler; None while undecided. (A tackle's touch
     is `tackle_touched`, which only the strict rate counts.)"""
-    if area is None:
-        area = DEFAULT_PLAYER_TYPE.player_size + DEFAULT_PLAYER_TYPE.kickable_margin + sp.ball_size
-    b, a, d = now.ball, now.dribbler, now.defender
-    if abs(b[0]) > sp.pitch_half_length + sp.ball_size or \
-            abs(b[1]) > sp.pitch_half_width + sp.ball_size:
-        return LOST, LOST_OUT
-    if np.hypot(*(b - d)) <= area:
-        return LOST, LOST_KICK
+    lost = _ball_lost(now, sp, area)
+    if lost is not None:
+        return lost
+    b, a = now.ball, now.dribbler
     if (b - start_defender) @ axis >= config.beyond and np.hypot(*(b - a)) <= config.control_distance:
         return SUCCESS, 0
     return None
@@ -508,6 +514,18 @@ def _check_fullstate(sides: _Sides) -> None:
                            "server::fullstate_r=true (the dribblers are side l)")
 
 
+def _start_duel(sides: _Sides, duels: Duels, i: int, settle_cycles: int, sp):
+    """Place duel ``i`` (both rested) and let it settle: (its axis (2,), the trainer's view
+    of the start)."""
+    ob = np.asarray(duels.obstacles[i], float)
+    one = StartStates(duels.starts.self_pos[i:i + 1], duels.starts.speed[i:i + 1],
+                      duels.starts.ball_offset[i:i + 1])
+    pos, vel, body, ball = (a[0] for a in start_arrays(one, ob, sp))
+    seen = _start_trial(sides, pos, vel, body, ball, ob, settle_cycles)
+    _check_fullstate(sides)
+    return np.array([math.cos(body), math.sin(body)]), seen
+
+
 def run_duels(skill: DribbleSkill, duels: Duels, port: int, coach_port: int,
               host: str = "127.0.0.1", defender: str = "chaser",
               config: DuelConfig = DuelConfig(), settle_cycles: int = 2,
@@ -542,13 +560,7 @@ def run_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: int, 
             cycles, progress = np.full(N, config.cycles), np.zeros(N)
             touched = np.zeros(N, dtype=bool)
             for i in range(N):
-                ob = np.asarray(duels.obstacles[i], float)
-                one = StartStates(duels.starts.self_pos[i:i + 1], duels.starts.speed[i:i + 1],
-                                  duels.starts.ball_offset[i:i + 1])
-                pos, vel, body, ball = (a[0] for a in start_arrays(one, ob, sp))
-                axis = np.array([math.cos(body), math.sin(body)])
-                seen = _start_trial(sides, pos, vel, body, ball, ob, settle_cycles)
-                _check_fullstate(sides)
+                axis, seen = _start_duel(sides, duels, i, settle_cycles, sp)
                 before = _frame(seen, sides.mu, sides.du)
                 d0, x0 = before.defender.copy(), before.ball @ axis
                 for t in range(1, config.cycles + 1):
