@@ -9,7 +9,9 @@ a fixed set the GA never sees), with the server's noise on:
   "body towards the goal, ball straight ahead, full dash" and no danger term (kick ahead and run).
 
 Writes a Markdown table and a CSV: success rate with its 95% Wilson interval, mean cycles of
-the successful dribbles with a 95% t interval, and the causes of the failures.
+the successful dribbles with a 95% t interval, and the causes of the failures. Then the duel set
+in simulation (`offline.sim_duels`) against the defenders fitted to the real chaser and player
+(``sim_duels_<defender>.md`` / ``.csv``), to set beside the real tables below.
 
 Then the same controllers play the duel set of issue 13 on a real rcssserver 19: by default one
 this command starts (the built one, `offline.rcss`, or ``rcssserver`` on PATH; 127.0.0.1, free
@@ -154,6 +156,19 @@ def evaluate_duels(controllers: dict[str, DribbleSkill], n_duels: int, host: str
     return [summarise_duels(name, defender, r) for name, r in res.items()]
 
 
+def simulate_duel_rows(controllers: dict[str, DribbleSkill], n_duels: int, defender: str,
+                       seed: int) -> list[DuelRow]:
+    """The same held-out duels in simulation (`offline.sim_duels`) against the defender
+    fitted to the real ``defender`` (``RolloutConfig.chaser()`` / ``.player()``)."""
+    from .real_trials import duel_starts
+    from .sim_duels import simulate_duels
+    config = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}[defender]()
+    duels = duel_starts(n_duels)
+    return [summarise_duels(name, f"{defender} (simulated)",
+                            simulate_duels(skill, duels, config, seed=seed).result)
+            for name, skill in controllers.items()]
+
+
 def duel_markdown(rows: list[DuelRow]) -> str:
     """The duel results as a Markdown table (the defender named in the first column)."""
     causes = list(rows[0].causes) if rows else []
@@ -282,6 +297,10 @@ def main(argv: list[str] | None = None) -> int:
     controllers = {"seed plan": DribbleSkill(plans.seed_plan()), "evolved library": DribbleSkill(lib),
                    "straight (no plan)": straight_skill()}
     tables = {"results": evaluate(controllers, obstacles, args.starts, args.seed)}
+    for defender in dict.fromkeys(args.defender):
+        if defender in ("chaser", "player"):      # HELIOS has no simulated counterpart
+            tables[f"sim_duels_{defender}"] = simulate_duel_rows(controllers, args.real_starts,
+                                                                 defender, args.seed)
     if real is not None:
         if _real_tables(tables, controllers, args, real, args.real_server):
             return 1
@@ -308,7 +327,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"error: could not start rcssserver: {exc}", file=sys.stderr)
                 return 1
     for name, rows in tables.items():
-        duel = name.startswith("real_results_")
+        duel = name.startswith(("real_results_", "sim_duels_"))
         md, text = (duel_markdown(rows), duel_csv(rows)) if duel else (markdown(rows), to_csv(rows))
         if args.out:
             out = Path(args.out)
@@ -316,7 +335,10 @@ def main(argv: list[str] | None = None) -> int:
             (out / f"{name}.md").write_text(md)
             (out / f"{name}.csv").write_text(text)
             print(f"wrote {out / (name + '.md')} and {out / (name + '.csv')}")
-        if duel:
+        if name.startswith("sim_duels_"):
+            print(f"\nsimulated duels against the defender fitted to the real {name[10:]} "
+                  f"(the same held-out duel set, {args.real_starts} per controller):")
+        elif duel:
             print(f"\nreal rcssserver duels against the {rows[0].defender if rows else name[13:]} "
                   f"(held-out duel set, {args.real_starts} trials per controller):")
         print(md, end="")

@@ -39,7 +39,7 @@ from agent.skills.dribble import DribbleBatch, DribbleSkill
 from agent.skills.intercept import go_to, intercept
 
 from .duel_traces import COL, COLUMNS
-from .real_trials import DuelConfig, DuelResult, Duels
+from .real_trials import DUEL_BRAIN, DuelConfig, DuelResult, Duels
 from .sim_defender import believed_ball, move_command, tackle_decision, view_ages
 from .simulate import (LOST, LOST_KICK, LOST_OUT, SUCCESS, TIMEOUT, RolloutConfig, StartStates,
                        start_arrays)
@@ -178,7 +178,7 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
 def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | None = None,
                    duel: DuelConfig = DuelConfig(), seed: int | None = None, record: bool = False,
                    server: ServerParams = DEFAULT_SERVER_PARAMS,
-                   brain: BrainParams = BrainParams(), tables: np.ndarray | None = None) -> SimDuels:
+                   brain: BrainParams = DUEL_BRAIN, tables: np.ndarray | None = None) -> SimDuels:
     """Every duel once (see the module docstring); ``config`` defaults to
     ``RolloutConfig.chaser()``; only its defender fields are used (the rules are ``duel``'s).
     ``tables`` (P, n, 5) node tables (one plan per individual, `offline.simulate.genome_tables`;
