@@ -88,7 +88,7 @@ def test_kick_courses_meet_the_ball_where_the_physics_takes_it():
     B, D, N = c.cost.shape
     checked = 0
     for d in range(D):
-        if c.kind[0, d] != KIND_KICK:
+        if not c.kick[d]:
             continue
         for n in range(N):
             if not c.valid[0, d, n]:
@@ -98,9 +98,10 @@ def test_kick_courses_meet_the_ball_where_the_physics_takes_it():
             ball = BallState.create(np.array([s.ball_pos]), np.array([s.ball_vel]))
             T = int(c.cycles[0, d, n])
             theta = float(c.theta[0, d])
-            me, ball = physics.apply_commands(me, ball, np.array([KIND_KICK]),
-                                              np.array([c.arg1[0, d, n]]),
-                                              np.array([c.arg2[0, d, n]]), SP, PT)
+            kind, a1, a2 = planner.first_command(c, np.array([s.body_dir]), np.array([0]),
+                                                 np.array([d]), np.array([n]))
+            assert kind[0] == KIND_KICK
+            me, ball = physics.apply_commands(me, ball, kind, a1, a2, SP, PT)
             for _ in range(T - 1):      # turns to theta, then full dashes along it
                 err = float(physics.normalize_angle(theta - me.body[0]))
                 if abs(err) > math.radians(1.0):

@@ -100,16 +100,18 @@ class _Defender(NamedTuple):
 
 class Courses(NamedTuple):
     """Every course of B states by direction (D) and dash count (N): running direction theta
-    (B, D) (field frame) and first command kind (B, D); length T (cycles), first command's
-    arg1 and arg2 (as in `agent.physics`), whether it can be played (kick within limits, no
-    collision, ball inside the field), the defender's slack (its cycles to the ball less t,
-    the least over the course's cycles) and the plan cost, (B, D, N)."""
+    (B, D) (field frame), whether the direction's courses kick first (D,); length T (cycles),
+    the kick's power and ball acceleration (x, y) (kicks only), whether it can be played (kick
+    within limits, no collision, ball inside the field), the defender's slack (its cycles to
+    the ball less t, the least over the course's cycles) and the plan cost, (B, D, N).
+    `DuelPlanner.first_command` turns one into a command."""
 
     theta: np.ndarray
+    kick: np.ndarray
     cycles: np.ndarray
-    kind: np.ndarray
-    arg1: np.ndarray
-    arg2: np.ndarray
+    power: np.ndarray
+    ax: np.ndarray
+    ay: np.ndarray
     valid: np.ndarray
     slack: np.ndarray
     cost: np.ndarray
@@ -352,12 +354,18 @@ class DuelPlanner:
             valid.reshape(-1)[m] = ~hit
         short = np.maximum(prm.margin_goal - slack, 0)
         cost = cost + prm.w_margin * short * short
-        # the first commands: the kick, or the dash (along the body or to its side)
-        kind = np.broadcast_to(np.where(kick, KIND_KICK, KIND_DASH), (B, D))
-        a1 = np.where(kick[:, None], np.minimum(power, sp.maxpower), sp.maxpower)
-        a2 = np.where(kick[:, None], _wrap(np.arctan2(ay_, ax_) - body[..., None]),
-                      _wrap(theta - body)[..., None])
-        return Courses(theta, Tc, kind, a1, a2, valid, slack, cost)
+        return Courses(theta, kick, Tc, power, ax_, ay_, valid, slack, cost)
+
+    def first_command(self, c: Courses, body, rows, d, n) -> tuple:
+        """The first command (kind, arg1, arg2 as in `agent.physics`) of the courses
+        (rows, d, n) of ``c``, ``body`` (rows,) the dribblers' body directions: the kick, or
+        the full dash along the body or to its side."""
+        k = c.kick[d]
+        kind = np.where(k, KIND_KICK, KIND_DASH)
+        a1 = np.where(k, np.minimum(c.power[rows, d, n], self.sp.maxpower), self.sp.maxpower)
+        a2 = _wrap(np.where(k, np.arctan2(c.ay[rows, d, n], c.ax[rows, d, n]),
+                            c.theta[rows, d]) - body)
+        return kind, a1, a2
 
     def choose(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
                kick_rate, body_goal, ball_goal, accel_frac,
@@ -381,8 +389,7 @@ class DuelPlanner:
         fb = np.where(valid, slack - 1e-3 * np.minimum(cost, 100.0), -np.inf)
         pick = np.where(has_safe, best, fb.argmax(axis=1))
         d, n = pick // N, pick % N
-        kind = c.kind[rows, d].copy()
-        a1, a2 = c.arg1[rows, d, n], c.arg2[rows, d, n]
+        kind, a1, a2 = self.first_command(c, np.asarray(body, float), rows, d, n)
         cycles, slack = c.cycles[rows, d, n], slack[rows, pick]
         usable = has_safe | np.isfinite(fb[rows, pick])
         h = np.flatnonzero(~has_safe)
