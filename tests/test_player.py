@@ -53,9 +53,14 @@ def test_player_moves_before_kickoff_intercepts_and_dribbles(mock_server):
         p.stop()
 
 
+KICKABLE = 1.085   # the default type's kickable area (m)
+
+
 def _duel(port_server, y0: float) -> tuple[int, bool]:
-    """Dribbler 12 m before a chasing, tackling mock defender: cycles it keeps the ball (closer
-    to it than the defender, within 2 m) and whether it gets 2 m past the defender with it."""
+    """Dribbler 12 m before a chasing, tackling mock defender: cycles it keeps the ball (until
+    the defender has it within its kickable area, it leaves the field, or the dribbler falls
+    behind the defender to it by more than 2 m: the duel set's rules, `offline.real_trials`) and
+    whether it gets 2 m past the defender with the ball within 2 m of it."""
     m = port_server
     m.add_defender("r", 0.0, 0.0, body=math.pi, tackle=True)
     m.step(3)
@@ -68,10 +73,10 @@ def _duel(port_server, y0: float) -> tuple[int, bool]:
         me, de = snap.players[("l", 1)], snap.players[("r", 1)]
         bx, by = snap.ball[:2]
         mine, theirs = math.hypot(bx - me.x, by - me.y), math.hypot(bx - de.x, by - de.y)
-        if not (mine < 2.0 and mine < theirs):
+        if theirs <= KICKABLE or abs(bx) > 52.5 or abs(by) > 34.0 or theirs + 2.0 < mine:
             return kept, False
         kept += 1
-        if me.x > de.x + 2.0 and bx > de.x + 2.0:
+        if me.x > de.x + 2.0 and bx > de.x + 2.0 and mine <= 2.0:
             return kept, True
     return kept, False
 
@@ -81,9 +86,10 @@ def test_player_dribbles_past_a_chasing_defender():
     the player keeps the ball at least 8 cycles every time and gets past the defender with it
     from at least half of them. It plays the seed plan: the test is of the player, not of
     whichever library is shipped. (Deterministic since the mock's step waits for the think
-    phase. Measured: the seed plan keeps it 10-37 cycles and passes from 8 of these 12
-    starts, with or without the straight kicks (DribbleParams.straight_kicks); six starts, as
-    before, had been too few to tell the two apart: 2 and 1 passes.)"""
+    phase. Measured with the duel executor: it keeps the ball 9-73 cycles and passes from 8 of
+    these 12 starts. The plan executor alone had passed from 8 too under the older rule that a
+    ball more than 2 m from the dribbler was lost; the duel's kicks ahead send it farther, so
+    the rule is now the duel set's: lost when the defender has it.)"""
     from tests.mock import MockServer
     results = []
     for y0 in np.arange(-5.5, 6.0, 1.0):

@@ -25,9 +25,10 @@ tackle_dist * 0.5^(1/tackle_exponent) = 1.78 m by default, after facing it), tur
 Of the safe courses the cheapest against the plan is kept: (direction error / dir_tolerance)^2
 + w_speed * ((course speed - accel * speed_max) / speed_max)^2 + w_margin * (cycles of slack
 short of margin_goal)^2. With none safe the dribbler *holds* the ball (librcsc
-``Body_HoldBall``): a kick that leaves it within its own kickable area next cycle, out of the
-defender's next-cycle reach, the one farthest from it; with no hold either, the valid course
-of the largest slack (the plan's choice among equal slack).
+``Body_HoldBall``) while the defender closes in (``hold_closing``): a kick that leaves it
+within its own kickable area next cycle, out of the defender's next-cycle reach, the one
+farthest from it; otherwise, or with no hold, the valid course of the largest slack (the
+plan's choice among equal slack).
 
 Everything is vectorised over states (B,) x courses (K,) x path cycles (T,); `decide_batch`
 and the single-state `decide` run the same arrays (B = 1). Field frame, metres, m/cycle,
@@ -71,6 +72,7 @@ class DuelParams:
     candidates: int = 24           # the cheapest valid courses of a state checked cycle by cycle
     hold_directions: int = 12
     hold_distance: float = 0.65    # m from the body centre where a hold kick leaves the ball
+    hold_closing: float = 0.05     # m/cycle: hold only while the defender closes in this fast
 
     def __post_init__(self) -> None:
         if min(self.directions, self.hold_directions) < 1:
@@ -392,7 +394,12 @@ class DuelPlanner:
         kind, a1, a2 = self.first_command(c, np.asarray(body, float), rows, d, n)
         cycles, slack = c.cycles[rows, d, n], slack[rows, pick]
         usable = has_safe | np.isfinite(fb[rows, pick])
-        h = np.flatnonzero(~has_safe)
+        # a hold waits for the defender: only while it closes in on the ball (else the
+        # course of most slack goes on: a hold against a defender that waits never ends)
+        dx, dy = np.asarray(bx, float) - defender.x, np.asarray(by, float) - defender.y
+        closing = (defender.vx * dx + defender.vy * dy) > \
+            self.params.hold_closing * np.sqrt(dx * dx + dy * dy)
+        h = np.flatnonzero(~has_safe & closing)
         if h.size:
             col = lambda v: np.asarray(v, float)[h, None]           # noqa: E731
             power, direction, ok, h_slack = self._hold(
