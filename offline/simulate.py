@@ -135,13 +135,15 @@ class RolloutConfig:
         within 2.4 deg median), turn 25 deg, tackle at p >= 0.5, no delay. Duel mode only
         (`offline.sim_duels`): the trial harness releases it a cycle late in ~47% of duels
         (start_miss, measured), and our dribbler's own vision, fitted to the outcomes: its
-        information on a ball it chases 4 cycles old, the defender's position 0.25 m off
-        (velocity 0.06 m/cycle). Fitted on the first 300 duels of `duel_starts` against 3
-        controllers: success within 4 points of real for each."""
+        information on a ball it chases 2 cycles old. Refitted (2026-12-17, the duel executor
+        with its progress reward) on 200 real duels of `duel_starts` against 3 controllers:
+        success within 3.5 points of real for each (lib 31.2 / 28.5, seed 27.5 / 24.0,
+        straight 18.8 / 19.0); the morning's fit (4 cycles, the defender 0.25 m off) read 4-14
+        points low on that skill."""
         base = dict(defender_rule="chaser", reaction_delay=0, view_period=1,
                     turn_threshold=math.radians(25), tackle_threshold=0.5, intercept_horizon=50,
-                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.47, dribbler_delay=4,
-                    obstacle_noise=0.25)
+                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.47, dribbler_delay=2,
+                    obstacle_noise=0.0)
         base.update(kw)
         return cls(**base)
 
@@ -153,13 +155,15 @@ class RolloutConfig:
         command in 92% of free cycles at information age 0, 91% at age 1, 86% at 2), a see
         every 2 cycles (age 0 or 1), tackles at p >= 0.8 only at the dribbler's ball, straight at
         its goal. Duel mode only (`offline.sim_duels`): released a cycle late in ~32% of duels
-        (start_miss, measured); our dribbler's vision fitted to the outcomes: information on a
-        ball it chases 1 cycle old, the defender's position 0.25 m off. Fitted on the first 300
-        duels of `duel_starts` against 3 controllers: success within 3 points of real for each."""
+        (start_miss, measured); our dribbler's vision fitted to the outcomes: fresh information
+        on a ball it chases. Refitted (2026-12-17, the duel executor with its progress reward)
+        on 200 real duels against 3 controllers: success within 7 points of real for each (lib
+        42.0 / 48.0, seed 46.5 / 47.5, straight 27.5 / 34.5; the morning's fit, 1 cycle and the
+        defender 0.25 m off, read 19-25 points low on that skill)."""
         base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
                     turn_threshold=math.radians(20), tackle_threshold=0.8, intercept_horizon=30,
-                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.32, dribbler_delay=1,
-                    obstacle_noise=0.25)
+                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.32, dribbler_delay=0,
+                    obstacle_noise=0.0)
         base.update(kw)
         return cls(**base)
 
