@@ -404,6 +404,36 @@ def ensure_shim(built: Built, root: Path) -> None:
     _write_manifest(built.entry, manifest)
 
 
+def _staged_build(root: Path, key: str, what: str, source_path: Path, log_dir: Path,
+                  jobs: int | None, quiet: bool, cmake_args: list[str], stage_files,
+                  manifest: dict, install: bool = True, before_manifest=None) -> Path:
+    """Unpack ``source_path``, build it with CMake (``cmake_args``), let ``stage_files(out,
+    stage, log)`` move what it needs into a staging folder (``out``: the installed prefix with
+    ``install``, else the build folder) as the step "stage", then ``before_manifest(stage)``,
+    the manifest (``manifest`` plus the build time) and the rename into ``root / key``; the
+    staging folder is removed on any failure. Returns the committed entry."""
+    if not quiet:
+        print(f"building {what} from {source_path} into {root / key} (logs: {log_dir})", flush=True)
+    stage = _Stage(root, key)
+    try:
+        with tempfile.TemporaryDirectory(prefix="rcss-build-") as tmp:
+            steps = Steps(log_dir, quiet)
+            tmp = Path(tmp)
+            src: list[Path] = []
+            steps.call("unpack", lambda log: src.append(_unpack(source_path, tmp, log)))
+            destdir = tmp / "destdir" if install else None
+            _cmake_build(steps, src[0], tmp / "build", cmake_args, jobs, destdir)
+            out = destdir / str(root / key).lstrip("/") if install else tmp / "build"
+            steps.call("stage", lambda log: stage_files(out, stage.dir, log))
+        if before_manifest is not None:
+            before_manifest(stage.dir)
+        _write_manifest(stage.dir, {**manifest, "built_at": time.strftime("%Y-%m-%dT%H:%M:%S")})
+        return stage.commit()
+    except BaseException:
+        stage.discard()
+        raise
+
+
 def build_rcssserver(source: Source, root: Path, jobs: int | None = None,
                      quiet: bool = False) -> Built:
     """The rcssserver entry for ``source`` (built now when absent or incomplete)."""
@@ -415,38 +445,24 @@ def build_rcssserver(source: Source, root: Path, jobs: int | None = None,
         return Built(final, read_manifest(final) or manifest, False)
     log_dir = root / "logs" / source.key
     ensure_build_deps(log_dir, quiet)
-    if not quiet:
-        print(f"building rcssserver from {source.path} into {final} (logs: {log_dir})", flush=True)
-    stage = _Stage(root, source.key)
-    try:
-        with tempfile.TemporaryDirectory(prefix="rcss-build-") as tmp:
-            steps = Steps(log_dir, quiet)
-            tmp = Path(tmp)
-            src: list[Path] = []
-            steps.call("unpack", lambda log: src.append(_unpack(source.path, tmp, log)))
-            destdir = tmp / "destdir"
-            _cmake_build(steps, src[0], tmp / "build", rcssserver_cmake_args(str(final)), jobs, destdir)
-            installed = destdir / str(final).lstrip("/")
 
-            def move(log):
-                for child in installed.iterdir():
-                    shutil.move(str(child), stage.dir / child.name)
-                exe = stage.dir / "bin" / "rcssserver"
-                if not exe.is_file() or not os.access(exe, os.X_OK):
-                    raise BuildError(f"step 'install' left no bin/rcssserver (log: {log_dir / 'install.log'})")
-            steps.call("stage", move)
-        compile_shim(stage.dir / "lib" / SHIM_NAME, log_path=log_dir / "shim.log")
-        _write_manifest(stage.dir, {
+    def stage_files(installed: Path, stage: Path, log) -> None:
+        for child in installed.iterdir():
+            shutil.move(str(child), stage / child.name)
+        exe = stage / "bin" / "rcssserver"
+        if not exe.is_file() or not os.access(exe, os.X_OK):
+            raise BuildError(f"step 'install' left no bin/rcssserver (log: {log_dir / 'install.log'})")
+
+    entry = _staged_build(
+        root, source.key, "rcssserver", source.path, log_dir, jobs, quiet,
+        rcssserver_cmake_args(str(final)), stage_files, {
             "name": "rcssserver", "source": str(source.path), "source_sha256": source.sha256,
             "rcssserver": "bin/rcssserver", "shim": f"lib/{SHIM_NAME}",
             "shim_source_sha256": _file_sha(SHIM_SOURCE),
             "files": ["bin/rcssserver", f"lib/{SHIM_NAME}"],
-            "cmake_args": rcssserver_cmake_args(str(final)), "built_at": time.strftime("%Y-%m-%dT%H:%M:%S"),
-        })
-        entry = stage.commit()
-    except BaseException:
-        stage.discard()
-        raise
+            "cmake_args": rcssserver_cmake_args(str(final)),
+        }, before_manifest=lambda stage: compile_shim(stage / "lib" / SHIM_NAME,
+                                                      log_path=log_dir / "shim.log"))
     steps2 = Steps(log_dir, True)
     steps2.call("check", lambda log: _check_ldd(entry / "bin" / "rcssserver", log))
     return Built(entry, read_manifest(entry), True)
@@ -460,35 +476,20 @@ def build_librcsc(source: Source, root: Path, jobs: int | None = None, quiet: bo
         return Built(final, manifest, False)
     log_dir = root / "logs" / source.key
     ensure_build_deps(log_dir, quiet)
-    if not quiet:
-        print(f"building librcsc from {source.path} into {final} (logs: {log_dir})", flush=True)
-    stage = _Stage(root, source.key)
-    try:
-        with tempfile.TemporaryDirectory(prefix="rcsc-build-") as tmp:
-            steps = Steps(log_dir, quiet)
-            tmp = Path(tmp)
-            src: list[Path] = []
-            steps.call("unpack", lambda log: src.append(_unpack(source.path, tmp, log)))
-            destdir = tmp / "destdir"
-            _cmake_build(steps, src[0], tmp / "build", librcsc_cmake_args(str(final)), jobs, destdir)
-            installed = destdir / str(final).lstrip("/")
 
-            def move(log):
-                for child in installed.iterdir():
-                    shutil.move(str(child), stage.dir / child.name)
-                libs = list((stage.dir / "lib").glob("librcsc.so*"))
-                if not libs:
-                    raise BuildError(f"step 'install' left no lib/librcsc.so (log: {log_dir / 'install.log'})")
-            steps.call("stage", move)
-        _write_manifest(stage.dir, {
+    def stage_files(installed: Path, stage: Path, log) -> None:
+        for child in installed.iterdir():
+            shutil.move(str(child), stage / child.name)
+        if not list((stage / "lib").glob("librcsc.so*")):
+            raise BuildError(f"step 'install' left no lib/librcsc.so (log: {log_dir / 'install.log'})")
+
+    entry = _staged_build(
+        root, source.key, "librcsc", source.path, log_dir, jobs, quiet,
+        librcsc_cmake_args(str(final)), stage_files, {
             "name": "librcsc", "source": str(source.path), "source_sha256": source.sha256,
             "prefix": ".", "files": ["lib/librcsc.so", "include/rcsc/types.h"],
-            "cmake_args": librcsc_cmake_args(str(final)), "built_at": time.strftime("%Y-%m-%dT%H:%M:%S"),
+            "cmake_args": librcsc_cmake_args(str(final)),
         })
-        entry = stage.commit()
-    except BaseException:
-        stage.discard()
-        raise
     return Built(entry, read_manifest(entry), True)
 
 
@@ -505,39 +506,25 @@ def build_helios(helios: Source, librcsc: Built, librcsc_src: Source, root: Path
     if manifest is not None:
         return Built(final, manifest, False)
     log_dir = root / "logs" / key
-    if not quiet:
-        print(f"building HELIOS base from {helios.path} into {final} (logs: {log_dir})", flush=True)
-    stage = _Stage(root, key)
-    try:
-        with tempfile.TemporaryDirectory(prefix="helios-build-") as tmp:
-            steps = Steps(log_dir, quiet)
-            tmp = Path(tmp)
-            src: list[Path] = []
-            steps.call("unpack", lambda log: src.append(_unpack(helios.path, tmp, log)))
-            _cmake_build(steps, src[0], tmp / "build", helios_cmake_args(str(librcsc.entry)),
-                         jobs, None)
 
-            def move(log):
-                bin_dir = tmp / "build" / "bin"
-                for need in ("sample_player", "player.conf", "formations-dt", "start.sh"):
-                    if not (bin_dir / need).exists():
-                        raise BuildError(f"step 'compile' left no build/bin/{need} "
-                                         f"(log: {log_dir / 'compile.log'})")
-                shutil.copytree(bin_dir, stage.dir / "bin", symlinks=True)
-                _check_ldd(stage.dir / "bin" / "sample_player", log)
-            steps.call("stage", move)
-        _write_manifest(stage.dir, {
+    def stage_files(build: Path, stage: Path, log) -> None:
+        bin_dir = build / "bin"
+        for need in ("sample_player", "player.conf", "formations-dt", "start.sh"):
+            if not (bin_dir / need).exists():
+                raise BuildError(f"step 'compile' left no build/bin/{need} "
+                                 f"(log: {log_dir / 'compile.log'})")
+        shutil.copytree(bin_dir, stage / "bin", symlinks=True)
+        _check_ldd(stage / "bin" / "sample_player", log)
+
+    entry = _staged_build(
+        root, key, "HELIOS base", helios.path, log_dir, jobs, quiet,
+        helios_cmake_args(str(librcsc.entry)), stage_files, {
             "name": "helios-base", "source": str(helios.path), "source_sha256": helios.sha256,
             "librcsc": str(librcsc.entry), "librcsc_sha256": librcsc_src.sha256,
             "bin_dir": "bin", "sample_player": "bin/sample_player", "start_sh": "bin/start.sh",
             "files": ["bin/sample_player", "bin/start.sh", "bin/player.conf", "bin/formations-dt"],
             "cmake_args": helios_cmake_args(str(librcsc.entry)),
-            "built_at": time.strftime("%Y-%m-%dT%H:%M:%S"),
-        })
-        entry = stage.commit()
-    except BaseException:
-        stage.discard()
-        raise
+        }, install=False)
     return Built(entry, read_manifest(entry), True)
 
 
