@@ -46,7 +46,7 @@ import numpy as np
 
 from agent.params import DEFAULT_SERVER_PARAMS, ServerParams
 
-if TYPE_CHECKING:  # dribble.py imports this module
+if TYPE_CHECKING:  # the package agent.skills.dribble imports this module
     from agent.skills.dribble import DribbleBatch, DribbleState
 
 __all__ = ["check_state", "check_batch", "limits", "Limits", "SPEED_FACTOR",

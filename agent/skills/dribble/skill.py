@@ -1,0 +1,124 @@
+"""`DribbleSkill`: the plan library, the skill's params, server and player type, and what it
+caches per player type; the decision paths are mixed in (`one_state`, `batch`,
+`duel_override`)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+import plans
+from plans import PlanLibrary, TrajectoryPlan
+from plans.frames import frame_angle, wrap_angle
+
+from agent.commands import TurnNeck
+from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
+from agent.skills.dribble.batch import _BatchPath
+from agent.skills.dribble.constants import _TypeConstants
+from agent.skills.dribble.cost import _ControlTest
+from agent.skills.dribble.decision import _round_dir
+from agent.skills.dribble.duel_override import _DuelOverride
+from agent.skills.dribble.one_state import _OneStatePath
+from agent.skills.dribble.params import DribbleParams
+from agent.skills.dribble.state import DribbleBatch, DribbleState
+from agent.skills.intercept import reach_table
+
+
+class DribbleSkill(_OneStatePath, _BatchPath, _DuelOverride):
+    """Dribble by a plan library (`plans.PlanLibrary`, or a single `TrajectoryPlan`).
+
+    ``DribbleSkill()`` uses the library shipped in the package."""
+
+    def __init__(self, library: PlanLibrary | TrajectoryPlan | None = None,
+                 params: DribbleParams = DribbleParams(),
+                 server: ServerParams = DEFAULT_SERVER_PARAMS,
+                 player_type: PlayerType = DEFAULT_PLAYER_TYPE) -> None:
+        if library is None:
+            library = plans.default_library()
+        if isinstance(library, TrajectoryPlan):
+            library = PlanLibrary([[0.0, 0.0]], [library], {"source": "single plan"})
+        self.library = library
+        self.params = params
+        self.server = server
+        self.player_type = player_type
+        self._type_cache: dict[int, tuple[PlayerType, _TypeConstants]] = {}
+        self._control_cache: dict[tuple, tuple[PlayerType, _ControlTest]] = {}
+        self._constants(player_type)
+
+
+    # ------------------------------------------------------------------ public
+
+    def turn_neck(self, state: DribbleState) -> TurnNeck:
+        """A turn_neck that points the head between the ball and the obstacle (radians moment,
+        the neck kept within [minneckang, maxneckang])."""
+        sp = self.server
+        b = np.asarray(state.ball_pos, float) - np.asarray(state.self_pos, float)
+        o = np.asarray(state.obstacle_pos, float) - np.asarray(state.self_pos, float)
+        target = math.atan2(b[1] + o[1], b[0] + o[0])
+        neck = float(wrap_angle(target - state.body_dir))
+        neck = min(max(neck, sp.minneckang), sp.maxneckang)
+        return TurnNeck(_round_dir(neck - state.neck_angle))
+
+    def plan_values(self, batch: DribbleBatch, tables: np.ndarray | None = None,
+                    table_index: np.ndarray | None = None) -> plans.PlanValues:
+        """The plan at each dribbler: accel, body_dir (plan frame), ball_dir (relative to body).
+
+        ``tables`` (T, n, 5) with ``table_index`` (B,) give each state its own plan (node tables
+        as `TrajectoryPlan.node_table`, same node set as the library), bypassing the blend."""
+        ob = np.asarray(batch.obstacle_pos, dtype=float)
+        return self._plan_values(np.asarray(batch.self_pos, dtype=float), ob, frame_angle(ob),
+                                 tables, table_index)
+
+    def _plan_values(self, me: np.ndarray, ob: np.ndarray, frame: np.ndarray,
+                     tables: np.ndarray | None,
+                     table_index: np.ndarray | None) -> plans.PlanValues:
+        """`plan_values` for self positions ``me`` and obstacles ``ob`` (B, 2) whose plan-frame
+        angles ``frame`` (B,) are known (``field_to_plan`` with the rotation done here)."""
+        method = self.params.method
+        c, s = np.cos(frame), np.sin(frame)
+        d = me - ob
+        pp = np.empty(d.shape)
+        pp[:, 0] = c * d[:, 0] + s * d[:, 1]
+        pp[:, 1] = -s * d[:, 0] + c * d[:, 1]
+        if tables is None:
+            return self.library.query(ob, pp, method)
+        ni, nw = self.library.node_triangulation.weights(pp, method)
+        idx = np.zeros(len(me), dtype=np.intp) if table_index is None else np.asarray(table_index)
+        v = tables[idx[:, None], ni]                                            # (B, 3, 5)
+        s = np.einsum("bk,bkf->bf", nw, v)
+        return plans.PlanValues(s[:, 0], np.arctan2(s[:, 2], s[:, 1]), np.arctan2(s[:, 4], s[:, 3]))
+
+
+    # ------------------------------------------------------------------ constants
+
+    def _constants(self, pt: PlayerType) -> "_TypeConstants":
+        """The candidate layout and the look-ahead factors for player type ``pt`` (computed
+        once per type; the params and server of the skill are fixed)."""
+        hit = self._type_cache.get(id(pt))
+        if hit is not None and hit[0] is pt:
+            return hit[1]
+        tc = _TypeConstants.build(self.params, self.server, pt, self._reach)
+        self._type_cache[id(pt)] = (pt, tc)
+        return tc
+
+    def _reach(self, pt: PlayerType, effort: float, n: int) -> np.ndarray:
+        """Distance (n+1,) a player of type pt covers from rest dashing at full power for
+        0..n cycles (speed capped) at ``effort``: the reachability bound of the control test
+        (`agent.skills.intercept.reach_table`)."""
+        return reach_table(pt, n, effort, self.server)
+
+    def _control(self, pt: PlayerType, effort: float) -> "_ControlTest":
+        """The control test of type ``pt`` at ``effort``: the radius is the kickable area
+        minus the control margin, the reach bound `_reach` over the K - 1 cycles after the
+        next one (cached)."""
+        key = (id(pt), effort)
+        hit = self._control_cache.get(key)
+        if hit is not None and hit[0] is pt:
+            return hit[1]
+        sp, prm = self.server, self.params
+        radius = pt.player_size + pt.kickable_margin + sp.ball_size - prm.control_margin
+        test = _ControlTest(sp, radius, self._reach(pt, effort, prm.control_cycles - 1))
+        if len(self._control_cache) > 256:
+            self._control_cache.clear()
+        self._control_cache[key] = (pt, test)
+        return test
