@@ -85,13 +85,14 @@ class DuelTraces:
 
 
 def skill_hash() -> str:
-    """A short hash of the dribble skill's source (the package agent/skills/dribble/, duel.py,
-    physics.py) and the shipped library: recorded with the traces, so that a comparison can say
-    when the controller changed since."""
+    """A short hash of the dribble skill's source (the modules of the packages
+    agent/skills/dribble/ and agent/physics/, duel.py) and the shipped library: recorded with
+    the traces, so that a comparison can say when the controller changed since."""
     root = Path(__file__).resolve().parents[1]
     h = hashlib.sha256()
     dribble = sorted(str(f.relative_to(root)) for f in (root / "agent/skills/dribble").glob("*.py"))
-    for p in (*dribble, "agent/skills/duel.py", "agent/physics.py",
+    physics = sorted(str(f.relative_to(root)) for f in (root / "agent/physics").glob("*.py"))
+    for p in (*dribble, "agent/skills/duel.py", *physics,
               "plans/data/library.yaml", "plans/data/seed.yaml"):
         f = root / p
         if f.is_file():

@@ -7,7 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from agent import physics
+from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
+from agent.physics.collisions import _ball_player_collision
+from agent.physics.dash import _dash_xy, _normalize_dash
+from agent.physics.kick import _kick_xy
+from agent.physics.movement import _inc
+from agent.physics.stamina import _update_stamina
 from agent.xp import ARRAYS, FLOATS
 
 VALUES = [-3.5, -2.5, -1.0, -0.5, -0.0, 0.0, 0.5, 1.5, 2.5, 1e-9, 7.25, math.pi, -math.pi]
@@ -53,7 +58,7 @@ def test_physics_cores_give_the_same_values_on_floats_and_arrays():
     """The generic physics cores (dash, kick, turn, movement, stamina, collision) on floats
     equal the same cores on arrays, element by element."""
     rng = np.random.default_rng(3)
-    sp, pt = physics.DEFAULT_SERVER_PARAMS, physics.DEFAULT_PLAYER_TYPE
+    sp, pt = DEFAULT_SERVER_PARAMS, DEFAULT_PLAYER_TYPE
     n = 200
     body = rng.uniform(-4, 4, n)
     power, direction = rng.uniform(-120, 120, n), rng.uniform(-4, 4, n)
@@ -63,32 +68,32 @@ def test_physics_cores_give_the_same_values_on_floats_and_arrays():
 
     def dash(xp, i=None):
         g = (lambda a: a) if i is None else (lambda a: float(a[i]))
-        p, d = physics._normalize_dash(g(power), g(direction), sp, xp)
-        return physics._dash_xy(g(body), g(stamina), g(effort), p, d, pt.extra_stamina,
-                                pt.dash_power_rate, sp, xp)
+        p, d = _normalize_dash(g(power), g(direction), sp, xp)
+        return _dash_xy(g(body), g(stamina), g(effort), p, d, pt.extra_stamina,
+                        pt.dash_power_rate, sp, xp)
 
     def kick(xp, i=None):
         g = (lambda a: a) if i is None else (lambda a: float(a[i]))
-        return physics._kick_xy(g(px), g(py), g(body), g(bx), g(by), g(vx), g(vy),
-                                xp.clip(g(power), sp.minpower, sp.maxpower), g(direction),
-                                pt.player_size, pt.kickable_margin, pt.kick_power_rate,
-                                pt.kick_rand, sp, None, xp)
+        return _kick_xy(g(px), g(py), g(body), g(bx), g(by), g(vx), g(vy),
+                        xp.clip(g(power), sp.minpower, sp.maxpower), g(direction),
+                        pt.player_size, pt.kickable_margin, pt.kick_power_rate,
+                        pt.kick_rand, sp, None, xp)
 
     def move(xp, i=None):
         g = (lambda a: a) if i is None else (lambda a: float(a[i]))
-        return physics._inc(g(px), g(py), g(vx), g(vy), g(ax), g(ay), sp.player_accel_max,
-                            pt.player_speed_max, sp.player_rand, pt.player_decay, None, xp)
+        return _inc(g(px), g(py), g(vx), g(vy), g(ax), g(ay), sp.player_accel_max,
+                    pt.player_speed_max, sp.player_rand, pt.player_decay, None, xp)
 
     def stamina_update(xp, i=None):
         g = (lambda a: a) if i is None else (lambda a: float(a[i]))
-        return physics._update_stamina(g(stamina), g(effort), g(effort), g(stamina) * 10,
-                                       sp, pt, xp)
+        return _update_stamina(g(stamina), g(effort), g(effort), g(stamina) * 10,
+                               sp, pt, xp)
 
     def collide(xp, i=None):
         g = (lambda a: a.copy()) if i is None else (lambda a: float(a[i]))
-        return physics._ball_player_collision(g(bx) * 0.3, g(by) * 0.3, g(vx), g(vy), g(px) * 0.3,
-                                              g(py) * 0.3, g(ax), g(ay),
-                                              sp.ball_size + pt.player_size, xp)
+        return _ball_player_collision(g(bx) * 0.3, g(by) * 0.3, g(vx), g(vy), g(px) * 0.3,
+                                      g(py) * 0.3, g(ax), g(ay),
+                                      sp.ball_size + pt.player_size, xp)
 
     for core in (dash, kick, move, stamina_update, collide):
         arrays = [np.broadcast_to(a, (n,)) for a in core(ARRAYS)]
