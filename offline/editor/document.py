@@ -27,6 +27,8 @@ from plans import io as plan_io
 from plans import model as plan_model
 from plans.triangulation import Triangulation
 
+from .quickview import read_header  # noqa: F401  (the file's header comment; also used here)
+
 NODE_KEYS = plan_io.NODE_KEYS
 
 
@@ -35,17 +37,6 @@ class DocumentError(ValueError):
 
 
 # ---------------------------------------------------------------- file -> document
-
-def read_header(text: str) -> str:
-    """The ``# `` comment lines at the top of a file, as `plans.save_plan`'s ``header``."""
-    lines = []
-    for line in text.splitlines():
-        if line.startswith("#"):
-            lines.append(line[2:] if line.startswith("# ") else line[1:])
-        else:
-            break
-    return "\n".join(lines)
-
 
 def to_document(obj: TrajectoryPlan | PlanLibrary, name: str, header: str = "") -> dict:
     """A plan or library as the page's document (degrees, file rounding)."""

@@ -23,14 +23,7 @@ from .document import DocumentError
 # The simulator (offline.simulate, agent) is imported on the first PLAY, not with this module:
 # the page's first requests need only DEFENDERS, and the page should open fast.
 
-#: name -> (label, RolloutConfig changes, moves)
-DEFENDERS = {
-    "simulator": ("the simulator's defender: intercepts the ball's path seen 2 cycles late, "
-                  "kicks when kickable, tackles at p >= 0.8", {}, True),
-    "chaser": ("chaser-like: intercepts with no delay, tackles at p >= 0.5",
-               {"reaction_delay": 0, "tackle_threshold": 0.5}, True),
-    "standing": ("standing: never moves, kicks when kickable, tackles at p >= 0.8", {}, False),
-}
+from .defenders import DEFENDERS  # noqa: E402  (stdlib only: /api/info needs no numpy)
 
 MAX_STARTS = 64
 MAX_CYCLES = 300

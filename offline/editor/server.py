@@ -35,16 +35,18 @@ import time
 import urllib.parse
 from http import HTTPStatus
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
-from importlib import resources
 from pathlib import Path
+
+from . import quickview
 
 _MODULES: dict = {}
 _IMPORT_LOCK = threading.Lock()
 
 
 def _mods():
-    """`plans` and the document module, imported once (numpy and scipy take most of the
-    server's start-up: a thread imports them while the page itself is served)."""
+    """`plans` and the document module, imported once. numpy and scipy take most of a cold
+    start's CPU: the page, its first document and its first view are answered without them
+    (`quickview`), and a background thread imports them once the first view is out."""
     if not _MODULES:
         with _IMPORT_LOCK:
             if not _MODULES:
@@ -54,19 +56,37 @@ def _mods():
     return _MODULES
 
 
-_WARM = threading.Event()
+def _quick() -> bool:
+    """True while `plans` is not imported yet: the first requests go to `quickview`."""
+    return not _MODULES
+
+
+_FIRST_VIEW = threading.Event()
+_BACKGROUND = threading.Event()
+
+
+def _start_background(wait: float = 3.0) -> None:
+    """Import `plans` (numpy, scipy), then the simulator, in a daemon thread, 0.3 s after the
+    first view is answered (or after ``wait`` s): not while the first requests are served
+    (they would share the GIL with the imports) nor while the page draws them. A request
+    that needs `plans` before then imports it itself (`_mods`), as before."""
+    if _BACKGROUND.is_set():
+        return
+    _BACKGROUND.set()
+
+    def imp() -> None:
+        if _FIRST_VIEW.wait(wait):
+            time.sleep(0.3)             # the page draws the first view meanwhile (2 cores)
+        _mods()
+        import offline.simulate  # noqa: F401
+        import agent.skills.dribble  # noqa: F401
+    threading.Thread(target=imp, daemon=True).start()
 
 
 def _warm_simulator() -> None:
-    """Import the simulator in the background once the page has its first view (PLAY then
-    answers without the import's second)."""
-    if not _WARM.is_set():
-        _WARM.set()
-
-        def imp() -> None:
-            import offline.simulate  # noqa: F401
-            import agent.skills.dribble  # noqa: F401
-        threading.Thread(target=imp, daemon=True).start()
+    """The first view is out: start the imports (PLAY then answers without their second)."""
+    _FIRST_VIEW.set()
+    _start_background()
 
 
 class _Lazy:
@@ -104,8 +124,11 @@ class Refused(Exception):
         self.status = status
 
 
+_STATIC_DIR = Path(__file__).resolve().with_name("static")
+
+
 def static_text(name: str) -> bytes:
-    return resources.files(__package__).joinpath("static", name).read_bytes()
+    return (_STATIC_DIR / name).read_bytes()
 
 
 # ---------------------------------------------------------------- EVOLVE jobs
@@ -188,10 +211,48 @@ class EditorServer(ThreadingHTTPServer):
         self.jobs: dict[str, EvolveJob] = {}
         self.lock = threading.Lock()
         super().__init__((HOST, port), Handler)
-        threading.Thread(target=_mods, daemon=True).start()
+        self.first: tuple | None = None      # (stat, document, new, view): the first view
+        self.first_ready = threading.Event()
+        threading.Thread(target=self._prepare_first, daemon=True).start()
+        _start_background()
         self.port = self.server_address[1]
         self.origins = {f"http://{HOST}:{self.port}", f"http://localhost:{self.port}"}
         self.hosts = {f"{HOST}:{self.port}", f"localhost:{self.port}"}
+
+    def _prepare_first(self) -> None:
+        """The opened file's document and first view by `quickview` (no numpy), computed while
+        the browser loads the page (a cold start's CPU is then spent in parallel)."""
+        try:
+            p = self.folder / self.opened
+            new = not p.exists()
+            src = quickview.seed_path() if new else p
+            doc = quickview.read_document(src, self.opened) if src is not None else None
+            if doc is not None:
+                if new:                 # as `document.to_document(plans.seed_plan(), name)`
+                    doc["header"] = ""
+                    doc["metadata"] = {"source": "new plan, from the seed plan"}
+                rows = doc.pop("_rows")
+                self.first = (self._stat(p), doc, new, quickview.view(rows))
+        except Exception:               # noqa: BLE001 - the plans path answers instead
+            self.first = None
+        finally:
+            self.first_ready.set()
+
+    @staticmethod
+    def _stat(p: Path):
+        try:
+            st = p.stat()
+        except OSError:
+            return None
+        return (st.st_mtime_ns, st.st_size, st.st_ino)
+
+    def first_view(self, p: Path) -> tuple | None:
+        """The prepared (document, new, view) of the opened file while `plans` is not
+        imported, if the file is as it was when prepared; else None."""
+        if not _quick() or not self.first_ready.wait(10.0) or self.first is None:
+            return None
+        stat, doc, new, view = self.first
+        return (doc, new, view) if self._stat(p) == stat else None
 
     @property
     def url(self) -> str:
@@ -333,10 +394,11 @@ class Handler(BaseHTTPRequestHandler):
         if path == "/api/files":
             return self._json(200, self._files())
         if path == "/api/info":
-            from .play import DEFENDERS
+            from .defenders import DEFENDERS
+            version = quickview.plans_version() if _quick() else plans.__version__
             return self._json(200, {"opened": self.server.opened, "folder": str(self.server.folder),
                                     "defenders": {k: v[0] for k, v in DEFENDERS.items()},
-                                    "version": plans.__version__})
+                                    "version": version})
         if path == "/api/replay":
             p = self.server.safe_path(q.get("name", [""])[0], TRACE_EXTS)
             if not p.exists():
@@ -355,12 +417,21 @@ class Handler(BaseHTTPRequestHandler):
 
     def _open(self, name: str) -> dict:
         p = self.server.safe_path(name, PLAN_EXTS)
+        if name == self.server.opened:   # a cold start: prepared without numpy (quickview)
+            first = self.server.first_view(p)
+            if first is not None:
+                return {"document": first[0], "new": first[1]}
         if not p.exists():
             if name != self.server.opened:
                 raise Refused(404, f"{name}: no such file in the editor's folder")
             doc = docmod.to_document(plans.seed_plan(), name)
             doc["metadata"] = {"source": "new plan, from the seed plan"}
             return {"document": doc, "new": True}
+        if _quick():                     # a cold start: without numpy, if quickview vouches
+            doc = quickview.read_document(p, p.name)
+            if doc is not None:
+                doc.pop("_rows")
+                return {"document": doc, "new": False}
         return {"document": docmod.read_document(p, p.name), "new": False}
 
     def _files(self) -> dict:
@@ -463,6 +534,13 @@ class Handler(BaseHTTPRequestHandler):
 
     def _view(self, body: dict) -> None:
         t0 = time.perf_counter()
+        if _quick():
+            out = self._quick_view(body)
+            if out is not None:
+                out["ms"] = round(1000 * (time.perf_counter() - t0), 2)
+                self._json(200, out)
+                _warm_simulator()
+                return
         docmod = _mods()["doc"]
         try:
             plan = self._plan_for(body, quick=True)
@@ -475,6 +553,55 @@ class Handler(BaseHTTPRequestHandler):
             out["nodes"] = docmod.node_rows(plan)
         out["ms"] = round(1000 * (time.perf_counter() - t0), 2)
         self._json(200, out)
+
+    def _quick_view(self, body: dict) -> dict | None:
+        """`/api/view` by `quickview` (a cold start's first view), or None: let `plans` answer."""
+        doc = body.get("document")
+        if not isinstance(doc, dict) or body.get("blend"):
+            return None
+        first = self.server.first_view(self.server.folder / self.server.opened)
+        if first is not None and first[2] is not None and body.get("cell") in (0, None) \
+                and doc == first[0]:
+            return dict(first[2], ok=True)      # the document the page was given, unchanged
+        meta = doc.get("metadata", {})
+        if meta is not None and not isinstance(meta, dict):
+            return None
+        if doc.get("kind") == "plan":
+            rows = doc.get("nodes")
+        elif doc.get("kind") == "library":
+            cell = body.get("cell", 0)
+            cell = 0 if cell is None else cell
+            cells, pos = doc.get("cells"), doc.get("positions")
+            if (not isinstance(cell, int) or isinstance(cell, bool) or not isinstance(cells, list)
+                    or not 0 <= cell < len(cells) or not isinstance(cells[cell], dict)
+                    or not isinstance(pos, list)):
+                return None
+            if not all(isinstance(c, dict) and isinstance(c.get("values"), list)
+                       and len(c["values"]) == len(pos) for c in cells):
+                return None
+            c = cells[cell]
+            values = c.get("values")
+            cmeta = c.get("metadata", {})
+            ob = c.get("obstacle")
+            if (not isinstance(values, list) or len(values) != len(pos)
+                    or (cmeta is not None and not isinstance(cmeta, dict))
+                    or not isinstance(ob, list) or len(ob) != 2
+                    or not all(quickview._num(v) for v in ob)
+                    or not all(isinstance(p, list) and len(p) == 2 for p in pos)
+                    or not all(isinstance(v, list) and len(v) == 3 for v in values)):
+                return None
+            rows = [p + v for p, v in zip(pos, values)]
+        else:
+            return None
+        if not isinstance(rows, list) or not all(isinstance(r, list) and len(r) == 5 for r in rows):
+            return None
+        nodes = quickview._nodes([dict(zip(quickview.NODE_KEYS, r)) for r in rows])
+        if nodes is None:
+            return None
+        out = quickview.view(nodes)
+        if out is not None:
+            out["ok"] = True
+        return out
 
     def _query(self, body: dict) -> None:
         pts = body.get("points")

@@ -749,14 +749,15 @@
   }
   async function init() {
     drawColorbar();
-    const info = await api("GET", "/api/info");
-    const sel = $("defender");
-    for (const [k, v] of Object.entries(info.defenders)) { const o = document.createElement("option"); o.value = k; o.textContent = k; o.title = v; sel.appendChild(o); }
+    const infoP = api("GET", "/api/info").then((info) => {     // in parallel with the opening
+      const sel = $("defender");
+      for (const [k, v] of Object.entries(info.defenders)) { const o = document.createElement("option"); o.value = k; o.textContent = k; o.title = v; sel.appendChild(o); }
+    });
     window.addEventListener("resize", resize);
     const r = canvas.parentElement.getBoundingClientRect();
     const dpr = window.devicePixelRatio || 1;
     canvas.width = Math.max(200, Math.floor(r.width * dpr)); canvas.height = Math.max(200, Math.floor(r.height * dpr));
-    await Promise.all([openDoc(null), loadFiles()]);
+    await Promise.all([infoP, openDoc(null), loadFiles()]);
     document.body.dataset.ready = "1";
     S.stats.readyMs = performance.now();
   }
