@@ -24,6 +24,13 @@ the field player keeps its role, and 60 duels gave the same rate either way, 86.
 it `HeliosUnavailable` says so. Our own players (dribbler, ``player`` and ``chaser`` defenders)
 send no body command while the trainer places them (``release_time``), so a trial starts from
 exactly the placed state; HELIOS base cannot be held and is placed again after settling.
+Our dribbler and the ``player`` defender play in processes of their own, forked from this one
+(`agent.player.PlayerProcess`: their decisions run beside the trainer's and the chaser's
+threads instead of sharing one interpreter lock; each is stopped by its pid when the trials end
+or fail, and a player that dies stops the trials at the next start); ``RCSS_TRIAL_THREADS=1``
+plays them in threads of this process, as before. The release cycle is shared memory and is
+set before the last settling step, so a player in a process starts from the same cycle as a
+thread did.
 
 `duel_starts` and `run_duels` are the 1-vs-1 trial set of issue 13: the dribbler with the
 ball at its feet 6-10 m in front of a standing defender that faces it, anywhere on the field,
@@ -35,6 +42,7 @@ the ball (`judge_duel`).
 from __future__ import annotations
 
 import math
+import multiprocessing
 import os
 import signal
 import subprocess
@@ -48,7 +56,7 @@ import numpy as np
 from agent.behaviours import Brain, BrainParams
 from agent.commands import Turn
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
-from agent.player import PlayerThread
+from agent.player import PlayerProcess, PlayerThread
 from agent.skills.dribble import DribbleSkill
 from agent.trainer import Trainer, find
 from plans.frames import frame_angle
@@ -57,6 +65,12 @@ from .simulate import (LOST, LOST_KICK, LOST_OUT, LOST_TACKLE, SUCCESS, TIMEOUT,
                        RolloutResult, StartStates, start_arrays)
 
 DRIBBLERS, DEFENDERS = "Dribblers", "Defenders"
+# rcssserver options for trials (a server the caller starts): the chaser's fullstate, and the
+# server's poll interval while it waits for the cycle's (done)s (synch_micro_sleep, default 1 us:
+# it then wakes every ~60 us and spent 0.8-1.7 ms of CPU a cycle, most of it polling, on the 2
+# cores our clients need; at 200 us 0.5-0.8 ms, and the bench ran 1.3x faster under load, 100 us
+# in between). Outcomes do not depend on it: it only sets how soon the server sees the (done)s.
+SERVER_ARGS = ("server::fullstate_r=true", "server::synch_micro_sleep=200")
 DEFENDER_KINDS = ("player", "chaser", "helios")
 HELIOS_ENV = "RCSS_HELIOS_BIN"
 
@@ -266,20 +280,80 @@ def helios_bin() -> Path:
 
 class _HoldBrain:
     """A Brain that sends no body command (a zero turn) while the server time is below
-    ``release_time``; it still decides, so its view and neck keep working."""
+    ``release_time``; it still decides, so its view and neck keep working. ``release_time``
+    lives in shared memory, so a player forked from here (`PlayerProcess`) sees every change;
+    ``known`` are skills the child inherits (swapped by index, not pickled)."""
 
-    def __init__(self, brain: Brain) -> None:
+    def __init__(self, brain: Brain, known=()) -> None:
         self.brain = brain
-        self.release_time = 0
+        self.known = list(known)
+        self._release = multiprocessing.get_context("fork").RawValue("q", 0)
+
+    @property
+    def release_time(self) -> int:
+        return self._release.value
+
+    @release_time.setter
+    def release_time(self, t: int) -> None:
+        self._release.value = int(t)
 
     def decide(self, world):
         out = self.brain.decide(world)
-        if world.time < self.release_time:
+        if world.time < self._release.value:
             out = [Turn(0.0)] + [c for c in out if not getattr(c, "body", False)]
         return out
 
     def __getattr__(self, name):
+        if name in ("brain", "known", "_release"):     # not set yet (e.g. while unpickling)
+            raise AttributeError(name)
         return getattr(self.brain, name)
+
+
+def _set_brain_attr(hold: _HoldBrain, name: str, value, index: int | None = None) -> None:
+    """In a player process: ``hold.brain.<name> = value`` (a known skill by its index)."""
+    setattr(hold.brain, name, hold.known[index] if index is not None else value)
+
+
+class _RemoteBrain:
+    """The parent's view of a player process's Brain: reads the inherited copy, forwards every
+    attribute set (``sides.holds[0].brain.skill = skill``) to the child."""
+
+    def __init__(self, hold: _HoldBrain, proc) -> None:
+        object.__setattr__(self, "_hold", hold)
+        object.__setattr__(self, "_proc", proc)
+
+    def __getattr__(self, name):
+        return getattr(self._hold.brain, name)
+
+    def __setattr__(self, name, value) -> None:
+        index = next((i for i, k in enumerate(self._hold.known) if k is value), None)
+        self._proc.apply(_set_brain_attr, name, None if index is not None else value, index)
+        setattr(self._hold.brain, name, value)
+
+
+class _RemoteHold:
+    """The parent's handle on the `_HoldBrain` of a player process: ``release_time`` is the
+    shared one, ``brain`` a `_RemoteBrain`."""
+
+    def __init__(self, hold: _HoldBrain, proc) -> None:
+        self._hold = hold
+        self.brain = _RemoteBrain(hold, proc)
+
+    @property
+    def release_time(self) -> int:
+        return self._hold.release_time
+
+    @release_time.setter
+    def release_time(self, t: int) -> None:
+        self._hold.release_time = t
+
+
+def use_processes() -> bool:
+    """Whether our trial players (dribbler, ``player`` defender) play in processes of their
+    own (`agent.player.PlayerProcess`, the default on Linux) rather than threads of this one
+    (``RCSS_TRIAL_THREADS=1``)."""
+    return os.environ.get("RCSS_TRIAL_THREADS", "") not in ("1", "true", "yes") and \
+        hasattr(os, "fork")
 
 
 class _HeliosDefender:
@@ -347,27 +421,24 @@ class _Sides:
     first: side l); `close` stops them all."""
 
     def __init__(self, skill: DribbleSkill, port: int, coach_port: int, host: str,
-                 defender: str, brain_params: BrainParams, log_dir=None) -> None:
+                 defender: str, brain_params: BrainParams, log_dir=None, skills=(),
+                 processes: bool | None = None) -> None:
         if defender not in DEFENDER_KINDS:
             raise ValueError(f"defender must be one of {', '.join(DEFENDER_KINDS)}, got {defender!r}")
         self.kind = defender
+        self.processes = use_processes() if processes is None else processes
         self.trainer = Trainer(coach_port, host)
         self.holds: list = []
         self.others: list = []
         self.helios = None
         self.goalie_unum = None
         try:
-            brain = _HoldBrain(Brain(skill, brain_params))
-            self.me = PlayerThread(DRIBBLERS, port, host, brain)
-            self.others.append(self.me)
-            self.holds.append(brain)
-            self.mu = self.me.conn.unum       # a server keeps a departed player's number
+            known = [skill] + [k for k in skills if k is not skill]
+            self.me = self._player(DRIBBLERS, port, host, _HoldBrain(Brain(skill, brain_params), known))
+            self.mu = self.me.unum            # a server keeps a departed player's number
             if defender == "player":
-                dbrain = _HoldBrain(Brain(DribbleSkill()))
-                de = PlayerThread(DEFENDERS, port, host, dbrain)
-                self.others.append(de)
-                self.holds.append(dbrain)
-                self.du = de.conn.unum
+                de = self._player(DEFENDERS, port, host, _HoldBrain(Brain(DribbleSkill())))
+                self.du = de.unum
             elif defender == "chaser":
                 from agent.defenders.chaser import ChaserThread
                 de = ChaserThread(DEFENDERS, port, host)
@@ -398,6 +469,18 @@ class _Sides:
         except BaseException:
             self.close()
             raise
+
+    def _player(self, team: str, port: int, host: str, brain: _HoldBrain):
+        """One of our players, in a process of its own or a thread (``self.processes``)."""
+        if self.processes:
+            p = PlayerProcess(team, port, host, brain)
+            self.others.append(p)
+            self.holds.append(_RemoteHold(brain, p))
+        else:
+            p = PlayerThread(team, port, host, brain)
+            self.others.append(p)
+            self.holds.append(brain)
+        return p
 
     def hold_until(self, t: int) -> None:
         for h in self.holds:
@@ -447,6 +530,7 @@ def _start_trial(sides: _Sides, pos, vel, body, ball, ob, settle_cycles: int):
     (twice, for HELIOS base, which moves while it settles), released for the first trial
     cycle. Returns the see_global of the start."""
     tr = sides.trainer
+    sides.check()           # a failed player process would leave the server waiting for it
     to_me = math.degrees(math.atan2(pos[1] - ob[1], pos[0] - ob[0]))
     # full stamina for both, as every simulated trial starts: else each trial inherits the
     # last one's fatigue, and the players' stamina capacity runs out within a few hundred
@@ -456,8 +540,10 @@ def _start_trial(sides: _Sides, pos, vel, body, ball, ob, settle_cycles: int):
     t0 = tr.seen.time if tr.seen is not None else 0
     sides.hold_until(t0 + 2 * settle_cycles + 1)
     seen = None
-    for _ in range(2):      # place, let all see, place again: an exact start
+    for k in range(2):      # place, let all see, place again: an exact start
         sides.place(pos, math.degrees(body), vel, ob, to_me, ball, vel)
+        if k == 1 and seen is not None:     # act from the start's cycle on, known in advance:
+            sides.hold_until(seen.time + settle_cycles)     # no race with the players' decisions
         seen = tr.step(settle_cycles)
     sides.hold_until(seen.time)    # act from this cycle on (the state is the placed one)
     return seen
@@ -550,7 +636,8 @@ def run_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: int, 
     first = next(iter(controllers.values()))
     if brain_params is None:     # a duel measures the dribble: near the goal no shot
         brain_params = DUEL_BRAIN
-    sides = _Sides(first, port, coach_port, host, defender, brain_params, log_dir)
+    sides = _Sides(first, port, coach_port, host, defender, brain_params, log_dir,
+                   skills=list(controllers.values()))
     try:
         sides.trainer.step(3)
         sides.trainer.change_mode("play_on")

@@ -144,3 +144,59 @@ def test_cli_unreachable_server_and_bad_plan_file(tmp_path):
                        text=True, timeout=30)
     assert r.returncode == 1 and "nodes: must be a list of nodes" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+def _child_view(brain, tag=None):
+    """Run in a `PlayerProcess` (by `apply`): its pid, and its brain's skill's class name."""
+    import os
+    if tag is not None:
+        brain.tag = tag
+    return os.getpid(), type(brain.skill).__name__, getattr(brain, "tag", None)
+
+
+def test_player_process_plays_applies_and_stops():
+    """`PlayerProcess`: a full player forked into a process of its own, connected when built;
+    `apply` runs in the child (not here) and returns its result; `stop` says bye, brings the
+    stats back and leaves no process."""
+    import os
+    from agent.player import _LIVE_PROCESSES, PlayerProcess
+    from tests.mock import MockServer
+    with MockServer() as m:
+        p = PlayerProcess("Dribblers", m.player_port)
+        try:
+            assert p.unum == 1 and p.side == "l" and p.pid in _LIVE_PROCESSES
+            m.step(5)
+            pid, skill, tag = p.apply(_child_view, "set in the child")
+            assert pid == p.pid != os.getpid() and skill == "DribbleSkill"
+            assert p.apply(_child_view)[2] == "set in the child"
+            assert p.error is None
+        finally:
+            p.stop()
+    assert not p.process.is_alive() and p.process.exitcode == 0 and p.pid not in _LIVE_PROCESSES
+    assert p.stats.cycles >= 3 and p.error is None
+    with pytest.raises(ProcessLookupError):
+        os.kill(p.pid, 0)
+
+
+def test_player_process_reports_a_failure_and_a_killed_child():
+    import os
+    import signal
+    from agent.player import PlayerProcess
+    from tests.mock import MockServer
+    with MockServer() as m:
+        p = PlayerProcess("Dribblers", m.player_port)
+        try:
+            with pytest.raises(RuntimeError, match="apply failed: ZeroDivisionError"):
+                p.apply(_divide_by_zero)
+            os.kill(p.pid, signal.SIGKILL)
+            p.process.join(5)
+            assert "exited with -9" in str(p.error)
+            with pytest.raises(RuntimeError, match="not running"):
+                p.apply(_child_view)
+        finally:
+            p.stop()
+    assert not p.process.is_alive()
+
+
+def _divide_by_zero(brain):
+    return 1 / 0

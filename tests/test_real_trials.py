@@ -113,3 +113,118 @@ def test_every_trial_starts_rested(monkeypatch):
                          m.trainer_port, config=RolloutConfig(cycles=10))
     _check(res, 3)
     assert len(calls) == 3 and len(set(calls)) == 3        # one per trial, at its start
+
+
+def _recorded_processes(monkeypatch) -> list:
+    """Every `PlayerProcess` the trials start, recorded."""
+    from agent.player import PlayerProcess
+    made = []
+    real = PlayerProcess.__init__
+
+    def init(self, *a, **k):
+        real(self, *a, **k)
+        made.append(self)
+    monkeypatch.setattr(PlayerProcess, "__init__", init)
+    return made
+
+
+def _gone(pid: int) -> bool:
+    import os
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    return False
+
+
+def test_trial_players_in_processes_are_stopped_by_pid_when_a_trial_fails(monkeypatch):
+    """Our trial players play in processes of their own (`PlayerProcess`); when a trial
+    raises, every one of them is stopped (by its pid) before the error reaches the caller."""
+    from offline import real_trials as rt
+    from tests.mock import MockServer
+    made = _recorded_processes(monkeypatch)
+    calls = []
+
+    def judge(*a, **k):
+        calls.append(1)
+        if len(calls) == 5:
+            raise ValueError("a failing trial")
+        return None
+    monkeypatch.setattr(rt, "judge", judge)
+    with MockServer() as m:
+        with pytest.raises(ValueError, match="a failing trial"):
+            run_trials(DribbleSkill(), [(0.0, 0.0)], held_out_starts(2), m.player_port,
+                       m.trainer_port, config=RolloutConfig(cycles=20))
+    assert len(made) == 2                               # the dribbler and the player defender
+    assert all(not p.process.is_alive() and _gone(p.pid) for p in made)
+
+
+def test_a_dead_trial_player_stops_the_trials(monkeypatch):
+    """A player process that dies during a trial is reported at the next trial's start (the
+    server would wait for its (done) every cycle)."""
+    import os
+    import signal
+    from offline import real_trials as rt
+    from tests.mock import MockServer
+    made = _recorded_processes(monkeypatch)
+    real_judge = rt.judge
+
+    def judge(*a, **k):
+        if made[0].process.is_alive():
+            os.kill(made[0].pid, signal.SIGKILL)
+            made[0].process.join(5)
+        return real_judge(*a, **k)
+    monkeypatch.setattr(rt, "judge", judge)
+    with MockServer() as m:
+        with pytest.raises(RuntimeError, match="exited with -9"):
+            run_trials(DribbleSkill(), [(0.0, 0.0)], held_out_starts(3), m.player_port,
+                       m.trainer_port, config=RolloutConfig(cycles=5))
+    assert all(not p.process.is_alive() for p in made)
+
+
+def _skill_tag(brain):
+    """In the dribbler's process: the tag of its brain's skill."""
+    return getattr(brain.brain.skill, "tag", None)
+
+
+def test_skill_swaps_reach_the_player_process():
+    """``sides.holds[0].brain.skill = skill`` (how a duel set swaps controllers) reaches the
+    dribbler's process: a skill it inherited by index, another one pickled; the hold's
+    release time is shared memory."""
+    from offline import real_trials as rt
+    from tests.mock import MockServer
+    a, b, c = DribbleSkill(), DribbleSkill(), DribbleSkill()
+    a.tag, b.tag, c.tag = "a", "b", "c"
+    with MockServer() as m:
+        sides = rt._Sides(a, m.player_port, m.trainer_port, "127.0.0.1", "player",
+                          rt.BrainParams(), skills=[a, b], processes=True)
+        try:
+            assert isinstance(sides.me, rt.PlayerProcess)
+            assert sides.me.apply(_skill_tag) == "a"
+            sides.holds[0].brain.skill = b
+            assert sides.me.apply(_skill_tag) == "b"
+            sides.holds[0].brain.skill = c
+            assert sides.me.apply(_skill_tag) == "c"
+            sides.hold_until(1234)
+            assert sides.me.apply(_release) == 1234
+        finally:
+            sides.close()
+    sides.check()
+
+
+def _release(brain):
+    return brain.release_time
+
+
+def test_trials_in_threads_on_request(monkeypatch):
+    """``RCSS_TRIAL_THREADS=1``: our trial players are threads of this process, as before."""
+    from offline import real_trials as rt
+    from tests.mock import MockServer
+    made = _recorded_processes(monkeypatch)
+    monkeypatch.setenv("RCSS_TRIAL_THREADS", "1")
+    assert not rt.use_processes()
+    with MockServer() as m:
+        res = run_trials(DribbleSkill(), [(0.0, 0.0)], held_out_starts(2), m.player_port,
+                         m.trainer_port, config=RolloutConfig(cycles=20))
+    _check(res, 2)
+    assert made == []
