@@ -251,15 +251,17 @@ class Brain:
     def _dribble_state(self, world: WorldModel) -> DribbleState:
         me, ball = world.me, world.ball
         ob = world.obstacle(min_conf=0.1)
+        frozen = 0
         if ob is not None and np.hypot(*(ob.pos - ball.pos)) <= self.params.dribble_reach:
             ob_pos, ob_vel, ob_body = ob.pos, ob.vel, ob.body
+            frozen = ob.frozen(world.time, world.server_params.tackle_cycles)
         else:   # free space: a virtual obstacle far ahead, the plan reads straight and fast
             ahead = GOAL - ball.pos
             ahead = ahead / max(np.hypot(*ahead), 1e-6)
             ob_pos, ob_vel = ball.pos + ahead * self.params.free_space_ahead, np.zeros(2)
             ob_body = None
         return DribbleState(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel, ob_pos,
-                            ob_vel, world.player_type, me.neck, ob_body)
+                            ob_vel, world.player_type, me.neck, ob_body, frozen)
 
     # ------------------------------------------------------------------ neck
 

@@ -108,7 +108,8 @@ class ObjectState:
     observation or own-kick update, None if never), ``conf`` in [0, 1] (1 when just seen,
     x CONF_DECAY per cycle unseen, 0 when it should have been seen and was not). Players also: ``side`` ("our",
     "their" or None), ``unum``/``goalie`` when known, ``body`` rad (None unless seen),
-    ``tackling``, ``kicked``."""
+    ``tackling``, ``kicked``; ``tackle_since``: the cycle of the tackle a player is seen
+    frozen by (one before its first sighting with the tackle marker), None when not tackling."""
 
     x: float
     y: float
@@ -124,6 +125,7 @@ class ObjectState:
     body: float | None = None
     tackling: bool = False
     kicked: bool = False
+    tackle_since: int | None = None
 
     @property
     def pos(self) -> np.ndarray:
@@ -136,6 +138,14 @@ class ObjectState:
     def age(self, now: int) -> int:
         """Cycles since the last sighting."""
         return now - self.seen_time
+
+    def frozen(self, now: int, tackle_cycles: int) -> int:
+        """Cycles from ``now`` on (now included) in which the player cannot act yet after its
+        tackle: the server refuses its commands for tackle_cycles - 1 cycles after the tackle's
+        (0 when it is not known to be tackling)."""
+        if self.tackle_since is None:
+            return 0
+        return max(0, tackle_cycles - (now - self.tackle_since))
 
 
 @dataclass(frozen=True)
@@ -509,6 +519,11 @@ class WorldModel:
                     est.unum, est.goalie = unum, goalie
             if body is not None:
                 est.body = body
+            if not tackling:
+                est.tackle_since = None
+            elif (est.tackle_since is None or not est.tackling or
+                  t - est.tackle_since >= self.server_params.tackle_cycles):
+                est.tackle_since = t - 1        # a new tackle, commanded a cycle before
             est.tackling, est.kicked = tackling, kicked
             used.add(id(est))
         for p in self.players:

@@ -106,7 +106,8 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
                    sp: ServerParams = DEFAULT_SERVER_PARAMS, brain: BrainParams = BrainParams(),
                    chase_ball: BallState | None = None, de_area: float | None = None,
                    obstacle_noise: float = 0.0, rng: np.random.Generator | None = None,
-                   tables: np.ndarray | None = None, table_index: np.ndarray | None = None):
+                   tables: np.ndarray | None = None, table_index: np.ndarray | None = None,
+                   de_frozen: np.ndarray | None = None):
     """The dribbler's body command (kind, arg1, arg2), (B,) each, as our full player
     (`agent.behaviours.Brain._attack`, play_on) gives it on the exact state: with the ball
     kickable, a full-power shot at (52.5, 5) within ``shoot_distance`` of the goal centre, else
@@ -115,8 +116,10 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
     point of the ball's path, go_to at full power), facing the ball when there; towards
     ``chase_ball`` when given (the ball it believes in), else the true ball; or a tackle at the
     goal when the defender has the ball (within ``de_area`` + 0.2 m) and the tackle's success
-    probability is at least ``brain.tackle_probability``. Returns kind, arg1, arg2, the tackle
-    mask and its direction (B,) each (a tackle's kind is KIND_NONE)."""
+    probability is at least ``brain.tackle_probability``. ``de_frozen`` (B,): the cycles the
+    defender cannot act yet after its tackle, as our player tells from its tackle marker
+    (`agent.world.ObjectState.frozen`). Returns kind, arg1, arg2, the tackle mask and its
+    direction (B,) each (a tackle's kind is KIND_NONE)."""
     pt = skill.player_type
     B = len(me.body)
     kind = np.zeros(B, dtype=np.int64)
@@ -135,12 +138,14 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
             ob += rng.normal(0.0, obstacle_noise, ob.shape)
             ov += rng.normal(0.0, 0.25 * obstacle_noise, ov.shape)
         far = np.hypot(*(ob - ball.pos[i]).T) > brain.dribble_reach
+        frozen = None if de_frozen is None else np.where(far, 0, de_frozen[i])
         if far.any():
             ahead = to_goal[i][far] / np.maximum(np.hypot(*to_goal[i][far].T), 1e-6)[:, None]
             ob[far] = ball.pos[i][far] + ahead * brain.free_space_ahead
             ov[far], obody[far] = 0.0, np.nan
         dec = skill.decide_batch(DribbleBatch(me.pos[i], me.vel[i], me.body[i], me.stamina[i],
-                                              ball.pos[i], ball.vel[i], ob, ov, obody),
+                                              ball.pos[i], ball.vel[i], ob, ov, obody,
+                                              frozen),
                                  tables, None if tables is None else table_index[i],
                                  effort=me.effort[i])
         kind[i], a1[i], a2[i] = dec.kind, dec.arg1, dec.arg2
@@ -219,7 +224,8 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
         chase = believed_ball(hist_ball, cfg.dribbler_delay, sp) if cfg.dribbler_delay else None
         mk, m1, m2, m_tackle, m_tdir = brain_commands(skill, me, ball, de, sp, brain, chase, area,
                                                       cfg.obstacle_noise, rng, tables,
-                                                      table_index[active])
+                                                      table_index[active],
+                                                      np.maximum(frozen - 1, 0))
         m_frozen = np.maximum(m_frozen - 1, 0)
         if cfg.dribbler_miss > 0.0 and rng is not None:   # a cycle lost while chasing
             free = np.hypot(*(ball.pos - me.pos).T) > pt.player_size + pt.kickable_margin + sp.ball_size

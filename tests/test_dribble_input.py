@@ -384,3 +384,19 @@ def test_fuzz_batch_one_corrupted_row(data):
     bad = data.draw(st.sampled_from(bad_rows(field)))
     with pytest.raises(ValueError, match=rf"^DribbleBatch\.{field}\[{i}\] is "):
         skill().decide_batch(with_row(b, field, i, bad))
+
+
+@pytest.mark.parametrize("bad", [-1, 11, NAN, INF, "9"])
+def test_obstacle_frozen_outside_its_cycles_is_refused(bad):
+    with pytest.raises(ValueError, match=r"^DribbleState\.obstacle_frozen must be a number of "
+                                         r"cycles in \[0, tackle_cycles = 10\]"):
+        skill().decide(good_state(obstacle_frozen=bad))
+    if isinstance(bad, str):
+        return
+    b = good_batch()
+    frozen = np.zeros(len(b))
+    frozen[5] = bad
+    with pytest.raises(ValueError, match=r"^DribbleBatch\.obstacle_frozen\[5\] is "):
+        skill().decide_batch(dataclasses.replace(b, obstacle_frozen=frozen))
+    assert is_command(skill().decide(good_state(obstacle_frozen=9)))
+    skill().decide_batch(dataclasses.replace(b, obstacle_frozen=np.full(len(b), 9.0)))

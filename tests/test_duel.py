@@ -191,3 +191,33 @@ def test_an_unseen_defender_body_is_taken_as_facing_the_ball():
     s = state(ob=(4.0, 0.5), ob_body=None)
     facing = state(ob=(4.0, 0.5), ob_body=math.atan2(0.0 - 0.5, 0.5 - 4.0))
     assert skill.decide(s) == skill.decide(facing)
+
+
+
+def test_a_frozen_defender_needs_its_frozen_cycles_more(planner):
+    """After its tackle the defender cannot act for tackle_cycles - 1 cycles: each of them
+    adds a cycle to its reach everywhere (it drifts meanwhile)."""
+    d0 = planner._defender(a(3.0), a(0.0), a(-0.4), a(0.0), a(math.pi))
+    d9 = planner._defender(a(3.0), a(0.0), a(-0.4), a(0.0), a(math.pi), frozen=np.array([9]))
+    for q in ((0.0, 0.0), (-2.0, 1.5), (5.0, -3.0)):
+        c0 = planner._cycles(a(q[0]), a(q[1]), planner._at(d0, 1, 1))
+        c9 = planner._cycles(a(q[0]), a(q[1]), planner._at(d9, 1, 1))
+        assert int(c9[0]) == int(c0[0]) + 9
+
+
+def test_past_a_frozen_defender_the_skill_goes_on_where_it_held_before():
+    """An adjacent defender that has just tackled (and missed): the skill no longer holds the
+    ball against it but plays a course towards the plan's direction."""
+    skill = DribbleSkill()
+    s = state(ob=(1.6, 0.4), ob_body=math.pi)
+    planner, args, c = courses_of(skill, s)
+    frozen = DribbleState(*[getattr(s, f) for f in (
+        "self_pos", "self_vel", "body_dir", "stamina", "ball_pos", "ball_vel", "obstacle_pos",
+        "obstacle_vel", "player_type", "neck_angle", "obstacle_body")], obstacle_frozen=9)
+    defender = planner._defender(*args[10:15], frozen=np.array([9]))
+    c9 = planner.courses(*args, defender=defender)
+    safe0 = (c.valid & (c.slack >= planner.params.min_margin)).sum()
+    safe9 = (c9.valid & (c9.slack >= planner.params.min_margin)).sum()
+    assert safe9 > safe0
+    assert skill.decide(frozen) != skill.decide(s)
+    assert skill.decide_batch(DribbleBatch.of([frozen])).command(0) == skill.decide(frozen)

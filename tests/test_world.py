@@ -365,3 +365,32 @@ def test_against_mock_server_both_sides():
                         if isinstance(msg, P.Think):
                             conn.done()
             assert min(localized.values()) >= 3
+
+
+def test_a_tackling_opponent_is_known_frozen_until_its_tackle_cycles_are_over():
+    """The tackle marker ``t`` on a seen opponent: frozen for tackle_cycles from the cycle
+    before its first sighting with it (the tackle's cycle), counting down; a new tackle after
+    a gap starts again; none without the marker."""
+    w = WorldModel("TeamA")
+    w.update(P.Init("l", 1, "play_on"))
+    sb = P.parse("(sense_body 1 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) "
+                 "(head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) "
+                 "(move 0) (change_view 0) (change_focus 0) (arm (movable 0) (expires 0) "
+                 "(target 0 0) (count 0)) (focus (target none) (count 0)) (tackle (expires 0) "
+                 "(count 0)) (collision none) (foul (charged 0) (card none)) (focus_point 0 0))")
+    flags = " ".join(f"((f {n}) {d} {a})" for n, d, a in [("c", 10, 0), ("r 0", 67.4, 0),
+                                                          ("p r c", 46.1, 0)])
+    tc = w.server_params.tackle_cycles
+
+    def cycle(t, marker):
+        w.update(P.SenseBody(**{**{f: getattr(sb, f) for f in sb.__slots__}, "time": t}))
+        w.update(P.parse(f"(see {t} {flags} ((b) 5 10 0.5 0) "
+                         f"((p \"TeamB\" 3) 3 -20 0 0 0 0{marker}))"))
+        return w.obstacle()
+
+    assert cycle(1, "").frozen(1, tc) == 0
+    ob = cycle(2, " t")
+    assert ob.tackling and ob.tackle_since == 1 and ob.frozen(2, tc) == tc - 1
+    assert cycle(3, " t").frozen(3, tc) == tc - 2            # still the same tackle
+    assert cycle(4, "").frozen(4, tc) == 0                   # the marker is gone
+    assert cycle(30, " t").frozen(30, tc) == tc - 1          # a new tackle

@@ -15,7 +15,8 @@ stamina capacity passed as stamina):
   are expected;
 * ``body_dir``, ``neck_angle`` (state only) and ``stamina`` that are not finite numbers; any
   finite angle is fine (the skill normalises it); ``obstacle_body``, where the skill has it,
-  may also be None or NaN (unseen), not infinite;
+  may also be None or NaN (unseen), not infinite; ``obstacle_frozen`` (cycles) outside
+  [0, tackle_cycles];
 * ``stamina < 0`` or ``stamina > STAMINA_FACTOR * stamina_max`` (2 x 8000: the server's stamina
   never exceeds stamina_max; the stamina capacity, 130600, is refused);
 * a speed above ``SPEED_FACTOR`` times the server's cap (rcssserver caps every step): the
@@ -241,6 +242,11 @@ def check_state(state: "DribbleState", server: ServerParams = DEFAULT_SERVER_PAR
         if a is None or math.isinf(a):
             raise ValueError("DribbleState.obstacle_body must be None or NaN (unseen) or a "
                              f"finite number (radians), got {_show(ob_body)}")
+    frozen = _real(getattr(state, "obstacle_frozen", 0))
+    if frozen is None or not (0.0 <= frozen <= server.tackle_cycles):
+        raise ValueError("DribbleState.obstacle_frozen must be a number of cycles in "
+                         f"[0, tackle_cycles = {server.tackle_cycles}], got "
+                         f"{_show(getattr(state, 'obstacle_frozen', 0))}")
 
 
 # ---------------------------------------------------------------------------------- a batch
@@ -252,7 +258,7 @@ _BATCH_FIELDS = ("self_pos", "self_vel", "body_dir", "stamina", "ball_pos", "bal
 
 def _array(batch: "DribbleBatch", name: str, n: int | None) -> np.ndarray:
     raw = getattr(batch, name)
-    vec = name not in ("body_dir", "stamina", "obstacle_body")
+    vec = name not in ("body_dir", "stamina", "obstacle_body", "obstacle_frozen")
     try:
         a = np.asarray(raw)
     except (TypeError, ValueError):     # e.g. ragged nested lists
@@ -286,6 +292,15 @@ def check_batch(batch: "DribbleBatch", server: ServerParams = DEFAULT_SERVER_PAR
         ob_body = _array(batch, "obstacle_body", n)
     if n == 0:
         return
+    frozen = getattr(batch, "obstacle_frozen", None)     # optional; None: 0
+    if frozen is not None:
+        frozen = _array(batch, "obstacle_frozen", n)
+        bad = ~((frozen >= 0.0) & (frozen <= server.tackle_cycles))
+        if n and bad.any():
+            i = int(bad.argmax())
+            raise ValueError(f"DribbleBatch.obstacle_frozen[{i}] is {float(frozen[i])!r}: "
+                             "obstacle_frozen must be a number of cycles in [0, tackle_cycles "
+                             f"= {server.tackle_cycles}]")
     if ob_body is not None and np.isinf(ob_body).any():
         i = int(np.isinf(ob_body).argmax())
         raise ValueError(f"DribbleBatch.obstacle_body[{i}] is {float(ob_body[i])!r}: "

@@ -20,7 +20,8 @@ within its kickable area in any direction; turns only when it must move towards 
 tackle (the ball within ``defender_reach`` straight ahead: the tackle's p >= 0.5 distance,
 tackle_dist * 0.5^(1/tackle_exponent) = 1.78 m by default, after facing it), turns taking
 180 deg / (1 + inertia_moment * speed) a cycle at its decaying speed beyond
-``defender_turn``, dashes from `reach_table`, ``safety_buffer`` taken off every distance.
+``defender_turn``, dashes from `reach_table`, ``safety_buffer`` taken off every distance, and
+the cycles it is still frozen after a tackle (seen by its tackle marker) added.
 
 Of the safe courses the cheapest against the plan is kept: (direction error / dir_tolerance)^2
 + w_speed * ((course speed - accel * speed_max) / speed_max)^2 + w_margin * (cycles of slack
@@ -85,7 +86,7 @@ class DuelParams:
 
 class _Defender(NamedTuple):
     """The defender of B states for the reach tests (`DuelPlanner._defender`), (B,) each
-    but the turn cosines (B, 3)."""
+    but the turn cosines (B, 3); ``frozen``: the cycles it cannot act yet (after a tackle)."""
 
     x: np.ndarray
     y: np.ndarray
@@ -94,6 +95,7 @@ class _Defender(NamedTuple):
     ux: np.ndarray
     uy: np.ndarray
     cos_lim: np.ndarray
+    frozen: np.ndarray
 
     def take(self, rows) -> "_Defender":
         """The defender of the states ``rows``."""
@@ -170,14 +172,17 @@ class DuelPlanner:
 
     # ------------------------------------------------------------------ defender
 
-    def _defender(self, ox, oy, ovx, ovy, obody) -> "_Defender":
+    def _defender(self, ox, oy, ovx, ovy, obody, frozen=None) -> "_Defender":
         """What the reach tests need of the defender, from (B,) arrays: its position,
-        velocity, body unit vector and the cosines (B, 3) beyond which it needs 1, 2 and 3
+        velocity, body unit vector, the cosines (B, 3) beyond which it needs 1, 2 and 3
         turn cycles (180 deg / (1 + inertia_moment * speed) a cycle beyond defender_turn,
-        its speed decaying while it turns)."""
+        its speed decaying while it turns) and ``frozen`` (B,), the cycles it cannot act yet
+        after a tackle (None: 0; each of them adds a cycle to its reach, it drifts meanwhile)."""
         prm, sp, dt = self.params, self.sp, self.dt
         ox, oy, ovx, ovy, obody = (np.asarray(v, float).reshape(-1)
                                    for v in (ox, oy, ovx, ovy, obody))
+        frozen = (np.zeros(ox.shape, np.int64) if frozen is None else
+                  np.maximum(np.asarray(frozen).reshape(-1).astype(np.int64), 0))
         speed = np.sqrt(ovx * ovx + ovy * ovy)
         lim, cos_lim = np.full(speed.shape, prm.defender_turn), []
         for _ in range(3):
@@ -185,7 +190,7 @@ class DuelPlanner:
             lim = lim + sp.maxmoment / (1.0 + dt.inertia_moment * speed)
             speed = speed * dt.player_decay
         return _Defender(ox, oy, ovx, ovy, np.cos(obody), np.sin(obody),
-                         np.stack(cos_lim, axis=1))
+                         np.stack(cos_lim, axis=1), frozen)
 
     def _at(self, d: "_Defender", t, ndim: int, rows=None) -> tuple:
         """`_cycles`' terms of defender ``d`` (its ``rows``, or all) at the cycle(s) ``t``
@@ -199,12 +204,13 @@ class DuelPlanner:
         fx = np.reshape(f, (1,) * (ndim - 1) + (-1,)) if np.ndim(t) else f
         r = lambda v: v.reshape(shape)                               # noqa: E731
         return (r(d.x) + r(d.vx) * fx, r(d.y) + r(d.vy) * fx, r(d.ux), r(d.uy),
-                [r(d.cos_lim[:, j]) for j in range(3)])
+                [r(d.cos_lim[:, j]) for j in range(3)], r(d.frozen))
 
     def _cycles(self, qx, qy, d) -> np.ndarray:
         """The defender's cycles (int, shaped like qx) to have a ball at (qx, qy) in reach,
-        ``d`` its `_defender` terms: the earlier of a kick and a tackle (module docstring)."""
-        ix, iy, ux, uy, cos_lim = d
+        ``d`` its `_at` terms: the earlier of a kick and a tackle (module docstring), plus
+        the cycles it is still frozen."""
+        ix, iy, ux, uy, cos_lim, frozen = d
         dx, dy = qx - ix, qy - iy
         dist = np.sqrt(dx * dx + dy * dy)
         c = (dx * ux + dy * uy) / np.maximum(dist, 1e-9)
@@ -213,7 +219,7 @@ class DuelPlanner:
         d_kick = dist - self.kick_area
         kick = np.where(d_kick > 0.0, n_turn, 0) + self._dash_cycles(d_kick)
         tackle = n_turn + self._dash_cycles(dist - self.reach)
-        return np.minimum(kick, tackle)
+        return np.minimum(kick, tackle) + frozen
 
     def _dash_cycles(self, dist):
         """The defender's dash cycles to cover ``dist`` metres (0 for dist <= 0): the first
@@ -410,6 +416,24 @@ class DuelPlanner:
             cycles[h], slack[h], usable[h] = 1, h_slack[ok], True
         return kind, a1, a2, usable, has_safe, cycles, slack
 
+    def _kicks_to(self, tx, ty, nx, ny, bx, by, bvx, bvy, rate) -> tuple:
+        """Kicks that put the ball on (tx, ty) (B, H) next cycle, the dribbler next at (nx, ny)
+        (B, 1): ball acceleration (x, y), power and whether each can be played (within the
+        power and acceleration limits, its straight way off the dribbler's next position, the
+        target inside the field less 0.5 m), (B, H) each."""
+        sp, pt = self.sp, self.pt
+        ax_, ay_ = (tx - bx) - bvx, (ty - by) - bvy                 # there in one cycle
+        acc = np.sqrt(ax_ * ax_ + ay_ * ay_)
+        power = acc / np.maximum(rate, 1e-9)
+        ok = (power <= sp.maxpower) & (acc <= sp.ball_accel_max)
+        sx, sy = tx - bx, ty - by
+        u = np.clip(((nx - bx) * sx + (ny - by) * sy) / np.maximum(sx * sx + sy * sy, 1e-12),
+                    0.0, 1.0)
+        cx, cy = bx + u * sx - nx, by + u * sy - ny
+        ok &= cx * cx + cy * cy >= (pt.player_size + sp.ball_size + 0.05) ** 2
+        ok &= (np.abs(tx) <= sp.pitch_half_length - 0.5) & (np.abs(ty) <= sp.pitch_half_width - 0.5)
+        return ax_, ay_, power, ok
+
     def _hold(self, x, y, vx, vy, body, bx, by, bvx, bvy, rate, defender: "_Defender"):
         """Hold kicks, (B, 1) arrays in (``defender`` of the same B states): power,
         direction (relative to the body), whether one exists that the defender cannot reach
@@ -418,17 +442,7 @@ class DuelPlanner:
         nx, ny = x + vx, y + vy                                     # the next position
         phi = self.hold_dirs[None, :]                               # (1, H) field angles
         tx, ty = nx + prm.hold_distance * np.cos(phi), ny + prm.hold_distance * np.sin(phi)
-        ax_, ay_ = (tx - bx) - bvx, (ty - by) - bvy                 # there in one cycle
-        acc = np.sqrt(ax_ * ax_ + ay_ * ay_)
-        power = acc / np.maximum(rate, 1e-9)
-        ok = (power <= sp.maxpower) & (acc <= sp.ball_accel_max)
-        # the ball's straight way to the target stays off the player's next position
-        sx, sy = tx - bx, ty - by
-        u = np.clip(((nx - bx) * sx + (ny - by) * sy) / np.maximum(sx * sx + sy * sy, 1e-12),
-                    0.0, 1.0)
-        cx, cy = bx + u * sx - nx, by + u * sy - ny
-        ok &= cx * cx + cy * cy >= (pt.player_size + sp.ball_size + 0.05) ** 2
-        ok &= (np.abs(tx) <= sp.pitch_half_length - 0.5) & (np.abs(ty) <= sp.pitch_half_width - 0.5)
+        ax_, ay_, power, ok = self._kicks_to(tx, ty, nx, ny, bx, by, bvx, bvy, rate)
         d = self._at(defender, 1, 2)
         d1 = self._cycles(tx, ty, d)                                # (B, H)
         ix, iy = d[0], d[1]

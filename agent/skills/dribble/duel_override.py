@@ -35,12 +35,14 @@ class _DuelOverride:
         idx = np.arange(len(kind))
         ob_body = batch.obstacle_body
         ob_body = np.full(len(kind), math.nan) if ob_body is None else np.asarray(ob_body, float)
+        frozen = batch.obstacle_frozen
+        frozen = np.zeros(len(kind)) if frozen is None else np.asarray(frozen, float)
         take = lambda a: a[idx]                                   # noqa: E731
         duel = self._duel(pt, *map(take, (
             me[:, 0], me[:, 1], plan.me_vel[:, 0], plan.me_vel[:, 1], plan.body, plan.effort,
             ball[:, 0], ball[:, 1], plan.ball_vel[:, 0], plan.ball_vel[:, 1], ob[:, 0], ob[:, 1],
             plan.ob_vel[:, 0], plan.ob_vel[:, 1], ob_body, rate, plan.body_goal,
-            plan.ball_goal, plan.accel_frac)))
+            plan.ball_goal, plan.accel_frac)), frozen)
         if duel is None:
             return
         active, k, a1, a2 = duel
@@ -48,15 +50,16 @@ class _DuelOverride:
         kind[sel], arg1[sel], arg2[sel] = k[active], a1[active], a2[active]
 
     def _duel(self, pt: PlayerType, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx,
-              ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac):
+              ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac, ob_frozen=None):
         """The duel executor on (n,) arrays of states (``kick_rate`` 0 where the ball is not
         kickable): (active (n,): threatened and, with the ball in reach, a course found; and
         the body command's kind, arg1, arg2 (n,) where active: the course's first command,
         or with the ball away the interception the player makes, `agent.skills.intercept`),
-        or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing the ball."""
+        or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing
+        the ball; ``ob_frozen`` (n,): the cycles the obstacle cannot act yet (None: 0)."""
         planner = self._duel_planner(pt)
         ob_body = np.where(np.isnan(ob_body), np.arctan2(by - oy, bx - ox), ob_body)
-        defender = planner._defender(ox, oy, ovx, ovy, ob_body)
+        defender = planner._defender(ox, oy, ovx, ovy, ob_body, ob_frozen)
         active = planner.threat(bx, by, defender)
         if not active.any():
             return None

@@ -49,7 +49,7 @@ class _OneStatePath:
             duel = self._duel(pt, *(np.array([v]) for v in (
                 s.x, s.y, s.vx, s.vy, s.body, s.effort, s.bx, s.by, s.bvx, s.bvy, s.ox, s.oy,
                 s.ovx, s.ovy, math.nan if ob_body is None else ob_body, s.kick_rate,
-                s.body_goal, s.ball_goal, s.accel_frac)))
+                s.body_goal, s.ball_goal, s.accel_frac)), np.array([state.obstacle_frozen]))
             if duel is not None and duel[0][0]:
                 return _command(int(duel[1][0]), float(duel[2][0]), float(duel[3][0]))
         a1, a2 = _candidates(FLOATS, s, tc, self.params, self.server, pt)

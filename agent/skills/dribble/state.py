@@ -32,6 +32,7 @@ class DribbleState:
     player_type: PlayerType | None = None
     neck_angle: float = 0.0
     obstacle_body: float | None = None    # the obstacle's body direction; None: unseen
+    obstacle_frozen: int = 0              # cycles the obstacle cannot act yet (its tackle)
 
 
 @dataclass(frozen=True)
@@ -47,6 +48,7 @@ class DribbleBatch:
     obstacle_pos: np.ndarray
     obstacle_vel: np.ndarray
     obstacle_body: np.ndarray | None = None   # (B,); None or NaN: unseen
+    obstacle_frozen: np.ndarray | None = None  # (B,) cycles it cannot act yet; None: 0
 
     @classmethod
     def of(cls, states: Sequence[DribbleState]) -> "DribbleBatch":
@@ -60,7 +62,7 @@ class DribbleBatch:
                          for s in states], dtype=float).reshape(len(states))
         return cls(vec("self_pos"), vec("self_vel"), scal("body_dir"), scal("stamina"),
                    vec("ball_pos"), vec("ball_vel"), vec("obstacle_pos"), vec("obstacle_vel"),
-                   body)
+                   body, scal("obstacle_frozen"))
 
     def __len__(self) -> int:
         return len(self.body_dir)
