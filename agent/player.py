@@ -177,7 +177,19 @@ class PlayerThread:
 
 # ------------------------------------------------------------------ a player in a process
 
-_LIVE_PROCESSES: dict[int, "PlayerProcess"] = {}
+def shared_int(value: int = 0):
+    """An integer in shared memory (``.value``) that a process forked later sees change."""
+    import multiprocessing
+    return multiprocessing.get_context("fork").RawValue("q", value)
+
+
+def value_property(attr: str, doc: str | None = None) -> property:
+    """A property that reads and writes ``getattr(self, attr).value`` (a `shared_int`)."""
+    return property(lambda self: getattr(self, attr).value,
+                    lambda self, v: setattr(getattr(self, attr), "value", int(v)), doc=doc)
+
+
+_LIVE_PROCESSES: dict[int, "ClientProcess"] = {}
 
 
 def _stop_live_processes() -> None:
@@ -198,9 +210,17 @@ def _die_with_parent() -> None:
         pass
 
 
-def _process_main(ctl, team: str, port: int, host: str, brain, goalie: bool,
-                  server_timeout: float, parent: int) -> None:
-    """The child's side of `PlayerProcess`: connect, report ("ready", unum, side), then play,
+def _make_player(team: str, port: int, host: str, brain: Brain, goalie: bool,
+                 server_timeout: float) -> Player:
+    """A connected `Player` (in a `PlayerProcess`)."""
+    conn = PlayerConnection(team, host, port, goalie=goalie)
+    conn.connect()
+    return Player(conn, WorldModel(team), brain, None, server_timeout=server_timeout)
+
+
+def _process_main(ctl, make, parent: int) -> None:
+    """The child's side of `ClientProcess`: ``make()`` (a connected client: ``conn``,
+    ``poll(timeout)``, ``stats``, ``stopped``), report ("ready", unum, side), then play,
     answering the parent's ("apply", func, args) and ("stop",) between cycles; last
     ("stopped", stats, error text or None)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # a Ctrl-C is the parent's to handle
@@ -212,16 +232,16 @@ def _process_main(ctl, team: str, port: int, host: str, brain, goalie: bool,
     if os.getppid() != parent:
         os._exit(1)
     try:
-        conn = PlayerConnection(team, host, port, goalie=goalie)
-        conn.connect()
+        client = make()
     except BaseException as exc:
         ctl.send(("error", f"{type(exc).__name__}: {exc}"))
         return
-    player = Player(conn, WorldModel(team), brain, None, server_timeout=server_timeout)
+    conn = client.conn
+    target = getattr(client, "brain", client)       # what `apply` works on
     ctl.send(("ready", conn.unum, conn.side))
     error = None
     try:
-        while not player.stopped:
+        while not client.stopped:
             ready, _, _ = select.select([conn.sock, ctl], [], [], 0.5)
             if ctl in ready:
                 msg = ctl.recv()
@@ -229,51 +249,49 @@ def _process_main(ctl, team: str, port: int, host: str, brain, goalie: bool,
                     break
                 if msg[0] == "apply":
                     try:
-                        result = msg[1](player.brain, *msg[2])
+                        result = msg[1](target, *msg[2])
                         ctl.send(("applied", None, result))
                     except Exception as exc:
                         ctl.send(("applied", f"{type(exc).__name__}: {exc}", None))
-            if not player.poll(timeout=0.0):
-                log.warning("no message from the server for %.0f s: stopping", server_timeout)
+            if not client.poll(timeout=0.0):
+                log.warning("no message from the server for %.0f s: stopping",
+                            client.server_timeout)
                 break
     except BaseException:
         error = traceback.format_exc()
     finally:
         conn.close()
         try:
-            ctl.send(("stopped", player.stats, error))
+            ctl.send(("stopped", client.stats, error))
         except OSError:
             pass
 
 
-class PlayerProcess:
-    """A full player (connection, world model, ``brain``) playing in a process of its own,
-    forked from this one (Linux; the brain and its skill are inherited, not pickled), so that
-    its decisions run beside this process's threads instead of sharing their interpreter lock.
-    Connected when the constructor returns (``unum``, ``side``). ``apply(func, *args)`` runs
-    ``func(brain, *args)`` in the child between cycles (e.g. to swap the skill). ``stop()``
+class ClientProcess:
+    """A connected client (``make()`` builds it in the child: a `Player`, an
+    `agent.defenders.chaser.Chaser`) playing in a process of its own, forked from this one
+    (Linux; what ``make`` needs is inherited, not pickled), so that its decisions run beside
+    this process's threads instead of sharing their interpreter lock. Connected when the
+    constructor returns (``unum``, ``side``). ``apply(func, *args)`` runs ``func(target, *args)``
+    in the child between cycles (the target: a player's brain, else the client). ``stop()``
     says bye and collects ``stats``; a child that does not end within ``stop_timeout`` s is
     stopped by its pid (SIGTERM, then SIGKILL), and one left when Python exits or its parent
     dies is killed. ``error``: the child's exception, or its unexpected exit."""
 
-    def __init__(self, team: str, port: int, host: str = "127.0.0.1", brain: Brain | None = None,
-                 goalie: bool = False, server_timeout: float = 3.0, start_timeout: float = 10.0,
+    def __init__(self, make, name: str, stats=None, start_timeout: float = 10.0,
                  stop_timeout: float = 5.0) -> None:
         import multiprocessing
-        from agent.skills.dribble import DribbleSkill
         ctx = multiprocessing.get_context("fork")
         self._ctl, child = ctx.Pipe()
         self.stop_timeout = stop_timeout
-        self.stats = PlayerStats()
+        self.stats = stats
         self.unum: int | None = None
         self.side: str | None = None
         self._error: str | None = None
         self._ended = False            # the child sent "stopped"
         self._stopping = False
-        self.process = ctx.Process(
-            target=_process_main, name=f"player-{team}", daemon=True,
-            args=(child, team, port, host, brain or Brain(DribbleSkill(), goalie=goalie), goalie,
-                  server_timeout, os.getpid()))
+        self.process = ctx.Process(target=_process_main, name=name, daemon=True,
+                                   args=(child, make, os.getpid()))
         self.process.start()
         child.close()
         _LIVE_PROCESSES[self.pid] = self
@@ -284,7 +302,7 @@ class PlayerProcess:
             raise
         if reply[0] == "error":
             self.kill()
-            raise ConnectionError(f"player process {self.pid}: {reply[1]}")
+            raise ConnectionError(f"{name} process {self.pid}: {reply[1]}")
         _, self.unum, self.side = reply
 
     @property
@@ -298,11 +316,11 @@ class PlayerProcess:
         while True:
             left = deadline - time.monotonic()
             if left <= 0 or not self._ctl.poll(left):
-                raise TimeoutError(f"player process {self.pid}: no {want!r} within {timeout:g} s")
+                raise TimeoutError(f"{self.process.name} process {self.pid}: no {want!r} within {timeout:g} s")
             try:
                 msg = self._ctl.recv()
             except EOFError:
-                raise RuntimeError(f"player process {self.pid} ended "
+                raise RuntimeError(f"{self.process.name} process {self.pid} ended "
                                    f"(exit code {self.process.exitcode})") from None
             if msg[0] == "stopped":
                 self._ended = True
@@ -314,22 +332,22 @@ class PlayerProcess:
         """Run ``func(brain, *args)`` in the child between two cycles and return its result
         (``func``, ``args`` and the result are pickled: a module-level function)."""
         if self._ended or not self.process.is_alive():
-            raise RuntimeError(f"player process {self.pid} is not running")
+            raise RuntimeError(f"{self.process.name} process {self.pid} is not running")
         self._ctl.send(("apply", func, args))
         reply = self._recv(timeout, "applied")
         if reply[0] != "applied":
-            raise RuntimeError(f"player process {self.pid} ended before apply: {self._error}")
+            raise RuntimeError(f"{self.process.name} process {self.pid} ended before apply: {self._error}")
         if reply[1] is not None:
-            raise RuntimeError(f"player process {self.pid}: apply failed: {reply[1]}")
+            raise RuntimeError(f"{self.process.name} process {self.pid}: apply failed: {reply[1]}")
         return reply[2]
 
     @property
     def error(self) -> BaseException | None:
         if self._error:
-            return RuntimeError(f"player process {self.pid} failed:\n{self._error}")
+            return RuntimeError(f"{self.process.name} process {self.pid} failed:\n{self._error}")
         code = self.process.exitcode
         if not self._stopping and code not in (None, 0):
-            return RuntimeError(f"player process {self.pid} exited with {code}")
+            return RuntimeError(f"{self.process.name} process {self.pid} exited with {code}")
         return None
 
     def stop(self) -> None:
@@ -359,3 +377,18 @@ class PlayerProcess:
             self._ctl.close()
         except OSError:
             pass
+
+
+class PlayerProcess(ClientProcess):
+    """A full player (connection, world model, ``brain``) in a process of its own (see
+    `ClientProcess`; ``apply`` works on its brain)."""
+
+    def __init__(self, team: str, port: int, host: str = "127.0.0.1", brain: Brain | None = None,
+                 goalie: bool = False, server_timeout: float = 3.0, start_timeout: float = 10.0,
+                 stop_timeout: float = 5.0) -> None:
+        import functools
+        from agent.skills.dribble import DribbleSkill
+        make = functools.partial(_make_player, team, port, host,
+                                 brain or Brain(DribbleSkill(), goalie=goalie), goalie,
+                                 server_timeout)
+        super().__init__(make, f"player-{team}", PlayerStats(), start_timeout, stop_timeout)

@@ -42,7 +42,6 @@ the ball (`judge_duel`).
 from __future__ import annotations
 
 import math
-import multiprocessing
 import os
 import signal
 import subprocess
@@ -56,7 +55,7 @@ import numpy as np
 from agent.behaviours import Brain, BrainParams
 from agent.commands import Turn
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
-from agent.player import PlayerProcess, PlayerThread
+from agent.player import PlayerProcess, PlayerThread, shared_int, value_property
 from agent.skills.dribble import DribbleSkill
 from agent.trainer import Trainer, find
 from plans.frames import frame_angle
@@ -287,15 +286,9 @@ class _HoldBrain:
     def __init__(self, brain: Brain, known=()) -> None:
         self.brain = brain
         self.known = list(known)
-        self._release = multiprocessing.get_context("fork").RawValue("q", 0)
+        self._release = shared_int()
 
-    @property
-    def release_time(self) -> int:
-        return self._release.value
-
-    @release_time.setter
-    def release_time(self, t: int) -> None:
-        self._release.value = int(t)
+    release_time = value_property("_release")
 
     def decide(self, world):
         out = self.brain.decide(world)
@@ -336,16 +329,10 @@ class _RemoteHold:
     shared one, ``brain`` a `_RemoteBrain`."""
 
     def __init__(self, hold: _HoldBrain, proc) -> None:
-        self._hold = hold
+        self._release = hold._release
         self.brain = _RemoteBrain(hold, proc)
 
-    @property
-    def release_time(self) -> int:
-        return self._hold.release_time
-
-    @release_time.setter
-    def release_time(self, t: int) -> None:
-        self._hold.release_time = t
+    release_time = value_property("_release")
 
 
 def use_processes() -> bool:
@@ -432,6 +419,7 @@ class _Sides:
         self.others: list = []
         self.helios = None
         self.goalie_unum = None
+        self.checked_fullstate = False
         try:
             known = [skill] + [k for k in skills if k is not skill]
             self.me = self._player(DRIBBLERS, port, host, _HoldBrain(Brain(skill, brain_params), known))
@@ -440,11 +428,11 @@ class _Sides:
                 de = self._player(DEFENDERS, port, host, _HoldBrain(Brain(DribbleSkill())))
                 self.du = de.unum
             elif defender == "chaser":
-                from agent.defenders.chaser import ChaserThread
-                de = ChaserThread(DEFENDERS, port, host)
+                from agent.defenders.chaser import ChaserProcess, ChaserThread
+                de = (ChaserProcess if self.processes else ChaserThread)(DEFENDERS, port, host)
                 self.others.append(de)
                 self.holds.append(de)
-                self.du = de.conn.unum
+                self.du = de.unum
             else:
                 self.helios = _HeliosDefender(port, host, log_dir)
                 self.du = None
@@ -595,7 +583,10 @@ def run_trials(skill: DribbleSkill, obstacles, starts: StartStates, port: int, c
 
 
 def _check_fullstate(sides: _Sides) -> None:
-    if sides.kind == "chaser" and sides.others[1].chaser.stats.fullstates == 0:
+    if sides.kind == "chaser" and not sides.checked_fullstate:
+        if sides.others[1].fullstates() > 0:
+            sides.checked_fullstate = True      # once is enough (a process is asked by a message)
+            return
         raise RuntimeError("the chaser gets no fullstate: start the server with "
                            "server::fullstate_r=true (the dribblers are side l)")
 

@@ -193,3 +193,28 @@ def test_go_to_one_is_go_to():
         else:
             assert kind[0] == KIND_DASH and isinstance(cmd, Dash)
             assert (cmd.power, cmd.direction) == (pytest.approx(a1[0]), pytest.approx(a2[0], abs=1e-9))
+
+
+def test_chaser_process_is_stopped_by_pid():
+    """`ChaserProcess`: the chaser in a process of its own; ``release_time`` is shared with
+    it, ``fullstates()`` asks it, ``stop()`` ends it (stats back, no process left)."""
+    import os
+    from agent.defenders.chaser import ChaserProcess
+    from tests.mock import MockServer
+    with MockServer() as m:
+        ch = ChaserProcess("Defenders", m.player_port)
+        try:
+            assert ch.unum == 1 and ch.pid != os.getpid()
+            ch.release_time = 77
+            assert ch.process.apply(_release_of) == 77
+            m.step(3)
+            assert ch.fullstates() >= 0 and ch.error is None
+        finally:
+            ch.stop()
+    assert not ch.process.process.is_alive() and ch.process.process.exitcode == 0
+    with pytest.raises(ProcessLookupError):
+        os.kill(ch.pid, 0)
+
+
+def _release_of(chaser):
+    return chaser.release_time

@@ -22,7 +22,8 @@ cycle, in the absolute field frame of the fullstate (not mirrored for the right 
 `decide` is the decision on plain numbers (`ChaserState`); `Chaser` adds the socket:
 synch mode (answers each ``(think)`` with ``(done)``) and plain mode (acts on each fullstate),
 one body command per cycle, and ``release_time``: it sends no body command while the server's
-time is below it (trials hold it during placement). `ChaserThread` runs one in a thread;
+time is below it (trials hold it during placement). `ChaserThread` runs one in a thread,
+`ChaserProcess` in a process of its own;
 ``python -m agent.defenders.chaser --port P --team T`` runs one from the command line.
 """
 from __future__ import annotations
@@ -40,6 +41,7 @@ from typing import NamedTuple
 from agent.commands import Command, Dash, Kick, Tackle, Turn
 from agent.connection import ConnectionFailed, PlayerConnection
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
+from agent.player import shared_int, value_property
 from agent.protocol import parse
 from agent.protocol.fullstate import FullState, own_attack_angle, parse_fullstate
 from agent.skills.intercept import reach_table
@@ -210,8 +212,11 @@ class Chaser:
 
     def __init__(self, team: str, port: int, host: str = "127.0.0.1",
                  params: ChaserParams = ChaserParams(), goalie: bool = False,
-                 server_timeout: float = 3.0) -> None:
+                 server_timeout: float = 3.0, release=None) -> None:
         self.params = params
+        # ``release``: a shared integer (multiprocessing RawValue) holding release_time, for a
+        # chaser in a process of its own (`ChaserProcess`)
+        self._release = release if release is not None else shared_int()
         self.conn = PlayerConnection(team, host, port, goalie=goalie)
         self.conn.connect()
         self.side = self.conn.side or "r"
@@ -219,7 +224,6 @@ class Chaser:
         self.sp = DEFAULT_SERVER_PARAMS
         self.types: dict[int, PlayerType] = {}
         self.full: FullState | None = None
-        self.release_time = 0
         self.synch = False
         self.stopped = False
         self.server_timeout = server_timeout
@@ -228,6 +232,8 @@ class Chaser:
         self._acted: int | None = None
         self._thinks_without_fullstate = 0
         self._last_heard = time.monotonic()
+
+    release_time = value_property("_release", "no body command while the server time is below it")
 
     def run(self) -> ChaserStats:
         """Play until stopped or the server is silent for ``server_timeout`` seconds."""
@@ -320,6 +326,48 @@ class Chaser:
         self.conn.close()
 
 
+def _fullstates(chaser: Chaser) -> int:
+    """In a `ChaserProcess` (by `apply`): the fullstates received so far."""
+    return chaser.stats.fullstates
+
+
+class ChaserProcess:
+    """A `Chaser` playing in a process of its own (`agent.player.ClientProcess`: forked, its
+    own session, stopped by its pid); ``release_time`` is shared memory; ``stats`` come back
+    at ``stop()``, ``fullstates()`` asks the child now."""
+
+    def __init__(self, team: str, port: int, host: str = "127.0.0.1",
+                 params: ChaserParams = ChaserParams(), goalie: bool = False,
+                 server_timeout: float = 3.0) -> None:
+        import functools
+        from agent.player import ClientProcess
+        self._release = shared_int()
+        self.process = ClientProcess(
+            functools.partial(Chaser, team, port, host, params, goalie, server_timeout,
+                              self._release), f"chaser-{team}", ChaserStats())
+        self.unum, self.side = self.process.unum, self.process.side
+
+    @property
+    def pid(self) -> int:
+        return self.process.pid
+
+    @property
+    def stats(self) -> ChaserStats:
+        return self.process.stats
+
+    @property
+    def error(self):
+        return self.process.error
+
+    def fullstates(self) -> int:
+        return self.process.apply(_fullstates)
+
+    release_time = value_property("_release")
+
+    def stop(self) -> None:
+        self.process.stop()
+
+
 class ChaserThread:
     """A `Chaser` playing in a background thread; ``stop()`` ends it and says bye."""
 
@@ -327,7 +375,9 @@ class ChaserThread:
                  params: ChaserParams = ChaserParams(), goalie: bool = False,
                  server_timeout: float = 3.0) -> None:
         self.chaser = Chaser(team, port, host, params, goalie, server_timeout)
+        self._release = self.chaser._release
         self.conn = self.chaser.conn
+        self.unum = self.conn.unum
         self.error: BaseException | None = None
         self.thread = threading.Thread(target=self._run, daemon=True, name="chaser")
         self.thread.start()
@@ -339,12 +389,13 @@ class ChaserThread:
             self.error = exc
 
     @property
-    def release_time(self) -> int:
-        return self.chaser.release_time
+    def stats(self) -> ChaserStats:
+        return self.chaser.stats
 
-    @release_time.setter
-    def release_time(self, t: int) -> None:
-        self.chaser.release_time = t
+    def fullstates(self) -> int:
+        return self.chaser.stats.fullstates
+
+    release_time = value_property("_release")
 
     def stop(self) -> None:
         self.chaser.stopped = True

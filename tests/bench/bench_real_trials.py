@@ -4,9 +4,10 @@ chaser, on the duel set. Run: python tests/bench/bench_real_trials.py [N_DUELS] 
 Target (issue 12): at least 600 simulated cycles per second. Needs rcssserver (the build cache,
 $RCSSSERVER or PATH); prints one line and exits 0 without it. Reports the server cycles per
 wall-clock second over the whole run (placement and settling included) and the trial cycles
-alone; per server cycle the CPU of rcssserver, of this process (trainer and chaser) and of our
-player (its own process by default, `agent.player.PlayerProcess`; ``RCSS_TRIAL_THREADS=1``: a
-thread of this one, as before); and `DribbleSkill.decide`'s CPU per call, over all trial cycles
+alone; per server cycle the CPU of rcssserver, of this process (the trainer) and of our player
+(our player and the chaser play in processes of their own by default, `agent.player.PlayerProcess`
+and `agent.defenders.chaser.ChaserProcess`; ``RCSS_TRIAL_THREADS=1``: threads of this one, as
+before); and `DribbleSkill.decide`'s CPU per call, over all trial cycles
 and over those in which the duel executor chose the command (the duels proper), with the load
 average (the machine is shared: compare runs made side by side).
 
@@ -114,8 +115,7 @@ def main(n: int = 60, micro_sleep: int | None = None) -> int:
             real_close(sides)                       # (a player process sends its stats at stop)
             stats["player"] = sides.me.stats.cycle_seconds
             stats["processes"] = sides.processes
-            de = sides.others[1]
-            stats["chaser"] = de.chaser.stats.decide_seconds if hasattr(de, "chaser") else []
+            stats["chaser"] = sides.others[1].stats.decide_seconds
 
         rt._close_trainer = leave
         rt._Sides.close = close
@@ -133,14 +133,14 @@ def main(n: int = 60, micro_sleep: int | None = None) -> int:
             srv.stop()
     server_cycles = times[0]
     trial = int(res.cycles.sum())
-    where = "its own process" if stats["processes"] else "a thread of this process"
-    print(f"{n} duels, our player (shipped library, in {where}) vs the chaser, synch mode"
+    where = "processes of their own" if stats["processes"] else "threads of this process"
+    print(f"{n} duels, our player (shipped library) vs the chaser, both in {where}, synch mode"
           f", {' '.join(a.split('::')[1] for a in extra)}: "
           f"{server_cycles} server cycles in {wall:.1f} s = {server_cycles / wall:.0f} cycles/s "
           f"(target >= 600); trial cycles alone {trial} = {trial / wall:.0f}/s; "
           f"successes {int((res.outcome == rt.SUCCESS).sum())}/{n}")
     pc = np.asarray(stats["player"])
-    mine = "trainer, chaser" + ("" if stats["processes"] else ", dribbler")
+    mine = "trainer" + ("" if stats["processes"] else ", chaser, dribbler")
     print(f"per server cycle: wall {wall / server_cycles * 1e3:.2f} ms; CPU of rcssserver "
           f"{server_cpu / server_cycles * 1e3:.2f} ms, of this process ({mine}) "
           f"{cpu / server_cycles * 1e3:.2f} ms, our player's cycle (thread CPU) "
