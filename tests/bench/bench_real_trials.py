@@ -11,11 +11,18 @@ before); and `DribbleSkill.decide`'s CPU per call, over all trial cycles
 and over those in which the duel executor chose the command (the duels proper), with the load
 average (the machine is shared: compare runs made side by side).
 
-Where the time went (2 shared cores; see the README's "The real server"): with all three clients
-as threads of one process their work was serialised by the interpreter lock, and the wall time of
-a cycle was about the sum of the trainer's (~0.5 ms), the chaser's (~0.4 ms) and our player's
-(~1.3 ms) CPU plus the server's step; with our player in a process of its own it runs beside the
-trainer and the chaser, and a cycle costs about the player's CPU plus the server's step.
+Where the time went (2026-12-17, 2 cores shared with other work): with the trainer, the chaser
+and our player as threads of one process (and the server's default synch_micro_sleep of 1 us)
+a cycle cost 2.7-3.1 ms of CPU in this process (trainer ~0.5, chaser ~0.4, player 1.2-1.6), all
+serialised by the interpreter lock, plus 1.0-1.7 ms in rcssserver (most of it polling for the
+(done)s every ~60 us): 180-243 cycles/s at load 2-4. With the player and the chaser in processes
+of their own and synch_micro_sleep 200, the same work spreads over the 2 cores: trainer
+0.33-0.43 ms, server 0.5-0.74 ms, player 1.2-1.45 ms (its `DribbleSkill.decide`, called in ~28%
+of the cycles, 1.9-2.2 ms median in the cycles where the duel executor chose): 232-350 cycles/s
+side by side (farm-bench, 5 runs each, wall per run 0.69x), 582 once at load 4 with a faster
+decide (1.7 ms). The critical path is now our player's cycle plus the server's step; on a busy
+machine the sum of the CPU above over the cores left.
+
 The server runs with `offline.real_trials.SERVER_ARGS` (``fullstate_r``, ``synch_micro_sleep=200``:
 the server's poll interval while it waits for the (done)s; its default, 1 us, polls every ~60 us);
 ``--micro-sleep US`` sets another (1: the server's default).
