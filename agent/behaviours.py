@@ -16,6 +16,10 @@ coordinates are the server's own-side ones, which are the same thing.
   the goalie guards the goal mouth;
 - set plays: our kick-off, kick-in, corner, goal kick, free kicks: the nearest player goes to
   the ball and kicks it forward; theirs: everyone holds formation, keeping 9.15 m off the ball.
+- the view: narrow (a see every cycle) while dribbling, shooting or intercepting with an
+  opponent within ``duel_reach`` of the ball (a duel), normal otherwise; the neck then follows
+  `DribbleSkill.turn_neck` (the opponent in view, the ball near enough to be seen anyway), else
+  looks at the ball.
 """
 from __future__ import annotations
 
@@ -55,6 +59,7 @@ class BrainParams:
     low_stamina: float = 3500.0      # below: holding players dash at half power
     tackle_probability: float = 0.8  # tackle an opponent's ball when at least this likely
     dribble_view: str = "narrow"     # view width while dribbling (narrow: a see every cycle)
+    duel_reach: float = 6.0          # an opponent this near the ball we chase: a duel (see below)
 
 
 def ball_owner_is_us(world: WorldModel) -> bool | None:
@@ -78,17 +83,20 @@ class Brain:
         self._moved_for: tuple[str, int] | None = None
         self._dribbled: DribbleState | None = None
         self.last_action = ""
+        self._chasing_in_duel = False   # intercepting with an opponent within duel_reach
 
     # ------------------------------------------------------------------ entry
 
     def decide(self, world: WorldModel) -> list[Command]:
         """The commands of this cycle (one body command first)."""
+        self._chasing_in_duel = False
         body = self._body(world)
         out = [body]
         neck = self._neck(world)
         if neck is not None:
             out.append(neck)
-        want = self.params.dribble_view if self.last_action in ("dribble", "shoot") else "normal"
+        duel = self.last_action in ("dribble", "shoot") or self._chasing_in_duel
+        want = self.params.dribble_view if duel else "normal"
         if world.me.view_width != want and world.sense is not None:
             out.append(ChangeView(want))
         return out
@@ -144,6 +152,10 @@ class Brain:
             return Tackle(_wrap(math.atan2(to_goal[1], to_goal[0]) - me.body))
         if self._first_to_ball(world) or (set_play and self._nearest_to_ball(world)):
             self.last_action = "intercept"
+            ob = world.obstacle(min_conf=0.1)
+            if ob is not None and np.hypot(*(ob.pos - ball.pos)) <= self.params.duel_reach:
+                self._chasing_in_duel = True      # the neck keeps the opponent in view
+                self._dribbled = self._dribble_state(world)
             return self._intercept(world)
         return self._hold(world, keep_off_ball=False)
 
@@ -271,10 +283,13 @@ class Brain:
         if ball is None:
             target = 0.0 if me.neck < 0 else -1.0   # sweep
             return TurnNeck(_clip(target * sp.maxneckang, sp) - me.neck)
-        if self.last_action == "dribble":
-            return self.skill.turn_neck(self._dribbled)
+        if self.last_action == "dribble" or self._chasing_in_duel:
+            return self.skill.turn_neck(self._dribbled, _VIEW_WIDTH[world.me.view_width])
         ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - me.body)
         return TurnNeck(_clip(ang, sp) - me.neck)
+
+
+_VIEW_WIDTH = {"narrow": math.radians(60), "normal": math.radians(120), "wide": math.radians(180)}
 
 
 def _clip(a: float, sp) -> float:

@@ -1,6 +1,10 @@
 """Behaviours by play mode, on a world model fed with hand-made facts."""
 from __future__ import annotations
 
+import math
+
+import pytest
+
 from agent.behaviours import FORMATION, Brain, ball_owner_is_us
 from agent.commands import Catch, Kick, Move, Tackle
 from agent.skills.dribble import DribbleSkill
@@ -70,3 +74,25 @@ def test_goalie_catches_in_its_area_and_tackle_when_opponent_has_ball():
     assert not isinstance(cmd, Tackle)
     cmd = body_of(b, world(me=(0.0, 0.0), ball=(1.3, 0.0), players=[opp]))
     assert isinstance(cmd, Tackle) and b.last_action == "tackle"
+
+
+def test_chasing_the_ball_in_a_duel_keeps_the_narrow_view_and_the_opponent_in_it():
+    """Intercepting with an opponent within duel_reach of the ball: narrow view, the neck
+    towards the opponent (the ball near enough to be seen anyway); with none near, the
+    normal view and the ball."""
+    from agent.commands import ChangeView, TurnNeck
+    b = Brain(DribbleSkill())
+    opp = ObjectState(2.0, 2.0, side="their", unum=3)
+    w = world(me=(0.0, 0.0), ball=(1.8, 0.0), players=[opp])
+    w.sense = object()                       # a sense_body has come: view changes are sent
+    out = b.decide(w)
+    assert b.last_action == "intercept"
+    assert ChangeView("narrow") in out
+    neck = next(c for c in out if isinstance(c, TurnNeck))
+    assert neck.angle == pytest.approx(math.atan2(2.0, 2.0), abs=0.02)
+    alone = world(me=(0.0, 0.0), ball=(1.8, 0.0))
+    alone.sense, alone.me.view_width = object(), "narrow"
+    out = b.decide(alone)
+    assert b.last_action == "intercept" and ChangeView("normal") in out
+    neck = next(c for c in out if isinstance(c, TurnNeck))
+    assert neck.angle == pytest.approx(0.0, abs=0.02)

@@ -118,12 +118,28 @@ def test_plan_values_use_the_plan_frame():
     assert (pv.accel[0], pv.body_dir[0], pv.ball_dir[0]) == pytest.approx(want)
 
 
-def test_turn_neck_looks_between_ball_and_obstacle():
+def test_turn_neck_looks_at_the_obstacle_with_the_ball_in_the_close_view():
+    """The ball at the feet is seen within visible_distance whatever the head does: the head
+    goes to the obstacle (its body and velocity come only from the view cone)."""
     skill = DribbleSkill()
     st = DribbleState((0, 0), (0, 0), 0.0, 8000.0, (0.5, 0.0), (0, 0), (3.0, 3.0), neck_angle=0.0)
     neck = skill.turn_neck(st)
-    assert 0 < math.degrees(neck.angle) < 45
+    assert math.degrees(neck.angle) == pytest.approx(45.0, abs=1.0)
     assert neck.to_wire().startswith("(turn_neck ")
+    behind = DribbleState((0, 0), (0, 0), 0.0, 8000.0, (0.5, 0.0), (0, 0), (-3.0, 0.5),
+                          neck_angle=0.3)           # the neck stops at maxneckang (90 deg)
+    assert math.degrees(skill.turn_neck(behind).angle + 0.3) == pytest.approx(90.0, abs=1.0)
+
+
+def test_turn_neck_keeps_ball_and_obstacle_in_the_cone_or_the_ball_first():
+    skill = DribbleSkill()
+    far = DribbleState((0, 0), (0, 0), 0.0, 8000.0, (5.0, 0.0), (0, 0), (6.0, 2.0))
+    mid = math.degrees(0.5 * math.atan2(2.0, 6.0))
+    assert math.degrees(skill.turn_neck(far).angle) == pytest.approx(mid, abs=1.0)
+    apart = DribbleState((0, 0), (0, 0), 0.0, 8000.0, (5.0, 0.0), (0, 0), (0.0, 6.0))
+    assert math.degrees(skill.turn_neck(apart).angle) == pytest.approx(0.0, abs=1.0)
+    wide = skill.turn_neck(apart, view_width=math.radians(120))    # both fit a normal view
+    assert math.degrees(wide.angle) == pytest.approx(45.0, abs=1.0)
 
 
 def test_params_validated():

@@ -48,13 +48,25 @@ class DribbleSkill(_OneStatePath, _BatchPath, _DuelOverride):
 
     # ------------------------------------------------------------------ public
 
-    def turn_neck(self, state: DribbleState) -> TurnNeck:
-        """A turn_neck that points the head between the ball and the obstacle (radians moment,
-        the neck kept within [minneckang, maxneckang])."""
+    def turn_neck(self, state: DribbleState, view_width: float = math.radians(60)) -> TurnNeck:
+        """A turn_neck (radians moment; the neck kept within [minneckang, maxneckang]) for the
+        next see, with a view cone ``view_width`` wide (narrow: 60 deg): at the obstacle while
+        the ball stays within the server's visible_distance (seen there in any direction, its
+        velocity from the kick model), else between ball and obstacle when both fit the cone
+        (5 deg inside each edge), else at the ball. Seeing the obstacle in the cone every cycle
+        gives its body direction and velocity, which the duel executor's tackle reach needs."""
         sp = self.server
-        b = np.asarray(state.ball_pos, float) - np.asarray(state.self_pos, float)
-        o = np.asarray(state.obstacle_pos, float) - np.asarray(state.self_pos, float)
-        target = math.atan2(b[1] + o[1], b[0] + o[0])
+        me = np.asarray(state.self_pos, float) + np.asarray(state.self_vel, float)
+        b = np.asarray(state.ball_pos, float) + np.asarray(state.ball_vel, float) - me
+        o = np.asarray(state.obstacle_pos, float) + np.asarray(state.obstacle_vel, float) - me
+        a_b, a_o = math.atan2(b[1], b[0]), math.atan2(o[1], o[0])
+        gap = float(wrap_angle(a_o - a_b))
+        if math.hypot(b[0], b[1]) < sp.visible_distance - 0.5:
+            target = a_o
+        elif abs(gap) <= view_width - math.radians(10):
+            target = a_b + 0.5 * gap
+        else:
+            target = a_b
         neck = float(wrap_angle(target - state.body_dir))
         neck = min(max(neck, sp.minneckang), sp.maxneckang)
         return TurnNeck(_round_dir(neck - state.neck_angle))
