@@ -28,7 +28,7 @@ from agent.skills.dribble import DribbleSkill
 from agent.trainer import find
 
 from .real_trials import (DEFENDERS, DRIBBLERS, DuelConfig, DuelResult, Duels, _frame, _Sides,
-                          _start_duel, judge_duel, tackle_touched)
+                          _start_duel, judge_duel, kick_in, tackle_touched)
 from .simulate import TIMEOUT, StartStates
 
 COLUMNS = ("bx", "by", "bvx", "bvy",
@@ -138,7 +138,8 @@ def record_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: in
                     frames[i, t] = _row(seen, sides.mu, sides.du)
                     now = _frame(seen, sides.mu, sides.du)
                     progress[i] = now.ball @ axis - x0
-                    touched[i] |= tackle_touched(before, now, sp, config.touch_accel)
+                    touched[i] |= tackle_touched(before, now, sp, config.touch_accel,
+                                                 kick_in(sides.holds[0], before))
                     verdict = judge_duel(now, d0, axis, config, sp, area)
                     before = now
                     if verdict is not None:

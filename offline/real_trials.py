@@ -53,7 +53,7 @@ from typing import NamedTuple
 import numpy as np
 
 from agent.behaviours import Brain, BrainParams
-from agent.commands import Turn
+from agent.commands import Kick, Turn
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
 from agent.player import PlayerProcess, PlayerThread, shared_int, value_property
 from agent.skills.dribble import DribbleSkill
@@ -85,13 +85,16 @@ class Frame(NamedTuple):
     ball_vel: np.ndarray | None = None      # m/cycle
     defender_body: float | None = None      # rad
     dribbler_kicked: bool = False           # the dribbler's kick marker
+    dribbler_body: float | None = None      # rad
+    time: int | None = None                 # the server's cycle
 
     @classmethod
-    def of(cls, ball, dribbler, defender) -> "Frame":
-        """From the trainer's ball and the two players' see_global entries."""
+    def of(cls, ball, dribbler, defender, time: int | None = None) -> "Frame":
+        """From the trainer's ball and the two players' see_global entries (at ``time``)."""
         return cls(np.array([ball.x, ball.y]), np.array([dribbler.x, dribbler.y]),
                    np.array([defender.x, defender.y]), "t" in defender.markers,
-                   np.array([ball.vx, ball.vy]), defender.body, "k" in dribbler.markers)
+                   np.array([ball.vx, ball.vy]), defender.body, "k" in dribbler.markers,
+                   dribbler.body, time)
 
 
 def _ball_lost(now: Frame, sp, area: float | None) -> tuple[int, int] | None:
@@ -180,15 +183,18 @@ def duel_starts(n: int = 300, seed: int = 1913, x_range=(-40.0, 40.0),
 
 
 def tackle_touched(before: Frame, now: Frame, sp=DEFAULT_SERVER_PARAMS,
-                   touch_accel: float = 0.3) -> bool:
+                   touch_accel: float = 0.3, own_kick: tuple[float, float] | None = None) -> bool:
     """Whether a tackle that began between ``before`` and ``now`` (marker off, then on)
     touched the ball. The tackle is judged on the state of ``before`` (commands are executed
     on the state the players saw): no chance outside the tackle area; inside, it touched the ball
     when the ball's unexplained acceleration ``|v_now / ball_decay - v_before|`` exceeds
     ``touch_accel`` (a successful tackle pushes at least ~1 m/cycle^2 towards the tackler's
-    front half, the ball's own noise is at most ball_rand * speed); when the dribbler kicked in
-    the same cycle the push cannot be told apart, and the tackle counts as touching when it was
-    at least 50% likely."""
+    front half, the ball's own noise is at most ball_rand * speed). When the dribbler kicked in
+    the same cycle, its kick (``own_kick``: power, direction in radians relative to its body,
+    as it sent it in that cycle) is taken off first, with ``KICK_NOISE`` more allowed for the
+    kick's noise; without it the push cannot be told apart, and the tackle counts as touching
+    when it was at least 50% likely. (A push along the kick that the ball's acceleration cap
+    swallows is missed.)"""
     if not now.tackling or before.tackling or before.defender_body is None:
         return False
     d = before.ball - before.defender
@@ -198,11 +204,31 @@ def tackle_touched(before: Frame, now: Frame, sp=DEFAULT_SERVER_PARAMS,
     p = tackle_probability(rx, ry, sp)
     if p <= 0.0:
         return False
-    if now.dribbler_kicked:
-        return p >= 0.5
     if before.ball_vel is None or now.ball_vel is None:
         return p >= 0.5
-    return float(np.hypot(*(now.ball_vel / sp.ball_decay - before.ball_vel))) > touch_accel
+    push = now.ball_vel / sp.ball_decay - before.ball_vel
+    if now.dribbler_kicked:
+        if own_kick is None or before.dribbler_body is None:
+            return p >= 0.5
+        return float(np.hypot(*(push - own_kick_accel(before, *own_kick, sp)))) > \
+            touch_accel + KICK_NOISE
+    return float(np.hypot(*push)) > touch_accel
+
+
+#: the most a kick's noise adds to its acceleration (kick_rand 0.1 x (pos + speed rates <= 2))
+KICK_NOISE = 0.2
+
+
+def own_kick_accel(before: Frame, power: float, direction: float, sp=DEFAULT_SERVER_PARAMS,
+                   pt=DEFAULT_PLAYER_TYPE) -> np.ndarray:
+    """The ball acceleration (2,), m/cycle^2, of the dribbler's kick (power, direction in
+    radians relative to its body) on the state of ``before`` (`agent.physics.kick_accel`,
+    noiseless; zero when the ball was not kickable)."""
+    from agent.physics import BallState, PlayerState, kick_accel
+    me = PlayerState.create(before.dribbler[None], np.zeros((1, 2)),
+                            np.array([before.dribbler_body]), sp=sp, ptype=pt)
+    ball = BallState.create(before.ball[None], before.ball_vel[None])
+    return np.asarray(kick_accel(me, ball, power, direction, sp, pt))[0]
 
 
 def judge_duel(now: Frame, start_defender: np.ndarray, axis: np.ndarray,
@@ -287,17 +313,25 @@ class _HoldBrain:
         self.brain = brain
         self.known = list(known)
         self._release = shared_int()
+        self._kick = shared_kick()
 
     release_time = value_property("_release")
+
+    @property
+    def last_kick(self) -> tuple[int, float, float]:
+        """(server cycle, power, direction rad) of the last kick sent (cycle -1: none)."""
+        return kick_of(self._kick)
 
     def decide(self, world):
         out = self.brain.decide(world)
         if world.time < self._release.value:
             out = [Turn(0.0)] + [c for c in out if not getattr(c, "body", False)]
+        elif isinstance(out[0], Kick):
+            self._kick[:] = (world.time, out[0].power, out[0].direction)
         return out
 
     def __getattr__(self, name):
-        if name in ("brain", "known", "_release"):     # not set yet (e.g. while unpickling)
+        if name in ("brain", "known", "_release", "_kick"):     # not set yet (e.g. unpickling)
             raise AttributeError(name)
         return getattr(self.brain, name)
 
@@ -330,9 +364,32 @@ class _RemoteHold:
 
     def __init__(self, hold: _HoldBrain, proc) -> None:
         self._release = hold._release
+        self._kick = hold._kick
         self.brain = _RemoteBrain(hold, proc)
 
     release_time = value_property("_release")
+
+    @property
+    def last_kick(self) -> tuple[int, float, float]:
+        """The shared `_HoldBrain.last_kick`."""
+        return kick_of(self._kick)
+
+
+def shared_kick():
+    """(cycle, power, direction) of a kick in shared memory, seen by a process forked later."""
+    import multiprocessing
+    return multiprocessing.get_context("fork").RawArray("d", [-1.0, 0.0, 0.0])
+
+
+def kick_of(shared) -> tuple[int, float, float]:
+    t, power, direction = shared[:]
+    return int(t), power, direction
+
+
+def kick_in(hold, before: Frame) -> tuple[float, float] | None:
+    """The dribbler's kick (power, direction) sent in the cycle of ``before``, if any."""
+    t, power, direction = hold.last_kick
+    return (power, direction) if before.time is not None and t == before.time else None
 
 
 def use_processes() -> bool:
@@ -538,7 +595,7 @@ def _start_trial(sides: _Sides, pos, vel, body, ball, ob, settle_cycles: int):
 
 
 def _frame(seen, mu, du) -> Frame:
-    return Frame.of(seen.ball, find(seen, DRIBBLERS, mu), find(seen, DEFENDERS, du))
+    return Frame.of(seen.ball, find(seen, DRIBBLERS, mu), find(seen, DEFENDERS, du), seen.time)
 
 
 def run_trials(skill: DribbleSkill, obstacles, starts: StartStates, port: int, coach_port: int,
@@ -644,7 +701,8 @@ def run_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: int, 
                 for t in range(1, config.cycles + 1):
                     now = _frame(sides.trainer.step(1), sides.mu, sides.du)
                     progress[i] = now.ball @ axis - x0
-                    touched[i] |= tackle_touched(before, now, sp, config.touch_accel)
+                    touched[i] |= tackle_touched(before, now, sp, config.touch_accel,
+                                                 kick_in(sides.holds[0], before))
                     verdict = judge_duel(now, d0, axis, config, sp, area)
                     before = now
                     if verdict is not None:

@@ -76,6 +76,36 @@ def test_tackle_touched():
     assert not tackle_touched(edge, _f((-2.0, 0), (-2.5, 0), (0, 0), True, ball_vel=(-1.5, 0), kicked=True))
 
 
+def test_tackle_touched_takes_the_dribblers_own_kick_off():
+    """With the dribbler's kick of that cycle known, its acceleration (the physics' kick on the
+    frame before) is taken off: a failed tackle beside a kick is no touch, a push on top of the
+    kick is; the kick in the frame's cycle is found in the shared record of the dribbler."""
+    from agent.params import DEFAULT_SERVER_PARAMS as SP
+    from offline.real_trials import _HoldBrain, kick_in, own_kick_accel
+    # the dribbler at (-2.2, 0) facing +x, the ball 0.7 m ahead of it, 1.5 m ahead of the tackler
+    before = _f((-1.5, 0.0), (-2.2, 0.0), (0, 0), ball_vel=(0.1, 0.0))._replace(
+        dribbler_body=0.0, time=40)
+    kick = (60.0, math.radians(80))                       # sideways, off the tackler
+    acc = own_kick_accel(before, *kick, SP)
+    assert 0.5 < np.hypot(*acc) < 2.7 and acc[1] > 0.5
+    kicked = (np.array([0.1, 0.0]) + acc) * SP.ball_decay
+    missed = _f((-1.4, 0.9), (-2.2, 0.0), (0, 0), True, ball_vel=tuple(kicked), kicked=True)
+    assert tackle_touched(before, missed)                       # unknown kick: p >= 0.5
+    assert not tackle_touched(before, missed, own_kick=kick)    # known: nothing else pushed
+    push = (np.array([0.1, 0.0]) + acc + (-1.6, 0.0)) * SP.ball_decay
+    hit = _f((-2.9, 0.9), (-2.2, 0.0), (0, 0), True, ball_vel=tuple(push), kicked=True)
+    assert tackle_touched(before, hit, own_kick=kick)
+
+    class Brain:
+        def decide(self, world):
+            return [__import__("agent.commands", fromlist=["Kick"]).Kick(*kick)]
+    hold = _HoldBrain(Brain())
+    assert kick_in(hold, before) is None
+    hold.decide(type("W", (), {"time": 40})())
+    assert kick_in(hold, before) == pytest.approx(kick)
+    assert kick_in(hold, before._replace(time=41)) is None
+
+
 def test_duel_result_strict_and_rows():
     res = DuelResult(np.array([SUCCESS, SUCCESS, LOST, TIMEOUT, LOST, LOST]),
                      np.array([0, 0, LOST_KICK, 0, LOST_OUT, LOST_OUT]),
