@@ -183,14 +183,13 @@ class DuelPlanner:
                                    for v in (ox, oy, ovx, ovy, obody))
         frozen = (np.zeros(ox.shape, np.int64) if frozen is None else
                   np.maximum(np.asarray(frozen).reshape(-1).astype(np.int64), 0))
-        speed = np.sqrt(ovx * ovx + ovy * ovy)
-        lim, cos_lim = np.full(speed.shape, prm.defender_turn), []
-        for _ in range(3):
-            cos_lim.append(np.where(lim < math.pi, np.cos(np.minimum(lim, math.pi)), -2.0))
-            lim = lim + sp.maxmoment / (1.0 + dt.inertia_moment * speed)
-            speed = speed * dt.player_decay
-        return _Defender(ox, oy, ovx, ovy, np.cos(obody), np.sin(obody),
-                         np.stack(cos_lim, axis=1), frozen)
+        B = ox.shape[0]
+        # its speed in the turn cycles 1, 2 (decaying), the turn limits before cycles 1-3
+        speed = np.sqrt(ovx * ovx + ovy * ovy)[:, None] * np.array([1.0, dt.player_decay])
+        step = sp.maxmoment / (1.0 + dt.inertia_moment * speed)                  # (B, 2)
+        lim = np.cumsum(np.concatenate([np.full((B, 1), prm.defender_turn), step], axis=1), axis=1)
+        cos_lim = np.where(lim < math.pi, np.cos(np.minimum(lim, math.pi)), -2.0)
+        return _Defender(ox, oy, ovx, ovy, np.cos(obody), np.sin(obody), cos_lim, frozen)
 
     def _at(self, d: "_Defender", t, ndim: int, rows=None) -> tuple:
         """`_cycles`' terms of defender ``d`` (its ``rows``, or all) at the cycle(s) ``t``
@@ -204,7 +203,7 @@ class DuelPlanner:
         fx = np.reshape(f, (1,) * (ndim - 1) + (-1,)) if np.ndim(t) else f
         r = lambda v: v.reshape(shape)                               # noqa: E731
         return (r(d.x) + r(d.vx) * fx, r(d.y) + r(d.vy) * fx, r(d.ux), r(d.uy),
-                [r(d.cos_lim[:, j]) for j in range(3)], r(d.frozen))
+                d.cos_lim.reshape(shape + (3,)), r(d.frozen))
 
     def _cycles(self, qx, qy, d) -> np.ndarray:
         """The defender's cycles (int, shaped like qx) to have a ball at (qx, qy) in reach,
@@ -214,7 +213,7 @@ class DuelPlanner:
         dx, dy = qx - ix, qy - iy
         dist = np.sqrt(dx * dx + dy * dy)
         c = (dx * ux + dy * uy) / np.maximum(dist, 1e-9)
-        n_turn = (c < cos_lim[0]).astype(np.int64) + (c < cos_lim[1]) + (c < cos_lim[2])
+        n_turn = (c[..., None] < cos_lim).sum(axis=-1)
         dist = dist - self.params.safety_buffer
         d_kick = dist - self.kick_area
         kick = np.where(d_kick > 0.0, n_turn, 0) + self._dash_cycles(d_kick)
