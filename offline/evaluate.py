@@ -156,16 +156,24 @@ def evaluate_duels(controllers: dict[str, DribbleSkill], n_duels: int, host: str
     return [summarise_duels(name, defender, r) for name, r in res.items()]
 
 
+#: how often the simulated duel tables play each duel (noise seeds seed, seed + 1, ...): one
+#: pass of 300 duels moves a controller's simulated rate by +-3-6 points from seed to seed
+SIM_REPEATS = 4
+
+
 def simulate_duel_rows(controllers: dict[str, DribbleSkill], n_duels: int, defender: str,
-                       seed: int) -> list[DuelRow]:
+                       seed: int, repeats: int = SIM_REPEATS) -> list[DuelRow]:
     """The same held-out duels in simulation (`offline.sim_duels`) against the defender
-    fitted to the real ``defender`` (``RolloutConfig.chaser()`` / ``.player()``)."""
-    from .real_trials import duel_starts
+    fitted to the real ``defender`` (``RolloutConfig.chaser()`` / ``.player()``), each played
+    ``repeats`` times with other noise seeds (trials = repeats x n_duels): the simulator's
+    expected rate, to hold against one real run."""
+    from .real_trials import DuelResult, duel_starts
     from .sim_duels import simulate_duels
     config = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}[defender]()
     duels = duel_starts(n_duels)
-    return [summarise_duels(name, f"{defender} (simulated)",
-                            simulate_duels(skill, duels, config, seed=seed).result)
+    return [summarise_duels(name, f"{defender} (simulated)", DuelResult.concat(
+                [simulate_duels(skill, duels, config, seed=seed + k).result
+                 for k in range(repeats)]))
             for name, skill in controllers.items()]
 
 

@@ -265,6 +265,12 @@ class DuelResult:
     def strict(self) -> np.ndarray:
         return (self.outcome == SUCCESS) & ~self.touched
 
+    @classmethod
+    def concat(cls, parts: "list[DuelResult]") -> "DuelResult":
+        """Several results as one, duels in the order given."""
+        return cls(*(np.concatenate([getattr(p, f) for p in parts])
+                     for f in ("outcome", "cause", "cycles", "progress", "touched")))
+
     def as_rollouts(self, strict: bool = False) -> RolloutResult:
         """A RolloutResult (for `offline.evaluate.summarise`); ``strict``: a touching tackle
         is a loss by tackle."""

@@ -66,3 +66,21 @@ def test_evaluate_starts_its_own_server_for_the_duels(loopback_shim, tmp_path, c
     for name in ("seed plan", "evolved library", "straight (no plan)"):
         assert f"| {name} | chaser | 2 |" in text
     assert "real rcssserver duels against the chaser" in capsys.readouterr().out
+
+
+def test_simulated_duel_tables_pool_several_noise_seeds():
+    """Each controller's simulated duels are played SIM_REPEATS times with seeds seed, seed+1,
+    ...: the trials add up, and so do the successes of the single passes."""
+    from agent.skills.dribble import DribbleSkill
+    from offline.evaluate import simulate_duel_rows
+    from offline.real_trials import DuelResult, duel_starts
+    from offline.sim_duels import simulate_duels
+    from offline.simulate import RolloutConfig
+    skill = DribbleSkill()
+    rows = simulate_duel_rows({"lib": skill}, 12, "chaser", seed=5, repeats=3)
+    assert rows[0].trials == 36 and rows[0].defender == "chaser (simulated)"
+    singles = [simulate_duels(skill, duel_starts(12), RolloutConfig.chaser(), seed=5 + k).result
+               for k in range(3)]
+    assert rows[0].successes == sum(int((r.outcome == 1).sum()) for r in singles)
+    both = DuelResult.concat(singles[:2])
+    assert len(both.outcome) == 24 and both.strict.sum() == sum(r.strict.sum() for r in singles[:2])
