@@ -8,7 +8,7 @@ from the start (cycle 0, the placed state) to the verdict: ball position and vel
 players' position, velocity and body, the defender's tackle marker and the dribbler's and the
 defender's kick markers. `DuelTraces` holds them as one padded array and saves/loads them as a
 compressed ``.npz`` (`save_traces`, `load_traces`), with the duel indices into
-`offline.real_trials.duel_starts`, the defender kind, the controller name and the DuelResult.
+`offline.real.rules.duel_starts`, the defender kind, the controller name and the DuelResult.
 
 Columns of ``frames`` (N, T+1, F), NaN after a duel's end (``length`` frames are valid):
 see `COLUMNS`.
@@ -27,8 +27,10 @@ from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
 from agent.skills.dribble import DribbleSkill
 from agent.trainer import find
 
-from .real_trials import (DEFENDERS, DRIBBLERS, DuelConfig, DuelResult, Duels, _frame, _Sides,
-                          _start_duel, judge_duel, kick_in, tackle_touched)
+from .real.players import kick_in
+from .real.rules import DuelConfig, DuelResult, Duels, judge_duel, tackle_touched
+from .real.sides import DEFENDERS, DRIBBLERS, _Sides
+from .real_trials import _frame, _start_duel
 from .simulate import TIMEOUT, StartStates
 
 COLUMNS = ("bx", "by", "bvx", "bvy",
@@ -86,13 +88,14 @@ class DuelTraces:
 
 def skill_hash() -> str:
     """A short hash of the dribble skill's source (the modules of the packages
-    agent/skills/dribble/ and agent/physics/, duel.py) and the shipped library: recorded with
-    the traces, so that a comparison can say when the controller changed since."""
+    agent/skills/dribble/, agent/skills/duel/ and agent/physics/) and the shipped library:
+    recorded with the traces, so that a comparison can say when the controller changed since."""
     root = Path(__file__).resolve().parents[1]
     h = hashlib.sha256()
     dribble = sorted(str(f.relative_to(root)) for f in (root / "agent/skills/dribble").glob("*.py"))
+    duel = sorted(str(f.relative_to(root)) for f in (root / "agent/skills/duel").glob("*.py"))
     physics = sorted(str(f.relative_to(root)) for f in (root / "agent/physics").glob("*.py"))
-    for p in (*dribble, "agent/skills/duel.py", *physics,
+    for p in (*dribble, *duel, *physics,
               "plans/data/library.yaml", "plans/data/seed.yaml"):
         f = root / p
         if f.is_file():
@@ -226,7 +229,7 @@ def main(argv=None) -> int:
     import tempfile
     import time
     from offline.rcss.server import running_real_server
-    from .real_trials import duel_starts
+    from .real.rules import duel_starts
     ap = argparse.ArgumentParser(prog="python -m offline.duel_traces",
                                  description="record real-server duels cycle by cycle")
     ap.add_argument("--defender", default="chaser", choices=("chaser", "player", "helios"))

@@ -1,0 +1,178 @@
+"""Dribble courses (`agent.skills.duel`): every kick-then-run and no-kick run of B states by
+direction and dash count, checked cycle by cycle against the defender's reach, with the plan's
+cost; and a course's first command. Field frame, metres, m/cycle, radians."""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, NamedTuple
+
+import numpy as np
+
+from agent.physics import KIND_DASH, KIND_KICK
+
+if TYPE_CHECKING:
+    from agent.skills.duel.reach import _Defender
+
+
+class Courses(NamedTuple):
+    """Every course of B states by direction (D) and dash count (N): running direction theta
+    (B, D) (field frame), whether the direction's courses kick first (D,); length T (cycles),
+    the kick's power and ball acceleration (x, y) (kicks only), whether it can be played (kick
+    within limits, no collision, ball inside the field), the defender's slack (its cycles to
+    the ball less t, the least over the course's cycles) and the plan cost, (B, D, N).
+    `DuelPlanner.first_command` turns one into a command."""
+
+    theta: np.ndarray
+    kick: np.ndarray
+    cycles: np.ndarray
+    power: np.ndarray
+    ax: np.ndarray
+    ay: np.ndarray
+    valid: np.ndarray
+    slack: np.ndarray
+    cost: np.ndarray
+
+
+def _wrap(a):
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def _evenly(n: int) -> np.ndarray:
+    """n directions (radians) evenly spaced around the circle from 0, wrapped."""
+    return _wrap(np.arange(n) * (2.0 * math.pi / n))
+
+
+class _CourseGeneration:
+    """`DuelPlanner`'s course methods (mixed in; they use its tables and `_DefenderReach`)."""
+
+    def _turn_limits(self, speed) -> list:
+        """The turn the dribbler at ``speed`` (B, 1) completes within 1, 2, ... max_turns + 1
+        cycles (radians, (B, 1) each; its speed decays while it turns)."""
+        sp, pt = self.sp, self.pt
+        out, total = [], 0.0
+        for _ in range(self.params.max_turns + 1):
+            total = total + sp.maxmoment / (1.0 + pt.inertia_moment * speed)
+            out.append(total)
+            speed = speed * pt.player_decay
+        return out
+
+    def _turn_cycles(self, offsets: np.ndarray, limits: list) -> np.ndarray:
+        """Turn cycles (B, D) to face body + ``offsets`` (D,), given `_turn_limits`: one
+        more than max_turns when beyond them (a degree of error is left to the dash)."""
+        left = np.abs(offsets)[None, :] - math.radians(1.0)
+        n = np.zeros((limits[0].shape[0], len(offsets)), dtype=np.int64) + (left > 0.0)
+        for lim in limits:
+            n += left > lim
+        return n
+
+    def courses(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
+                kick_rate, body_goal, ball_goal, accel_frac,
+                defender: "_Defender | None" = None) -> Courses:
+        """Every course of B states (each argument (B,); ``kick_rate`` 0 where the ball is
+        not kickable, which rules out the kicks), with the defender's slack and plan cost
+        (``defender``: `_defender` of the same states, when already made)."""
+        sp, pt, prm = self.sp, self.pt, self.params
+        if defender is None:
+            defender = self._defender(ox, oy, ovx, ovy, obody)
+        col = (slice(None), None)
+        x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody, rate, \
+            body_goal, ball_goal, accel_frac = (np.asarray(a, float)[col] for a in (
+                x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
+                kick_rate, body_goal, ball_goal, accel_frac))
+        B, N = x.shape[0], len(self.dashes)
+        speed = np.sqrt(vx * vx + vy * vy)
+        # directions (B, D) of both families and where their dashes begin
+        k_turn = self._turn_cycles(self.kick_offsets, self._turn_limits(speed * pt.player_decay))
+        offs = np.concatenate([self.kick_offsets, self.side])
+        Dk, Ds = len(self.kick_offsets), len(self.side)
+        ok = np.concatenate([k_turn <= prm.max_turns, np.ones((B, Ds), bool)], axis=1)
+        begin = np.concatenate([1 + np.minimum(k_turn, prm.max_turns),
+                                np.zeros((B, Ds), np.int64)], axis=1)
+        rate_d = np.concatenate([np.ones(Dk), self.side_rate])
+        theta = body + offs[None, :]                                         # (B, D)
+        D = theta.shape[1]
+        # where each course ends (B, D, N)
+        eff_d = rate_d[None, :] * effort                                     # (B, D)
+        ct, st = np.cos(theta), np.sin(theta)
+        Tc = self.lengths[begin]
+        runT = self.run_end[begin] * eff_d[..., None]
+        drift = self.self_sum[Tc - 1]
+        pTx = x[..., None] + vx[..., None] * drift + ct[..., None] * runT
+        pTy = y[..., None] + vy[..., None] * drift + st[..., None] * runT
+        g = self.ball_sum[Tc - 1]
+        # kicks: the trap point off the body at the plan's ball direction, the kick to it
+        kick = np.zeros(D, bool)
+        kick[:Dk] = True
+        ga = theta[..., :Dk, None] + ball_goal[..., None]
+        tx = pTx.copy()
+        ty = pTy.copy()
+        tx[:, :Dk] += prm.trap_distance * np.cos(ga)
+        ty[:, :Dk] += prm.trap_distance * np.sin(ga)
+        v1x = np.where(kick[:, None], (tx - bx[..., None]) / g, bvx[..., None])
+        v1y = np.where(kick[:, None], (ty - by[..., None]) / g, bvy[..., None])
+        ax_, ay_ = v1x - bvx[..., None], v1y - bvy[..., None]
+        acc = np.sqrt(ax_ * ax_ + ay_ * ay_)
+        power = acc / np.maximum(rate[..., None], 1e-9)
+        kick_ok = ((power <= sp.maxpower) & (acc <= sp.ball_accel_max) &
+                   (v1x * v1x + v1y * v1y <= sp.ball_speed_max ** 2))
+        # no kick: the ball's own path, met within the kickable area at T
+        qTx, qTy = bx[..., None] + v1x * g, by[..., None] + v1y * g
+        near = (qTx - pTx) ** 2 + (qTy - pTy) ** 2 <= (
+            pt.player_size + pt.kickable_margin + sp.ball_size - prm.control_margin) ** 2
+        valid = ok[..., None] & np.where(kick[:, None], kick_ok, near)
+        tx = np.where(kick[:, None], tx, qTx)
+        ty = np.where(kick[:, None], ty, qTy)
+        hx, hy = sp.pitch_half_length - 1.0, sp.pitch_half_width - 1.0
+        valid &= (np.abs(tx) <= hx) & (np.abs(ty) <= hy)
+        # the plan's cost before the defender's margin (B, D, N)
+        derr = _wrap(theta - body_goal) / prm.dir_tolerance
+        cspeed = np.sqrt((tx - x[..., None]) ** 2 + (ty - y[..., None]) ** 2) / Tc
+        vmax = float(pt.player_speed_max)
+        gx, gy = np.cos(body_goal)[..., None], np.sin(body_goal)[..., None]
+        progress = (tx - bx[..., None]) * gx + (ty - by[..., None]) * gy
+        cost = ((derr * derr)[..., None] +
+                prm.w_speed * ((cspeed - accel_frac[..., None] * vmax) / vmax) ** 2 -
+                prm.w_progress * progress)
+        # cycle by cycle (M, T), only for each state's ``candidates`` cheapest valid courses
+        # (the rest are dropped): the dribbler's run, the ball's path, no collision on the
+        # way, the defender's slack
+        K = D * N
+        flat_cost = np.where(valid, cost, np.inf).reshape(B, K)
+        if prm.candidates < K:
+            top = np.argpartition(flat_cost, prm.candidates - 1, axis=1)[:, :prm.candidates]
+            keep = np.zeros((B, K), bool)
+            keep[np.arange(B)[:, None], top] = True
+            valid &= keep.reshape(B, D, N)
+        slack = np.full((B, D, N), -99, dtype=np.int64)
+        m = np.flatnonzero(valid)
+        if m.size:
+            b, d = m // K, (m // N) % D
+            n = m % N
+            run = self.run[begin[b, d], n] * eff_d[b, d][:, None]           # (M, T)
+            px = (x[b] + vx[b] * self.self_sum) + ct[b, d][:, None] * run
+            py = (y[b] + vy[b] * self.self_sum) + st[b, d][:, None] * run
+            w1x, w1y = v1x.reshape(-1)[m][:, None], v1y.reshape(-1)[m][:, None]
+            qx = bx[b] + w1x * self.ball_sum
+            qy = by[b] + w1y * self.ball_sum
+            T_m = Tc.reshape(-1)[m][:, None]
+            gap2 = (qx - px) ** 2 + (qy - py) ** 2
+            hit = ((self.t < T_m) & (gap2 < (pt.player_size + sp.ball_size + 0.05) ** 2)).any(axis=1)
+            t_int = np.arange(1, self.t_max + 1)
+            dcyc = self._cycles(qx, qy, self._at(defender, t_int, 2, rows=b))
+            sl = np.where(self.t <= T_m, dcyc - t_int, 99).min(axis=1)
+            slack.reshape(-1)[m] = np.where(hit, -99, sl)
+            valid.reshape(-1)[m] = ~hit
+        short = np.maximum(prm.margin_goal - slack, 0)
+        cost = cost + prm.w_margin * short * short
+        return Courses(theta, kick, Tc, power, ax_, ay_, valid, slack, cost)
+
+    def first_command(self, c: Courses, body, rows, d, n) -> tuple:
+        """The first command (kind, arg1, arg2 as in `agent.physics`) of the courses
+        (rows, d, n) of ``c``, ``body`` (rows,) the dribblers' body directions: the kick, or
+        the full dash along the body or to its side."""
+        k = c.kick[d]
+        kind = np.where(k, KIND_KICK, KIND_DASH)
+        a1 = np.where(k, np.minimum(c.power[rows, d, n], self.sp.maxpower), self.sp.maxpower)
+        a2 = _wrap(np.where(k, np.arctan2(c.ay[rows, d, n], c.ax[rows, d, n]),
+                            c.theta[rows, d]) - body)
+        return kind, a1, a2

@@ -1,0 +1,40 @@
+"""The duel executor's knobs (`DuelParams`): metres, cycles, radians."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class DuelParams:
+    """The duel executor's knobs (metres, cycles, radians)."""
+
+    enabled: bool = True
+    threat_cycles: int = 14        # duel mode while the defender can reach the ball within this
+    directions: int = 16           # kick courses' directions, evenly spaced around the body
+    dash_counts: tuple[int, ...] = (1, 2, 3, 5, 8)
+    side_dashes: tuple[float, ...] = (0.0, -45.0, 45.0, -90.0, 90.0)   # deg, no-kick dashes
+    max_turns: int = 2             # courses needing more turn cycles are not generated
+    trap_distance: float = 0.55    # m ahead of the body where a kick course meets the ball
+    control_margin: float = 0.15   # m inside the kickable area where a no-kick course ends
+    defender_reach: float | None = None   # m; None: the tackle's p >= 0.5 distance
+    defender_turn: float = math.radians(25)   # the defender turns first beyond this angle
+    safety_buffer: float = 0.3     # m taken off the defender's distance (noise, its view)
+    min_margin: int = 1            # safe: the defender needs at least t + min_margin cycles
+    dir_tolerance: float = math.radians(30)
+    w_speed: float = 0.5
+    w_margin: float = 0.5          # per (cycle short of margin_goal)^2
+    margin_goal: int = 4           # the defender's slack a course should leave (cycles)
+    w_progress: float = 2.0        # per metre the ball advances along the plan's direction
+    candidates: int = 24           # the cheapest valid courses of a state checked cycle by cycle
+    hold_directions: int = 12
+    hold_distance: float = 0.65    # m from the body centre where a hold kick leaves the ball
+    hold_closing: float = 0.05     # m/cycle: hold only while the defender closes in this fast
+
+    def __post_init__(self) -> None:
+        if min(self.directions, self.hold_directions) < 1:
+            raise ValueError("DuelParams.directions and hold_directions must be at least 1")
+        if not self.dash_counts or min(self.dash_counts) < 1:
+            raise ValueError("DuelParams.dash_counts must list dash counts >= 1")
+        if self.threat_cycles < 1 or self.max_turns < 0:
+            raise ValueError("DuelParams.threat_cycles must be >= 1 and max_turns >= 0")

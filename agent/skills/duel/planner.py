@@ -1,0 +1,98 @@
+"""`DuelPlanner`: the duel executor's tables for one player type and server, and its choice
+among courses and holds (`choose`)."""
+from __future__ import annotations
+
+import numpy as np
+
+from agent import physics
+from agent.params import PlayerType, ServerParams
+from agent.physics import KIND_KICK
+from agent.skills.duel.courses import _CourseGeneration, _evenly
+from agent.skills.duel.hold import _Holds
+from agent.skills.duel.params import DuelParams
+from agent.skills.duel.reach import _Defender, _DefenderReach
+from agent.skills.intercept import reach_table
+
+
+class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds):
+    """Course generation and the defender's reach for one player type and server (the
+    tables that do not depend on the state are computed here, once)."""
+
+    def __init__(self, params: DuelParams, sp: ServerParams, pt: PlayerType,
+                 defender: PlayerType | None = None) -> None:
+        prm, dt = params, (defender or pt)
+        self.params, self.sp, self.pt, self.dt = params, sp, pt, dt
+        self.dashes = np.asarray(sorted(set(prm.dash_counts)))               # (N,)
+        self.t_max = 1 + prm.max_turns + int(self.dashes.max())
+        self.horizon = max(self.t_max, prm.threat_cycles) + 2
+        t = np.arange(1, self.t_max + 1)
+        self.t = t.astype(float)                                             # (T,)
+        self.ball_sum = (1.0 - sp.ball_decay ** self.t) / (1.0 - sp.ball_decay)
+        self.self_sum = (1.0 - pt.player_decay ** self.t) / (1.0 - pt.player_decay)
+        th = np.arange(self.horizon + 1, dtype=float)
+        self.def_sum = (1.0 - dt.player_decay ** th) / (1.0 - dt.player_decay)
+        self.def_reach = reach_table(dt, self.horizon + 2, sp=sp)
+        # cycles to cover each whole centimetre up to the table's end (a distance d is
+        # rounded down to the cm below, so the cycles never fall short by more than 1 cm)
+        grid = np.arange(int(self.def_reach[-1] * 100.0) + 1) / 100.0
+        self.dash_table = np.searchsorted(self.def_reach, grid)
+        reach = (sp.tackle_dist * 0.5 ** (1.0 / sp.tackle_exponent)
+                 if prm.defender_reach is None else prm.defender_reach)
+        self.reach = float(reach)
+        self.kick_area = float(dt.player_size + dt.kickable_margin + sp.ball_size)
+        # the dribbler's run along theta from the first dash cycle ``begin`` (rows) for each
+        # dash count (columns), cycle by cycle: (begins, N, T), and the course lengths
+        self_reach = reach_table(pt, self.t_max, sp=sp)
+        begins = np.arange(prm.max_turns + 2)[:, None, None]
+        k = np.clip(t[None, None, :] - begins, 0, self.dashes[None, :, None])
+        self.run = self_reach[k]
+        self.lengths = np.minimum(begins[..., 0] + self.dashes[None, :], self.t_max)  # (begins, N)
+        self.run_end = np.take_along_axis(self.run, (self.lengths - 1)[..., None], axis=-1)[..., 0]
+        # directions: kicks all around; no kick: side dashes, then turns first
+        self.kick_offsets = _evenly(prm.directions)
+        self.side = np.radians(np.asarray(prm.side_dashes, float))
+        self.side_rate = physics._dash_dir_rate(self.side, sp, np)
+        self.hold_dirs = _evenly(prm.hold_directions)
+
+    # ------------------------------------------------------------------ defender
+
+    def choose(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
+               kick_rate, body_goal, ball_goal, accel_frac,
+               defender: "_Defender | None" = None) -> tuple:
+        """For B states (each argument (B,)): the first command (kind, arg1, arg2) of the
+        chosen course or hold, whether there was any course or hold to choose (a ball out of
+        reach has only the no-kick courses that meet it), whether it is safe, its T and slack
+        (cycles), each (B,). ``kick_rate`` 0 (the ball not kickable) rules out the kicks."""
+        if defender is None:
+            defender = self._defender(ox, oy, ovx, ovy, obody)
+        c = self.courses(x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy,
+                         obody, kick_rate, body_goal, ball_goal, accel_frac, defender)
+        B, D, N = c.cost.shape
+        rows = np.arange(B)
+        valid, slack, cost = (a.reshape(B, D * N) for a in (c.valid, c.slack, c.cost))
+        safe = valid & (slack >= self.params.min_margin)
+        best = np.where(safe, cost, np.inf).argmin(axis=1)
+        has_safe = safe[rows, best]
+        # no safe course: the valid course of most slack (among equal slack the plan's
+        # choice: 1e-3 keeps the slack first), unless a hold keeps the ball
+        fb = np.where(valid, slack - 1e-3 * np.minimum(cost, 100.0), -np.inf)
+        pick = np.where(has_safe, best, fb.argmax(axis=1))
+        d, n = pick // N, pick % N
+        kind, a1, a2 = self.first_command(c, np.asarray(body, float), rows, d, n)
+        cycles, slack = c.cycles[rows, d, n], slack[rows, pick]
+        usable = has_safe | np.isfinite(fb[rows, pick])
+        # a hold waits for the defender: only while it closes in on the ball (else the
+        # course of most slack goes on: a hold against a defender that waits never ends)
+        dx, dy = np.asarray(bx, float) - defender.x, np.asarray(by, float) - defender.y
+        closing = (defender.vx * dx + defender.vy * dy) > \
+            self.params.hold_closing * np.sqrt(dx * dx + dy * dy)
+        h = np.flatnonzero(~has_safe & closing)
+        if h.size:
+            col = lambda v: np.asarray(v, float)[h, None]           # noqa: E731
+            power, direction, ok, h_slack = self._hold(
+                *map(col, (x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)),
+                defender.take(h))
+            h = h[ok]
+            kind[h], a1[h], a2[h] = KIND_KICK, power[ok], direction[ok]
+            cycles[h], slack[h], usable[h] = 1, h_slack[ok], True
+        return kind, a1, a2, usable, has_safe, cycles, slack
