@@ -19,8 +19,9 @@ ports, synch mode, coach on, fullstate for the defenders; stopped when done; ski
 line when there is none; ``--no-real`` skips it), or with ``--real-server HOST:PORT:COACH_PORT``
 a running one (started with ``server::coach=true``, synch mode advised,
 ``server::fullstate_r=true`` for the chaser), placed and watched through its trainer port
-(`offline.real_trials.duel_starts` / `run_duels`: ``--real-starts`` held-out duels), against each
-``--defender`` (``chaser``, ``player``, ``helios``; several at once): one table per defender,
+(`offline.real.rules.duel_starts` / `offline.real_trials.run_duels`: ``--real-starts``
+held-out duels), against each ``--defender`` (``chaser``, ``player``, ``helios``; several at
+once): one table per defender,
 ``real_results_<defender>.md`` / ``.csv``, with the success and the strict success rate (a
 defender tackle that touched the ball also loses) and their 95% Wilson intervals.
 """
@@ -114,7 +115,7 @@ def evaluate_real(controllers: dict[str, DribbleSkill], obstacles, n_starts: int
 
 @dataclass
 class DuelRow:
-    """One controller's duels against one defender (`offline.real_trials.DuelResult`)."""
+    """One controller's duels against one defender (`offline.real.rules.DuelResult`)."""
 
     name: str
     defender: str
@@ -151,7 +152,8 @@ def summarise_duels(name: str, defender: str, res) -> DuelRow:
 def evaluate_duels(controllers: dict[str, DribbleSkill], n_duels: int, host: str, port: int,
                    coach_port: int, defender: str = "chaser") -> list[DuelRow]:
     """Every controller on the same held-out duels against ``defender`` on a running server."""
-    from .real_trials import duel_starts, run_duel_set
+    from .real.rules import duel_starts
+    from .real_trials import run_duel_set
     res = run_duel_set(controllers, duel_starts(n_duels), port, coach_port, host, defender)
     return [summarise_duels(name, defender, r) for name, r in res.items()]
 
@@ -167,7 +169,7 @@ def simulate_duel_rows(controllers: dict[str, DribbleSkill], n_duels: int, defen
     fitted to the real ``defender`` (``RolloutConfig.chaser()`` / ``.player()``), each played
     ``repeats`` times with other noise seeds (trials = repeats x n_duels): the simulator's
     expected rate, to hold against one real run."""
-    from .real_trials import DuelResult, duel_starts
+    from .real.rules import DuelResult, duel_starts
     from .sim_duels import simulate_duels
     config = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}[defender]()
     duels = duel_starts(n_duels)
@@ -256,7 +258,7 @@ def _real_tables(tables: dict, controllers: dict[str, DribbleSkill], args, real,
     """Play the duel set on the server ``real`` (host, port, coach port) against each
     defender of ``args.defender``, adding a table each to ``tables``; True after an error
     (printed, naming the defender and the server)."""
-    from .real_trials import HeliosUnavailable
+    from .real.sides import HeliosUnavailable
     for defender in dict.fromkeys(args.defender):
         try:
             tables[f"real_results_{defender}"] = evaluate_duels(controllers, args.real_starts,

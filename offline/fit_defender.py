@@ -44,7 +44,7 @@ from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
 from agent.physics import KIND_DASH, KIND_TURN, BallState, PlayerState, normalize_angle
 
 from .duel_traces import COL, DuelTraces, concat_traces, controllers_by_name, load_traces
-from .real_trials import Duels
+from .real.rules import Duels
 from .sim_defender import move_command
 from .sim_duels import simulate_duels
 from .simulate import LOST, SUCCESS, TIMEOUT, RolloutConfig, StartStates

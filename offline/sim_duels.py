@@ -1,12 +1,12 @@
 """The duel set of issue 13 in the simulator, under the real trials' rules.
 
-`simulate_duels(skill, duels, config)` plays every duel of an `offline.real_trials.Duels` set
+`simulate_duels(skill, duels, config)` plays every duel of an `offline.real.rules.Duels` set
 (each with its own obstacle) in one batch on `agent.physics`, the dribbler driven as our full
 player drives it (`brain_commands`: the skill's ``decide_batch`` with the ball kickable, a shot
 near the goal, an intercept without the ball; on the exact state, the defender's body included), the defender
 by `offline.sim_defender` with the RolloutConfig's defender parameters (see the presets
 `offline.simulate.RolloutConfig.chaser` and ``.player``), and judges them as
-`offline.real_trials.run_duel_set` does (`offline.real_trials.DuelConfig`):
+`offline.real_trials.run_duel_set` does (`offline.real.rules.DuelConfig`):
 
 - start: the defender standing at the obstacle facing the dribbler, the dribbler standing with
   the ball at its feet (`offline.simulate.start_arrays`), both rested;
@@ -39,7 +39,7 @@ from agent.skills.dribble import DribbleBatch, DribbleSkill
 from agent.skills.intercept import go_to, intercept
 
 from .duel_traces import COL, COLUMNS
-from .real_trials import DUEL_BRAIN, DuelConfig, DuelResult, Duels
+from .real.rules import DUEL_BRAIN, DuelConfig, DuelResult, Duels
 from .sim_defender import believed_ball, move_command, tackle_decision, view_ages
 from .simulate import (LOST, LOST_KICK, LOST_OUT, SUCCESS, TIMEOUT, RolloutConfig, StartStates,
                        start_arrays)
@@ -89,7 +89,7 @@ def _row(me: PlayerState, de: PlayerState, ball: BallState, tackling, kicked) ->
 def judge_arrays(ball_pos, dribbler_pos, defender_pos, start_defender, axis,
                  duel: DuelConfig = DuelConfig(), sp: ServerParams = DEFAULT_SERVER_PARAMS,
                  area: float | None = None):
-    """`offline.real_trials.judge_duel` on arrays (B, 2): (out, kick, won), (B,) bool each;
+    """`offline.real.rules.judge_duel` on arrays (B, 2): (out, kick, won), (B,) bool each;
     the verdict is LOST_OUT where out, else LOST_KICK where kick, else SUCCESS where won."""
     if area is None:
         from agent.params import DEFAULT_PLAYER_TYPE as _pt
@@ -306,7 +306,7 @@ class DuelRolloutFitness:
     """A cell's rollout fitness in duel mode: genomes (P, n, 3) -> (P,) by `duel_score` over
     duels against the obstacle at ``obstacle_xy`` with the real duel set's rules and a fitted
     defender (``config``: `RolloutConfig.chaser()` or ``.player()``). ``starts``: plan-frame
-    duel starts, by default 16 drawn as `offline.real_trials.duel_starts` draws them but from
+    duel starts, by default 16 drawn as `offline.real.rules.duel_starts` draws them but from
     the training seed (never the held-out set's). ``seed``: the noise (the same for every plan
     of a call)."""
 
@@ -315,7 +315,7 @@ class DuelRolloutFitness:
                  duel: DuelConfig = DuelConfig()) -> None:
         from plans import PlanLibrary, TrajectoryPlan
         from agent.skills.dribble import DribbleParams
-        from .real_trials import duel_starts
+        from .real.rules import duel_starts
         from .simulate import TRAINING_STARTS_SEED
         nodes = np.asarray(nodes, float)
         dummy = TrajectoryPlan(nodes, np.ones(len(nodes)), np.zeros(len(nodes)), np.zeros(len(nodes)))

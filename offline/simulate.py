@@ -381,7 +381,7 @@ def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles:
     held-out duel set's but from the training seed (``starts`` and ``cycles`` then unused:
     the duel rules' 100 cycles); None (the default): the rollouts above."""
     if defender is not None:
-        from .real_trials import duel_starts
+        from .real.rules import duel_starts
         from .sim_duels import DuelRolloutFitness
         presets = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}
         if defender not in presets:

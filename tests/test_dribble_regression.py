@@ -1,6 +1,6 @@
 """A regression test of the dribble on the real server: held-out duels against the chaser.
 
-The bar comes from measured rates (real rcssserver 19.0.0, the duel set of `offline.real_trials`,
+The bar comes from measured rates (real rcssserver 19.0.0, the duel set of `offline.real.rules`,
 2026-12-17): the shipped skill won 24.5-30.0% of duels 0-199 against the chaser in five runs
 (each interval about +-6 points), the kick-and-run controller (the no-plan baseline with the plan
 executor alone: kick ahead, run after it) 0-1% of 300. Here 80 other duels of the set (220-299,
@@ -17,8 +17,9 @@ import pytest
 from agent.skills.dribble import DribbleSkill
 from agent.skills.duel import DuelParams
 from offline.evaluate import straight_skill
-from offline.real_trials import SUCCESS, Duels, duel_starts, run_duel_set
-from offline.simulate import StartStates
+from offline.real.rules import Duels, duel_starts
+from offline.real_trials import run_duel_set
+from offline.simulate import SUCCESS, StartStates
 
 pytest.register_assert_rewrite("realserver")
 pytest_plugins = ["realserver"]

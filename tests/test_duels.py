@@ -1,4 +1,4 @@
-"""The duel trial set of issue 13 (offline.real_trials.duel_starts / run_duels / judge_duel /
+"""The duel trial set of issue 13 (offline.real.rules.duel_starts / offline.real_trials.run_duels / judge_duel /
 tackle_touched) and its tables in offline.evaluate; real-server runs skip without a server."""
 from __future__ import annotations
 
@@ -10,9 +10,10 @@ import pytest
 pytest.register_assert_rewrite("realserver")
 
 from offline.evaluate import duel_markdown, main, summarise_duels  # noqa: E402
-from offline.real_trials import (DuelConfig, DuelResult, Frame, HeliosUnavailable,  # noqa: E402
-                                 duel_starts, helios_bin, judge_duel, run_duel_set, run_duels,
-                                 tackle_touched)
+from offline.real.rules import (DuelConfig, DuelResult, Frame, duel_starts, judge_duel,  # noqa: E402
+                                tackle_touched)
+from offline.real.sides import HeliosUnavailable, helios_bin  # noqa: E402
+from offline.real_trials import run_duel_set, run_duels  # noqa: E402
 from offline.simulate import LOST, LOST_KICK, LOST_OUT, LOST_TACKLE, SUCCESS, TIMEOUT, start_arrays  # noqa: E402
 
 pytest_plugins = ["realserver"]
@@ -81,7 +82,8 @@ def test_tackle_touched_takes_the_dribblers_own_kick_off():
     frame before) is taken off: a failed tackle beside a kick is no touch, a push on top of the
     kick is; the kick in the frame's cycle is found in the shared record of the dribbler."""
     from agent.params import DEFAULT_SERVER_PARAMS as SP
-    from offline.real_trials import _HoldBrain, kick_in, own_kick_accel
+    from offline.real.players import _HoldBrain, kick_in
+    from offline.real.rules import own_kick_accel
     # the dribbler at (-2.2, 0) facing +x, the ball 0.7 m ahead of it, 1.5 m ahead of the tackler
     before = _f((-1.5, 0.0), (-2.2, 0.0), (0, 0), ball_vel=(0.1, 0.0))._replace(
         dribbler_body=0.0, time=40)

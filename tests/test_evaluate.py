@@ -73,7 +73,7 @@ def test_simulated_duel_tables_pool_several_noise_seeds():
     ...: the trials add up, and so do the successes of the single passes."""
     from agent.skills.dribble import DribbleSkill
     from offline.evaluate import simulate_duel_rows
-    from offline.real_trials import DuelResult, duel_starts
+    from offline.real.rules import DuelResult, duel_starts
     from offline.sim_duels import simulate_duels
     from offline.simulate import RolloutConfig
     skill = DribbleSkill()

@@ -59,7 +59,7 @@ KICKABLE = 1.085   # the default type's kickable area (m)
 def _duel(port_server, y0: float) -> tuple[int, bool]:
     """Dribbler 12 m before a chasing, tackling mock defender: cycles it keeps the ball (until
     the defender has it within its kickable area, it leaves the field, or the dribbler falls
-    behind the defender to it by more than 2 m: the duel set's rules, `offline.real_trials`) and
+    behind the defender to it by more than 2 m: the duel set's rules, `offline.real.rules`) and
     whether it gets 2 m past the defender with the ball within 2 m of it."""
     m = port_server
     m.add_defender("r", 0.0, 0.0, body=math.pi, tackle=True)

@@ -48,7 +48,7 @@ def test_trials_on_the_real_server(real_server):
 
 def _frame(ball, dribbler, defender, tackling=False):
     import numpy as np
-    from offline.real_trials import Frame
+    from offline.real.rules import Frame
     return Frame(np.array(ball, float), np.array(dribbler, float), np.array(defender, float),
                  tackling)
 
@@ -56,7 +56,7 @@ def _frame(ball, dribbler, defender, tackling=False):
 def test_judge_rules():
     """The per-cycle verdict of a real-server trial, on hand-made frames (axis +x)."""
     import numpy as np
-    from offline.real_trials import judge
+    from offline.real.rules import judge
     from offline.simulate import LOST_KICK, LOST_OUT, LOST_TACKLE
     axis, cfg = np.array([1.0, 0.0]), RolloutConfig()
     quiet = _frame((0.0, 0.0), (-0.5, 0.0), (5.0, 0.0))
@@ -191,15 +191,17 @@ def test_skill_swaps_reach_the_player_process():
     """``sides.holds[0].brain.skill = skill`` (how a duel set swaps controllers) reaches the
     dribbler's process: a skill it inherited by index, another one pickled; the hold's
     release time is shared memory."""
-    from offline import real_trials as rt
+    from agent.behaviours import BrainParams
+    from agent.player import PlayerProcess
+    from offline.real.sides import _Sides
     from tests.mock import MockServer
     a, b, c = DribbleSkill(), DribbleSkill(), DribbleSkill()
     a.tag, b.tag, c.tag = "a", "b", "c"
     with MockServer() as m:
-        sides = rt._Sides(a, m.player_port, m.trainer_port, "127.0.0.1", "player",
-                          rt.BrainParams(), skills=[a, b], processes=True)
+        sides = _Sides(a, m.player_port, m.trainer_port, "127.0.0.1", "player",
+                       BrainParams(), skills=[a, b], processes=True)
         try:
-            assert isinstance(sides.me, rt.PlayerProcess)
+            assert isinstance(sides.me, PlayerProcess)
             assert sides.me.apply(_skill_tag) == "a"
             sides.holds[0].brain.skill = b
             assert sides.me.apply(_skill_tag) == "b"
@@ -218,11 +220,11 @@ def _release(brain):
 
 def test_trials_in_threads_on_request(monkeypatch):
     """``RCSS_TRIAL_THREADS=1``: our trial players are threads of this process, as before."""
-    from offline import real_trials as rt
+    from offline.real.players import use_processes
     from tests.mock import MockServer
     made = _recorded_processes(monkeypatch)
     monkeypatch.setenv("RCSS_TRIAL_THREADS", "1")
-    assert not rt.use_processes()
+    assert not use_processes()
     with MockServer() as m:
         res = run_trials(DribbleSkill(), [(0.0, 0.0)], held_out_starts(2), m.player_port,
                          m.trainer_port, config=RolloutConfig(cycles=20))

@@ -13,10 +13,10 @@ from agent.physics import KIND_DASH, KIND_TURN, BallState
 from agent.skills.dribble import DribbleSkill
 from offline import fit_defender as fd
 from offline.duel_traces import COL, COLUMNS, load_traces, save_traces
-from offline.real_trials import LOST, LOST_KICK, LOST_OUT, SUCCESS, DuelConfig, Duels, Frame, judge_duel
+from offline.real.rules import DuelConfig, Duels, Frame, judge_duel
 from offline.sim_defender import chaser_go, view_ages
 from offline.sim_duels import duel_arrays, judge_arrays, simulate_duels
-from offline.simulate import RolloutConfig, StartStates, start_arrays
+from offline.simulate import LOST, LOST_KICK, LOST_OUT, SUCCESS, RolloutConfig, StartStates, start_arrays
 
 SAMPLE = Path(__file__).parent / "data" / "duel_traces_sample.npz"
 SP, PT = DEFAULT_SERVER_PARAMS, DEFAULT_PLAYER_TYPE
@@ -68,7 +68,7 @@ def test_judge_arrays_is_judge_duel():
 
 
 def test_duel_arrays_place_as_the_real_trials():
-    from offline.real_trials import duel_starts
+    from offline.real.rules import duel_starts
     d = duel_starts(10)
     pos, vel, body, ball, axis, to_me = duel_arrays(d)
     for i in range(10):
@@ -101,7 +101,7 @@ def test_a_chaser_tackle_touches_pushes_and_freezes():
 
 
 def test_strict_needs_no_touch_and_rules_end_duels():
-    from offline.real_trials import duel_starts
+    from offline.real.rules import duel_starts
     d = duel_starts(24)
     sim = simulate_duels(DribbleSkill(), d, RolloutConfig.chaser(), seed=3, record=True)
     r = sim.result
@@ -121,7 +121,7 @@ def test_strict_needs_no_touch_and_rules_end_duels():
 
 
 def test_no_noise_is_deterministic():
-    from offline.real_trials import duel_starts
+    from offline.real.rules import duel_starts
     d = duel_starts(6)
     a = simulate_duels(DribbleSkill(), d, RolloutConfig.player()).result
     b = simulate_duels(DribbleSkill(), d, RolloutConfig.player()).result

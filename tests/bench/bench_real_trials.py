@@ -23,7 +23,7 @@ side by side (farm-bench, 5 runs each, wall per run 0.69x), 582 once at load 4 w
 decide (1.7 ms). The critical path is now our player's cycle plus the server's step; on a busy
 machine the sum of the CPU above over the cores left.
 
-The server runs with `offline.real_trials.SERVER_ARGS` (``fullstate_r``, ``synch_micro_sleep=200``:
+The server runs with `offline.real.sides.SERVER_ARGS` (``fullstate_r``, ``synch_micro_sleep=200``:
 the server's poll interval while it waits for the (done)s; its default, 1 us, polls every ~60 us);
 ``--micro-sleep US`` sets another (1: the server's default).
 """
@@ -90,8 +90,11 @@ def _ms(x) -> str:
 def main(n: int = 60, micro_sleep: int | None = None) -> int:
     from agent.skills.dribble import DribbleSkill
     from offline import real_trials as rt
+    from offline.real import sides as rs
+    from offline.real.rules import duel_starts
+    from offline.simulate import SUCCESS
     _instrument_decide()
-    extra = list(rt.SERVER_ARGS)          # fullstate for the chaser, synch_micro_sleep 200
+    extra = list(rs.SERVER_ARGS)          # fullstate for the chaser, synch_micro_sleep 200
     if micro_sleep is not None:
         extra = [a for a in extra if "synch_micro_sleep" not in a] + \
             [f"server::synch_micro_sleep={micro_sleep}"]
@@ -104,14 +107,14 @@ def main(n: int = 60, micro_sleep: int | None = None) -> int:
             print(f"skipped: {exc}")
             return 0
         times = []
-        real_leave = rt._close_trainer
+        real_leave = rs._close_trainer
 
         def leave(trainer):                         # the server clock at the end
             times.append(trainer.seen.time if trainer.seen is not None else 0)
             real_leave(trainer)
 
         stats = {}
-        real_close = rt._Sides.close
+        real_close = rs._Sides.close
 
         def close(sides):                           # the players' CPU per cycle
             try:
@@ -124,19 +127,19 @@ def main(n: int = 60, micro_sleep: int | None = None) -> int:
             stats["processes"] = sides.processes
             stats["chaser"] = sides.others[1].stats.decide_seconds
 
-        rt._close_trainer = leave
-        rt._Sides.close = close
+        rs._close_trainer = leave               # where _Sides.close calls it
+        rs._Sides.close = close
         try:
             skill = DribbleSkill()
             s0 = _cpu_seconds(srv.pid)
             t0, c0 = time.perf_counter(), time.process_time()
-            res = rt.run_duels(skill, rt.duel_starts(n), srv.port, srv.coach_port,
+            res = rt.run_duels(skill, duel_starts(n), srv.port, srv.coach_port,
                                defender="chaser")
             wall, cpu = time.perf_counter() - t0, time.process_time() - c0
             server_cpu = _cpu_seconds(srv.pid) - s0
         finally:
-            rt._close_trainer = real_leave
-            rt._Sides.close = real_close
+            rs._close_trainer = real_leave
+            rs._Sides.close = real_close
             srv.stop()
     server_cycles = times[0]
     trial = int(res.cycles.sum())
@@ -145,7 +148,7 @@ def main(n: int = 60, micro_sleep: int | None = None) -> int:
           f", {' '.join(a.split('::')[1] for a in extra)}: "
           f"{server_cycles} server cycles in {wall:.1f} s = {server_cycles / wall:.0f} cycles/s "
           f"(target >= 600); trial cycles alone {trial} = {trial / wall:.0f}/s; "
-          f"successes {int((res.outcome == rt.SUCCESS).sum())}/{n}")
+          f"successes {int((res.outcome == SUCCESS).sum())}/{n}")
     pc = np.asarray(stats["player"])
     mine = "trainer" + ("" if stats["processes"] else ", chaser, dribbler")
     print(f"per server cycle: wall {wall / server_cycles * 1e3:.2f} ms; CPU of rcssserver "
