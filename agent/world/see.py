@@ -1,0 +1,181 @@
+"""The world model's seeing: localization from a ``see`` and the ball and player estimates
+from its objects (matching seen players to the estimates, forgetting what should have been seen
+and was not)."""
+from __future__ import annotations
+
+import logging
+import math
+
+from agent.localize import localize, wrap
+from agent.protocol import messages as m
+from agent.world.objects import FORGET_CONFIDENCE, ObjectState
+
+log = logging.getLogger("agent.world")
+
+#: A seen player without a uniform number joins an estimate of its team within this gate (m),
+#: widened by 1.2 m per cycle of age.
+MATCH_GATE = 3.0
+#: A fix whose chi^2 per landmark is larger is not trusted (prediction kept instead).
+MAX_FIX_CHI2 = 400.0
+
+_HALF_VIEW = {"narrow": math.radians(30), "normal": math.radians(60), "wide": math.radians(90)}
+
+
+class SeeMixin:
+    """``WorldModel``'s localization and seeing (its state: ``agent.world.model``)."""
+
+    # ------------------------------------------------------------------ see
+    def _on_see(self, see: m.See) -> None:
+        if see.time > self.time:
+            self._advance(see.time, None)
+        me = self.me
+        mirror = self.side == "r"
+        hint = me.face + (math.pi if mirror else 0.0)
+        fix = localize(see.landmarks, see.lines, face_hint=hint if me.pos_time is not None
+                       else None, quantize_step_l=self._quantize_step_l)
+        if fix is not None and fix.chi2 <= MAX_FIX_CHI2:
+            x, y = fix.pos
+            face = fix.face
+            if mirror:
+                x, y, face = -x, -y, wrap(face + math.pi)
+            me.x, me.y = x, y
+            me.body = wrap(face - me.neck)
+            me.pos_time = see.time
+            me.pos_err = fix.pos_err
+            me.face_err = fix.face_err
+            sb = self.sense
+            if sb is not None and sb.time == see.time:  # velocity with the new face
+                a = face + sb.speed_dir
+                me.vx, me.vy = sb.speed_amount * math.cos(a), sb.speed_amount * math.sin(a)
+            self.last_fix = fix
+        elif fix is not None:
+            log.warning("see %d: localization rejected (chi2 %.0f per landmark)", see.time,
+                        fix.chi2)
+        self.see_time = see.time
+        face = me.face
+        self._see_ball(see, face)
+        self._see_players(see, face)
+
+    def _observe(self, dist: float, direction: float, face: float, dist_chg: float | None,
+                 dir_chg: float | None) -> tuple[float, float, float | None, float | None]:
+        """Polar observation relative to the face -> field position and (if the changes are
+        given) velocity, our frame."""
+        me = self.me
+        a = face + direction
+        ca, sa = math.cos(a), math.sin(a)
+        x, y = me.x + dist * ca, me.y + dist * sa
+        if dist_chg is None or dir_chg is None:
+            return x, y, None, None
+        tang = dir_chg * dist
+        return x, y, me.vx + dist_chg * ca - tang * sa, me.vy + dist_chg * sa + tang * ca
+
+    def _see_ball(self, see: m.See, face: float) -> None:
+        t = see.time
+        b = see.ball
+        obs = None
+        if b is not None and b.dist is not None:
+            obs = self._observe(b.dist, b.direction, face, b.dist_chg, b.dir_chg)
+            dist = b.dist
+        else:
+            for c in see.close:
+                if c.kind == "B" and c.dist is not None:
+                    obs = self._observe(c.dist, c.direction, face, None, None)
+                    dist = c.dist
+                    break
+        if obs is None:
+            self._ball_not_seen(face)
+            return
+        x, y, vx, vy = obs
+        old = self.ball
+        if vx is None:  # no change values (far or behind): keep the predicted velocity
+            if old is not None:
+                vx, vy, vel_time = old.vx, old.vy, old.vel_time
+            else:
+                vx, vy, vel_time = 0.0, 0.0, None
+        else:
+            vel_time = t
+        if old is None:
+            self.ball = ObjectState(x, y, vx, vy, t, vel_time, 1.0, dist)
+        else:
+            old.x, old.y, old.vx, old.vy = x, y, vx, vy
+            old.seen_time, old.vel_time, old.conf, old.dist = t, vel_time, 1.0, dist
+
+    def _ball_not_seen(self, face: float) -> None:
+        if self.ball is not None and self._should_see(self.ball, face):
+            self.ball.conf = 0.0
+
+    def _should_see(self, obj: ObjectState, face: float) -> bool:
+        """True if the estimate lies well inside the view cone and range of this see (so its
+        absence means it is not there): beyond visible_distance, nearer than 40 m, 10 deg
+        inside the cone edge."""
+        me = self.me
+        dx, dy = obj.x - me.x, obj.y - me.y
+        d = math.hypot(dx, dy)
+        half = _HALF_VIEW.get(me.view_width, math.radians(60))
+        return 3.0 < d < 40.0 and abs(wrap(math.atan2(dy, dx) - face)) < half - math.radians(10)
+
+    def _see_players(self, see: m.See, face: float) -> None:
+        t = see.time
+        seen: list[tuple] = []
+        for p in see.players:
+            if p.dist is None:
+                continue
+            x, y, vx, vy = self._observe(p.dist, p.direction, face, p.dist_chg, p.dir_chg)
+            side = None if p.team is None else ("our" if p.team == self.team else "their")
+            body = None if p.body_dir is None else wrap(face + p.body_dir)
+            seen.append((side, p.unum, p.goalie, x, y, vx, vy, body, p.tackling, p.kicked,
+                         p.dist))
+        for c in see.close:
+            if c.kind == "P" and c.dist is not None:
+                x, y, _, _ = self._observe(c.dist, c.direction, face, None, None)
+                seen.append((None, None, False, x, y, None, None, None, False, False, c.dist))
+        used: set[int] = set()
+        for (side, unum, goalie, x, y, vx, vy, body, tackling, kicked, dist) in seen:
+            est = self._match(side, unum, x, y, t, used)
+            if est is None:
+                est = ObjectState(x, y, 0.0 if vx is None else vx, 0.0 if vy is None else vy,
+                                  t, t if vx is not None else None, 1.0, dist, side, unum,
+                                  goalie)
+                self.players.append(est)
+            else:
+                if vx is not None:  # else keep the predicted velocity
+                    est.vx, est.vy, est.vel_time = vx, vy, t
+                est.x, est.y, est.seen_time, est.conf, est.dist = x, y, t, 1.0, dist
+                if side is not None:
+                    est.side = side
+                if unum is not None:
+                    est.unum, est.goalie = unum, goalie
+            if body is not None:
+                est.body = body
+            if not tackling:
+                est.tackle_since = None
+            elif (est.tackle_since is None or not est.tackling or
+                  t - est.tackle_since >= self.server_params.tackle_cycles):
+                est.tackle_since = t - 1        # a new tackle, commanded a cycle before
+            est.tackling, est.kicked = tackling, kicked
+            used.add(id(est))
+        for p in self.players:
+            if id(p) not in used and p.seen_time < t and self._should_see(p, face):
+                p.conf = 0.0  # it is not where we thought: forget it
+        self.players = [p for p in self.players if p.conf >= FORGET_CONFIDENCE]
+
+    def _match(self, side: str | None, unum: int | None, x: float, y: float, t: int,
+               used: set[int]) -> ObjectState | None:
+        if side is not None and unum is not None:
+            for p in self.players:
+                if p.side == side and p.unum == unum and id(p) not in used:
+                    return p
+        best = None
+        best_d = math.inf
+        for p in self.players:
+            if id(p) in used or p.seen_time >= t:
+                continue
+            if side is not None and p.side is not None and p.side != side:
+                continue
+            if unum is not None and p.unum is not None and p.unum != unum:
+                continue
+            d = math.hypot(p.x - x, p.y - y)
+            gate = MATCH_GATE + 1.2 * (t - p.seen_time)
+            if d < gate and d < best_d:
+                best, best_d = p, d
+        return best

@@ -1,0 +1,154 @@
+"""The world model's time update: every estimate from one cycle to the next by the decay
+model, our own motion from sense_body, and the own-command model (the kick, turn or move sent,
+applied when the sense_body counters show it executed)."""
+from __future__ import annotations
+
+import logging
+import math
+from typing import Iterable, Sequence
+
+from agent import physics
+from agent.commands import Command, Dash, Kick, Move, Turn, TurnNeck
+from agent.localize import wrap
+from agent.params import PlayerType, ServerParams
+from agent.protocol import messages as m
+from agent.world.objects import CONF_DECAY, FORGET_CONFIDENCE
+
+log = logging.getLogger("agent.world")
+
+
+class TimeUpdateMixin:
+    """``WorldModel``'s time update and own commands (its state: ``agent.world.model``)."""
+
+    # ------------------------------------------------------------------ commands
+    def note_commands(self, commands: Iterable[Command]) -> None:
+        """The commands sent this cycle (their effect shows in the next sense_body's counters;
+        an executed kick, turn or move is then applied to the estimates)."""
+        self._sent[self.time] = [c for c in commands if isinstance(c, Command)]
+        for t in [t for t in self._sent if t < self.time - 2]:
+            del self._sent[t]
+
+    # ------------------------------------------------------------------ time
+    def _advance(self, t: int, sb: m.SenseBody | None) -> None:
+        """Move every estimate from self.time to t (t > self.time): decay model, own motion
+        from sense_body, and the executed own commands."""
+        dt = t - self.time
+        me = self.me
+        sent = self._sent.get(self.time, ())
+        prev = self.sense
+        executed = _executed(sent, prev, sb) if sb is not None and dt == 1 else {}
+        sp = self.server_params
+        pt = self.player_type
+        speed_then = math.hypot(me.vx, me.vy)
+        ball = self.ball
+        if ball is not None:
+            bdec = self.ball_decay
+            kick = executed.get("kick")
+            vx, vy = ball.vx, ball.vy
+            if kick is not None:
+                ax, ay = self._kick_accel(kick, sp, pt)
+                vx, vy = vx + ax, vy + ay
+                s = math.hypot(vx, vy)
+                if s > sp.ball_speed_max:
+                    vx, vy = vx * sp.ball_speed_max / s, vy * sp.ball_speed_max / s
+                ball.vel_time = t
+            g, dn = _decay_sum(bdec, dt)
+            ball.x += vx * g
+            ball.y += vy * g
+            ball.vx, ball.vy = vx * dn, vy * dn
+            ball.conf *= CONF_DECAY ** dt
+        pdec = float(sp.player_decay)
+        g, dn = _decay_sum(pdec, dt)
+        keep = []
+        for p in self.players:
+            p.x += p.vx * g
+            p.y += p.vy * g
+            p.vx *= dn
+            p.vy *= dn
+            p.conf *= CONF_DECAY ** dt
+            if p.conf >= FORGET_CONFIDENCE:
+                keep.append(p)
+        self.players = keep
+        turn = executed.get("turn")
+        if turn is not None:
+            me.body = wrap(me.body + float(physics.turn_angle(turn.moment, speed_then, sp, pt)))
+        move = executed.get("move")
+        if move is not None:
+            me.x, me.y, me.vx, me.vy = float(move.x), float(move.y), 0.0, 0.0
+            me.pos_err = 0.1
+        elif sb is not None:
+            face = me.body + sb.head_angle
+            a = face + sb.speed_dir
+            me.vx = sb.speed_amount * math.cos(a)
+            me.vy = sb.speed_amount * math.sin(a)
+            step = 1.0 / max(self.player_decay, 1e-6)
+            me.x += me.vx * step * dt
+            me.y += me.vy * step * dt
+        else:
+            me.x += me.vx * dt
+            me.y += me.vy * dt
+        me.pos_err = math.hypot(me.pos_err, 0.02 * dt) if me.pos_err < math.inf else math.inf
+        self.time = t
+
+    def _kick_accel(self, kick: Kick, sp: ServerParams, pt: PlayerType) -> tuple[float, float]:
+        me, ball = self.me, self.ball
+        assert ball is not None
+        player = physics.PlayerState.create((me.x, me.y), (me.vx, me.vy), me.body, sp=sp,
+                                            ptype=pt)
+        bs = physics.BallState.create((ball.x, ball.y), (ball.vx, ball.vy))
+        a = physics.kick_accel(player, bs, kick.power, kick.direction, sp, pt)
+        ax, ay = float(a[0]), float(a[1])
+        s = math.hypot(ax, ay)
+        if s > sp.ball_accel_max:
+            ax, ay = ax * sp.ball_accel_max / s, ay * sp.ball_accel_max / s
+        return ax, ay
+
+    def _on_sense_body(self, sb: m.SenseBody) -> None:
+        if self.sense_time is not None and sb.time > self.sense_time + 1:
+            n = sb.time - self.sense_time - 1
+            self.missed_cycles += n
+            log.warning("missed %d cycle(s) before %d (no sense_body)", n, sb.time)
+        if sb.time > self.time:
+            self._advance(sb.time, sb)
+        else:  # the same cycle (time 0 before kick-off, an extra sense_body, see came first)
+            me = self.me
+            moved = _executed(self._sent.get(self.time, ()), self.sense, sb).get("move")
+            if moved is not None:
+                me.x, me.y, me.pos_err = float(moved.x), float(moved.y), 0.1
+            face = me.body + sb.head_angle
+            a = face + sb.speed_dir
+            me.vx, me.vy = sb.speed_amount * math.cos(a), sb.speed_amount * math.sin(a)
+        me = self.me
+        me.neck = sb.head_angle
+        me.stamina, me.effort, me.capacity = sb.stamina, sb.effort, sb.capacity
+        me.view_quality, me.view_width = sb.view_quality, sb.view_width
+        self.sense = sb
+        self.sense_time = sb.time
+
+
+def _decay_sum(decay: float, n: int) -> tuple[float, float]:
+    """(1 + d + ... + d^(n-1), d^n): n cycles of ``pos += vel; vel *= d`` move pos by
+    vel * the first and leave vel * the second."""
+    dn = decay ** n
+    return (float(n) if decay == 1.0 else (1.0 - dn) / (1.0 - decay)), dn
+
+
+
+def _executed(sent: Sequence[Command], prev: m.SenseBody | None,
+              now: m.SenseBody | None) -> dict[str, Command]:
+    """The commands of ``sent`` whose sense_body counter rose from ``prev`` to ``now``."""
+    if prev is None or now is None:
+        return {}
+    out: dict[str, Command] = {}
+    for c in sent:
+        if isinstance(c, Kick) and now.kick_count > prev.kick_count:
+            out["kick"] = c
+        elif isinstance(c, Turn) and now.turn_count > prev.turn_count:
+            out["turn"] = c
+        elif isinstance(c, Dash) and now.dash_count > prev.dash_count:
+            out["dash"] = c
+        elif isinstance(c, Move) and now.move_count > prev.move_count:
+            out["move"] = c
+        elif isinstance(c, TurnNeck) and now.turn_neck_count > prev.turn_neck_count:
+            out["turn_neck"] = c
+    return out
