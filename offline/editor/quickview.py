@@ -8,7 +8,7 @@ everything else (edits, validation of edits, SAVE, PLAY, EVOLVE).
 
 Every answer here is either exactly what the ``plans`` path gives or ``None`` ("ask plans"):
 
-- `read_document`: the file read with ``yaml.safe_load``'s loader (the C one, as ``plans.io``),
+- `read_document`: the file read with ``yaml.safe_load``,
   checked conservatively: a file that is valid with a margin gives the same document as
   `offline.editor.document.read_document` (same rounding: ``math.radians`` / ``math.degrees``
   are numpy's ``x * (pi / 180)`` / ``x * (180 / pi)``); anything else -- an invalid value, a
@@ -123,7 +123,7 @@ def read_document(path, name: str) -> dict | None:
     import yaml
     try:
         text = Path(path).read_text(encoding="utf-8")
-        fdoc = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+        fdoc = yaml.safe_load(text)
     except (OSError, UnicodeError, yaml.YAMLError):
         return None
     if not isinstance(fdoc, dict) or fdoc.get("format") != FORMAT or isinstance(fdoc.get("format"), bool):
