@@ -287,17 +287,21 @@ def test_missed_cycles_are_detected(caplog):
     assert sum("missed" in r.getMessage() for r in caplog.records) == 2
 
 
-def test_confidence_decays_and_a_missing_ball_is_dropped():
-    w = WorldModel("TeamA")
-    w.update(P.Init("l", 1, "play_on"))
-    sb = P.parse("(sense_body 1 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) "
+#: a plain sense_body of cycle 1, and three flags seen from (-10, 0) facing +x
+_SENSE_BODY_1 = ("(sense_body 1 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) "
                  "(head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) "
                  "(move 0) (change_view 0) (change_focus 0) (arm (movable 0) (expires 0) "
                  "(target 0 0) (count 0)) (focus (target none) (count 0)) (tackle (expires 0) "
                  "(count 0)) (collision none) (foul (charged 0) (card none)) (focus_point 0 0))")
+_FLAGS = " ".join(f"((f {n}) {d} {a})" for n, d, a in [("c", 10, 0), ("r 0", 67.4, 0),
+                                                       ("p r c", 46.1, 0)])
+
+def test_confidence_decays_and_a_missing_ball_is_dropped():
+    w = WorldModel("TeamA")
+    w.update(P.Init("l", 1, "play_on"))
+    sb = P.parse(_SENSE_BODY_1)
     w.update(sb)
-    flags = " ".join(f"((f {n}) {d} {a})" for n, d, a in [("c", 10, 0), ("r 0", 67.4, 0),
-                                                          ("p r c", 46.1, 0)])
+    flags = _FLAGS
     w.update(P.parse(f"(see 1 {flags} ((b) 5 10 0.5 0) ((p \"TeamB\" 3) 8 -20 0 0 0 0))"))
     assert w.ball.conf == 1.0 and w.ball.pos == pytest.approx(
         (-10 + 5 * math.cos(math.radians(10)), 5 * math.sin(math.radians(10))), abs=0.05)
@@ -373,13 +377,8 @@ def test_a_tackling_opponent_is_known_frozen_until_its_tackle_cycles_are_over():
     a gap starts again; none without the marker."""
     w = WorldModel("TeamA")
     w.update(P.Init("l", 1, "play_on"))
-    sb = P.parse("(sense_body 1 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) "
-                 "(head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) "
-                 "(move 0) (change_view 0) (change_focus 0) (arm (movable 0) (expires 0) "
-                 "(target 0 0) (count 0)) (focus (target none) (count 0)) (tackle (expires 0) "
-                 "(count 0)) (collision none) (foul (charged 0) (card none)) (focus_point 0 0))")
-    flags = " ".join(f"((f {n}) {d} {a})" for n, d, a in [("c", 10, 0), ("r 0", 67.4, 0),
-                                                          ("p r c", 46.1, 0)])
+    sb = P.parse(_SENSE_BODY_1)
+    flags = _FLAGS
     tc = w.server_params.tackle_cycles
 
     def cycle(t, marker):

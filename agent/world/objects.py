@@ -16,12 +16,25 @@ CONF_DECAY = 0.9
 FORGET_CONFIDENCE = 0.05
 
 
-def _vec(x: float, y: float) -> np.ndarray:
-    return np.array((x, y))
+class _Kinematic:
+    """``pos`` and ``vel`` (2,) arrays of a record's x, y, vx, vy (m, m/cycle)."""
+
+    x: float
+    y: float
+    vx: float
+    vy: float
+
+    @property
+    def pos(self) -> np.ndarray:
+        return np.array((self.x, self.y))
+
+    @property
+    def vel(self) -> np.ndarray:
+        return np.array((self.vx, self.vy))
 
 
 @dataclass
-class SelfState:
+class SelfState(_Kinematic):
     """Our own player, our frame. ``pos`` (2,) m, ``vel`` (2,) m/cycle, ``body`` rad,
     ``neck`` rad (head relative to body, from sense_body), stamina/effort/capacity;
     ``pos_time``: the cycle of the last localization (None: never), ``pos_err`` its 1-sigma m
@@ -43,21 +56,13 @@ class SelfState:
     face_err: float = math.pi
 
     @property
-    def pos(self) -> np.ndarray:
-        return _vec(self.x, self.y)
-
-    @property
-    def vel(self) -> np.ndarray:
-        return _vec(self.vx, self.vy)
-
-    @property
     def face(self) -> float:
         """body + neck (rad): the direction of the view cone."""
         return wrap(self.body + self.neck)
 
 
 @dataclass
-class ObjectState:
+class ObjectState(_Kinematic):
     """A ball or player estimate, our frame: ``pos`` / ``vel`` (2,), m and m/cycle;
     ``seen_time`` (cycle of the last sighting), ``vel_time`` (of the last velocity
     observation or own-kick update, None if never), ``conf`` in [0, 1] (1 when just seen,
@@ -81,14 +86,6 @@ class ObjectState:
     tackling: bool = False
     kicked: bool = False
     tackle_since: int | None = None
-
-    @property
-    def pos(self) -> np.ndarray:
-        return _vec(self.x, self.y)
-
-    @property
-    def vel(self) -> np.ndarray:
-        return _vec(self.vx, self.vy)
 
     def age(self, now: int) -> int:
         """Cycles since the last sighting."""
