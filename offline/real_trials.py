@@ -39,7 +39,7 @@ from .simulate import TIMEOUT, RolloutConfig, RolloutResult, StartStates, start_
 # takes effect in the module that uses the name: `offline.real.sides._close_trainer`, ...)
 from agent.player import PlayerProcess, PlayerThread  # noqa: F401
 from .real.players import (_HoldBrain, _RemoteBrain, _RemoteHold, _set_brain_attr,  # noqa: F401
-                           kick_of, shared_kick, use_processes)
+                           shared_kick, use_processes)
 from .real.rules import KICK_NOISE, _ball_lost, duel_starts, own_kick_accel  # noqa: F401
 from .real.sides import (DEFENDER_KINDS, HELIOS_ENV, SERVER_ARGS, HeliosUnavailable,  # noqa: F401
                          _close_trainer, _HeliosDefender, helios_bin)

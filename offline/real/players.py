@@ -34,11 +34,6 @@ class _HoldBrain:
 
     release_time = value_property("_release")
 
-    @property
-    def last_kick(self) -> tuple[int, float, float]:
-        """(server cycle, power, direction rad) of the last kick sent (cycle -1: none)."""
-        return kick_of(self._kick)
-
     def decide(self, world):
         out = self.brain.decide(world)
         if world.time < self._release.value:
@@ -86,11 +81,6 @@ class _RemoteHold:
 
     release_time = value_property("_release")
 
-    @property
-    def last_kick(self) -> tuple[int, float, float]:
-        """The shared `_HoldBrain.last_kick`."""
-        return kick_of(self._kick)
-
 
 def shared_kick():
     """(cycle, power, direction) of a kick in shared memory, seen by a process forked later."""
@@ -98,15 +88,12 @@ def shared_kick():
     return multiprocessing.get_context("fork").RawArray("d", [-1.0, 0.0, 0.0])
 
 
-def kick_of(shared) -> tuple[int, float, float]:
-    t, power, direction = shared[:]
-    return int(t), power, direction
-
-
 def kick_in(hold, before: Frame) -> tuple[float, float] | None:
-    """The dribbler's kick (power, direction) sent in the cycle of ``before``, if any."""
-    t, power, direction = hold.last_kick
-    return (power, direction) if before.time is not None and t == before.time else None
+    """The dribbler's kick (power, direction rad) sent in the cycle of ``before``, if any:
+    ``hold`` a `_HoldBrain` or its `_RemoteHold`, whose shared ``_kick`` the trial brain
+    writes (cycle, power, direction) with every kick it sends."""
+    t, power, direction = hold._kick[:]
+    return (power, direction) if before.time is not None and int(t) == before.time else None
 
 
 def use_processes() -> bool:
