@@ -34,6 +34,7 @@ from agent.physics import KIND_DASH, KIND_TURN, BallState, PlayerState
 from agent.skills.dribble import DribbleSkill, DribbleState
 from agent.skills.intercept import go_to, intercept
 from agent.world import WorldModel
+from agent.world.see import HALF_VIEW
 
 #: 4-4-2 kick-off positions (own half, our frame), by uniform number; 1 is the goalie.
 FORMATION = {1: (-50.0, 0.0), 2: (-36.0, -20.0), 3: (-38.0, -7.0), 4: (-38.0, 7.0),
@@ -284,12 +285,9 @@ class Brain:
             target = 0.0 if me.neck < 0 else -1.0   # sweep
             return TurnNeck(_clip(target * sp.maxneckang, sp) - me.neck)
         if self.last_action == "dribble" or self._chasing_in_duel:
-            return self.skill.turn_neck(self._dribbled, _VIEW_WIDTH[world.me.view_width])
+            return self.skill.turn_neck(self._dribbled, 2.0 * HALF_VIEW[world.me.view_width])
         ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - me.body)
         return TurnNeck(_clip(ang, sp) - me.neck)
-
-
-_VIEW_WIDTH = {"narrow": math.radians(60), "normal": math.radians(120), "wide": math.radians(180)}
 
 
 def _clip(a: float, sp) -> float:

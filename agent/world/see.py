@@ -18,7 +18,8 @@ MATCH_GATE = 3.0
 #: A fix whose chi^2 per landmark is larger is not trusted (prediction kept instead).
 MAX_FIX_CHI2 = 400.0
 
-_HALF_VIEW = {"narrow": math.radians(30), "normal": math.radians(60), "wide": math.radians(90)}
+#: half the view cone of each view width (rad)
+HALF_VIEW = {"narrow": math.radians(30), "normal": math.radians(60), "wide": math.radians(90)}
 
 
 class SeeMixin:
@@ -111,7 +112,7 @@ class SeeMixin:
         me = self.me
         dx, dy = obj.x - me.x, obj.y - me.y
         d = math.hypot(dx, dy)
-        half = _HALF_VIEW.get(me.view_width, math.radians(60))
+        half = HALF_VIEW.get(me.view_width, math.radians(60))
         return 3.0 < d < 40.0 and abs(wrap(math.atan2(dy, dx) - face)) < half - math.radians(10)
 
     def _see_players(self, see: m.See, face: float) -> None:
