@@ -38,6 +38,7 @@ class WorldModel(MessagesMixin, TimeUpdateMixin, SeeMixin, QueriesMixin):
         self.sense: m.SenseBody | None = None
         self.me = SelfState()
         self.ball: ObjectState | None = None
+        self._ball_seen_at: tuple[int, float, float] | None = None   # (time, x, y) last seen
         self.players: list[ObjectState] = []
         self.last_fix: Fix | None = None
         self.think_count = 0

@@ -15,6 +15,10 @@ log = logging.getLogger("agent.world")
 #: A seen player without a uniform number joins an estimate of its team within this gate (m),
 #: widened by 1.2 m per cycle of age.
 MATCH_GATE = 3.0
+#: A ball seen without its velocity (outside the view cone, or far) farther than this (m, plus
+#: 5% of its distance) from its predicted position has been pushed off its path (a tackle, a
+#: collision, another's kick): its velocity is then its last step, seen in consecutive cycles.
+BALL_OFF_PATH = 0.3
 #: A fix whose chi^2 per landmark is larger is not trusted (prediction kept instead).
 MAX_FIX_CHI2 = 400.0
 
@@ -88,9 +92,17 @@ class SeeMixin:
             return
         x, y, vx, vy = obs
         old = self.ball
-        if vx is None:  # no change values (far or behind): keep the predicted velocity
+        last, self._ball_seen_at = self._ball_seen_at, (t, x, y)
+        if vx is None:  # no change values (far or behind): keep the predicted velocity ...
             if old is not None:
                 vx, vy, vel_time = old.vx, old.vy, old.vel_time
+                # ... unless the ball is off its predicted path (a tackle, a collision,
+                # another player's kick): then its last step, seen in consecutive cycles
+                if last is not None and last[0] == t - 1 and \
+                        math.hypot(x - old.x, y - old.y) > BALL_OFF_PATH + 0.05 * dist:
+                    vx = (x - last[1]) * self.ball_decay
+                    vy = (y - last[2]) * self.ball_decay
+                    vel_time = t
             else:
                 vx, vy, vel_time = 0.0, 0.0, None
         else:
@@ -102,6 +114,7 @@ class SeeMixin:
             old.seen_time, old.vel_time, old.conf, old.dist = t, vel_time, 1.0, dist
 
     def _ball_not_seen(self, face: float) -> None:
+        self._ball_seen_at = None
         if self.ball is not None and self._should_see(self.ball, face):
             self.ball.conf = 0.0
 

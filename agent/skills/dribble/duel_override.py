@@ -72,8 +72,16 @@ class _DuelOverride:
                 x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, ob_body,
                 kick_rate, body_goal, ball_goal, accel_frac)), defender=defender.take(i))
             active[i] = usable
-            i = i[usable]
-            k_out[i], a1_out[i], a2_out[i] = k[usable], a1[usable], a2[usable]
+            k_out[i], a1_out[i], a2_out[i] = k, a1, a2
+            if planner.params.counter:        # the defender tackles now: the tackle counter
+                expected, _ = planner.tackle_expected(bx[i], by[i], defender.take(i))
+                c = i[expected]
+                if c.size:
+                    power, direction, kick, _, _ = planner.counter(*(a[c] for a in (
+                        x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), defender.take(c))
+                    c, power, direction = c[kick], power[kick], direction[kick]
+                    active[c] = True
+                    k_out[c], a1_out[c], a2_out[c] = physics.KIND_KICK, power, direction
         # the ball away: intercept it as fast as possible, as the player does
         j = np.flatnonzero(active & (kick_rate <= 0.0))
         if j.size:

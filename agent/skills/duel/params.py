@@ -30,10 +30,19 @@ class DuelParams:
     hold_directions: int = 12
     hold_distance: float = 0.65    # m from the body centre where a hold kick leaves the ball
     hold_closing: float = 0.05     # m/cycle: hold only while the defender closes in this fast
+    counter: bool = True           # the tackle counter (`agent.skills.duel.counter`)
+    counter_p: float = 0.5         # a tackle is expected from this success probability on
+    counter_directions: int = 24   # the counter kick's directions, evenly spaced (field frame)
+    counter_powers: tuple[float, ...] = (0.4, 0.7, 1.0)   # its powers, fractions of maxpower
+    counter_horizon: int = 20      # cycles of the ball's path it follows
+    counter_gap: float = 0.1       # m beyond the defender's kickable area the ball must stay
+    counter_w_time: float = 0.02   # value lost per cycle until the dribbler controls the ball
+    counter_w_progress: float = 0.03   # value per metre of the ball along the duel axis
+    counter_w_slack: float = 0.05  # value lost per cycle of the defender's slack short of margin_goal
 
     def __post_init__(self) -> None:
-        if min(self.directions, self.hold_directions) < 1:
-            raise ValueError("DuelParams.directions and hold_directions must be at least 1")
+        if min(self.directions, self.hold_directions, self.counter_directions) < 1:
+            raise ValueError("DuelParams.directions, hold_directions and counter_directions must be at least 1")
         if not self.dash_counts or min(self.dash_counts) < 1:
             raise ValueError("DuelParams.dash_counts must list dash counts >= 1")
         if self.threat_cycles < 1 or self.max_turns < 0:

@@ -7,6 +7,7 @@ import numpy as np
 from agent import physics
 from agent.params import PlayerType, ServerParams
 from agent.physics import KIND_KICK
+from agent.skills.duel.counter import _counter_tables, _TackleCounter
 from agent.skills.duel.courses import _CourseGeneration, _evenly
 from agent.skills.duel.hold import _Holds
 from agent.skills.duel.params import DuelParams
@@ -14,7 +15,7 @@ from agent.skills.duel.reach import _Defender, _DefenderReach
 from agent.skills.intercept import reach_table
 
 
-class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds):
+class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter):
     """Course generation and the defender's reach for one player type and server (the
     tables that do not depend on the state are computed here, once)."""
 
@@ -53,6 +54,7 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds):
         self.side = np.radians(np.asarray(prm.side_dashes, float))
         self.side_rate = physics._dash_dir_rate(self.side, sp, np)
         self.hold_dirs = _evenly(prm.hold_directions)
+        _counter_tables(self)
 
     # ------------------------------------------------------------------ defender
 

@@ -1,0 +1,170 @@
+"""The tackle counter: the kick the dribbler sends in the cycle the defender tackles.
+
+A defender tackles on the state it sees at the start of a cycle (``Player::tackle``: the ball
+in its body frame, success with p = 1 - ((x/tackle_dist)^6 + (|y|/tackle_width)^6)); our kick
+in that same cycle is not undone by it: the server adds the two pushes (``Ball::push``) and caps
+their sum at ball_accel_max, and the tackler is frozen for tackle_cycles whether or not it
+touched the ball. So when the ball is kickable for us and lies where the defender tackles
+(p >= ``counter_p``, the defender not frozen and without the ball in its kickable area), the
+dribbler chooses the kick for both outcomes at once:
+
+- the tackle misses (1 - p): the ball takes our kick alone;
+- the tackle succeeds (p): the ball takes our kick plus the tackle's push, towards the
+  defender's attacking direction (-x in our frame) as far as its body allows (within 90 deg of
+  it, the v12+ tackle's power; the reference chaser's rule, `agent.defenders.chaser`).
+
+For each candidate kick (``counter_directions`` directions x ``counter_powers``, and no kick) and
+outcome the ball runs free; the defender drifts frozen (`_DefenderReach` with ``frozen`` =
+tackle_cycles - 1), then reaches as usual; the dribbler, after its kick cycle, turns and dashes
+to meet the ball (the same reach rules, its own kickable area less ``control_margin``). An
+outcome is lost when the ball comes within the defender's kickable area (+ ``counter_gap``)
+or leaves the field before the dribbler controls it, or the defender can reach it first; else
+it is worth ``1 - counter_w_time * t + counter_w_progress * progress``, t the cycles until the
+dribbler controls the ball and progress the metres the ball then is along the duel axis (from
+the defender towards the opponent goal) from where it is now. The kick of the best expected
+value is sent, unless no kick is best (the planner's command stays). Field frame, metres,
+m/cycle, radians.
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from agent.skills.duel.courses import _evenly, _wrap
+
+if TYPE_CHECKING:
+    from agent.skills.duel.reach import _Defender
+
+
+class _TackleCounter:
+    """`DuelPlanner`'s counter methods (mixed in; they use its tables and `_DefenderReach`)."""
+
+    def tackle_expected(self, bx, by, defender: "_Defender") -> tuple:
+        """(expected (B,), p (B,)): whether the defender tackles this cycle by the rule of
+        the module docstring (p >= counter_p, not frozen, the ball outside its kickable area)
+        and the tackle's success probability on the ball (bx, by) (B,)."""
+        sp = self.sp
+        dx, dy = np.asarray(bx, float) - defender.x, np.asarray(by, float) - defender.y
+        rx = dx * defender.ux + dy * defender.uy
+        ry = -dx * defender.uy + dy * defender.ux
+        d = np.where(rx > 0.0, sp.tackle_dist, sp.tackle_back_dist)
+        ok = np.abs(d) > 1e-5
+        fail = ((np.abs(rx) / np.where(ok, d, 1.0)) ** sp.tackle_exponent
+                + (np.abs(ry) / sp.tackle_width) ** sp.tackle_exponent)
+        p = np.where(ok & (fail < 1.0), 1.0 - fail, 0.0)
+        kickable = dx * dx + dy * dy <= self.kick_area ** 2
+        expected = (p >= self.params.counter_p) & (defender.frozen <= 0) & ~kickable
+        return expected, p
+
+    def _tackle_push(self, bx, by, defender: "_Defender") -> tuple:
+        """The ball acceleration (x, y) (B,) of the defender's successful tackle (noiseless,
+        `agent.physics.tackle_accel`'s formula): towards -x, clipped to 90 deg of its body."""
+        sp = self.sp
+        body = np.arctan2(defender.uy, defender.ux)
+        ang = np.clip(_wrap(math.pi - body), -0.5 * math.pi, 0.5 * math.pi)
+        dx, dy = np.asarray(bx, float) - defender.x, np.asarray(by, float) - defender.y
+        ball_dir = np.abs(_wrap(np.arctan2(dy, dx) - body))
+        eff = ((sp.max_back_tackle_power + (sp.max_tackle_power - sp.max_back_tackle_power)
+                * (1.0 - np.abs(ang) / math.pi)) * sp.tackle_power_rate
+               * (1.0 - 0.5 * ball_dir / math.pi))
+        return eff * np.cos(body + ang), eff * np.sin(body + ang)
+
+    def counter(self, x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate,
+                defender: "_Defender") -> tuple:
+        """For B states (each argument (B,), ``defender`` the same states'; the ball kickable,
+        a tackle expected): the counter kick's power and direction (relative to the body),
+        whether a kick beats no kick, and the expected values of the best kick and of no
+        kick (B,) each."""
+        prm, sp, pt = self.params, self.sp, self.pt
+        col = lambda v: np.asarray(v, float)[:, None]              # noqa: E731
+        x, y, vx, vy, body, bx, by, bvx, bvy, rate = map(col, (
+            x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate))
+        B = x.shape[0]
+        rows = np.arange(B)
+        _, p = self.tackle_expected(bx[:, 0], by[:, 0], defender)
+        # candidate kicks (B, K): no kick first, then directions x powers
+        phi = np.repeat(self.counter_dirs, len(prm.counter_powers))[None, :]
+        frac = np.tile(np.asarray(prm.counter_powers, float), len(self.counter_dirs))[None, :]
+        acc = frac * sp.maxpower * rate
+        kx = np.concatenate([np.zeros((B, 1)), acc * np.cos(phi)], axis=1)
+        ky = np.concatenate([np.zeros((B, 1)), acc * np.sin(phi)], axis=1)
+        px, py = (v[:, None] for v in self._tackle_push(bx[:, 0], by[:, 0], defender))
+        frozen = defender._replace(frozen=np.full(B, sp.tackle_cycles - 1, np.int64))
+        values = []
+        for ax_, ay_ in ((kx, ky), (kx + px, ky + py)):            # missed, touched
+            values.append(self._counter_value(x, y, vx, vy, body, bx, by, bvx, bvy,
+                                              ax_, ay_, frozen))
+        ev = (1.0 - p)[:, None] * values[0] + p[:, None] * values[1]          # (B, K)
+        best = ev[:, 1:].argmax(axis=1) + 1
+        power = (frac * sp.maxpower)[0, best - 1]
+        direction = _wrap(phi[0, best - 1] - body[:, 0])
+        return power, direction, ev[rows, best] > ev[:, 0], ev[rows, best], ev[:, 0]
+
+    def _counter_value(self, x, y, vx, vy, body, bx, by, bvx, bvy, ax_, ay_,
+                       frozen: "_Defender") -> np.ndarray:
+        """The value (B, K) of the ball taking the accelerations (ax_, ay_) (B, K) this
+        cycle (capped at ball_accel_max, its speed at ball_speed_max), the defender frozen
+        (``frozen``), by the module docstring's rule."""
+        prm, sp, pt = self.params, self.sp, self.pt
+        a = np.sqrt(ax_ * ax_ + ay_ * ay_)
+        cap = np.minimum(1.0, sp.ball_accel_max / np.maximum(a, 1e-9))
+        v1x, v1y = bvx + ax_ * cap, bvy + ay_ * cap
+        s = np.sqrt(v1x * v1x + v1y * v1y)
+        cap = np.minimum(1.0, sp.ball_speed_max / np.maximum(s, 1e-9))
+        v1x, v1y = v1x * cap, v1y * cap
+        H = len(self.counter_sum)
+        g = self.counter_sum[None, None, :]                         # (1, 1, H)
+        qx, qy = bx[..., None] + v1x[..., None] * g, by[..., None] + v1y[..., None] * g
+        t = np.arange(1, H + 1)
+        B = x.shape[0]
+        # the defender frozen, then reaching; and the ball in its kickable area on the way
+        dcyc = self._cycles(qx, qy, self._at(frozen, t, 3))
+        ix, iy = self._at(frozen, t, 3)[:2]
+        near = (qx - ix) ** 2 + (qy - iy) ** 2 <= (self.kick_area + prm.counter_gap) ** 2
+        # the dribbler: kicks this cycle, then turns and dashes (from its inertia point)
+        me = self._defender(x[:, 0], y[:, 0], vx[:, 0], vy[:, 0], body[:, 0])
+        mx, my, ux, uy, cos_lim, _ = self._at(me, t, 3)
+        ddx, ddy = qx - mx, qy - my
+        dist = np.sqrt(ddx * ddx + ddy * ddy)
+        c = (ddx * ux + ddy * uy) / np.maximum(dist, 1e-9)
+        n_turn = (c[..., None] < cos_lim).sum(axis=-1)
+        reach = dist - (pt.player_size + pt.kickable_margin + sp.ball_size - prm.control_margin)
+        mine = 1 + np.where(reach > 0.0, n_turn, 0) + self._own_dash_cycles(reach)   # (B, K, H)
+        got = mine <= t
+        t_me = np.where(got.any(axis=-1), got.argmax(axis=-1), H - 1)          # index
+        upto = t[None, None, :] <= (t_me[..., None] + 1)
+        hx, hy = sp.pitch_half_length, sp.pitch_half_width
+        out = (np.abs(qx) > hx) | (np.abs(qy) > hy)
+        lost = ~got.any(axis=-1) | ((near | out | (dcyc <= t)) & upto).any(axis=-1)
+        slack = np.where(upto, dcyc - t, 99).min(axis=-1)
+        # progress along the duel axis (from the defender towards the opponent goal)
+        gx, gy = sp.pitch_half_length - frozen.x, -frozen.y
+        norm = np.maximum(np.hypot(gx, gy), 1e-9)
+        k = np.arange(qx.shape[1])[None, :]
+        q_end_x = qx[np.arange(B)[:, None], k, t_me]
+        q_end_y = qy[np.arange(B)[:, None], k, t_me]
+        progress = ((q_end_x - bx) * (gx / norm)[:, None] + (q_end_y - by) * (gy / norm)[:, None])
+        value = (1.0 - prm.counter_w_time * (t_me + 1) + prm.counter_w_progress * progress
+                 - prm.counter_w_slack * np.maximum(prm.margin_goal - slack, 0))
+        return np.where(lost, 0.0, np.maximum(value, 0.01))
+
+    def _own_dash_cycles(self, dist):
+        """The dribbler's dash cycles to cover ``dist`` metres (its own type's table)."""
+        i = np.minimum(np.maximum(dist * 100.0, 0.0), len(self.own_dash_table) - 1).astype(np.int64)
+        return self.own_dash_table[i]
+
+
+def _counter_tables(planner) -> None:
+    """The counter's tables on ``planner`` (a `DuelPlanner` being made): candidate
+    directions, the ball's free path sums over counter_horizon cycles and the dribbler's own
+    dash table."""
+    from agent.skills.intercept import reach_table
+    prm, sp = planner.params, planner.sp
+    planner.counter_dirs = _evenly(prm.counter_directions)
+    t = np.arange(1, prm.counter_horizon + 1, dtype=float)
+    planner.counter_sum = (1.0 - sp.ball_decay ** t) / (1.0 - sp.ball_decay)
+    own = reach_table(planner.pt, prm.counter_horizon + 2, sp=sp)
+    grid = np.arange(int(own[-1] * 100.0) + 1) / 100.0
+    planner.own_dash_table = np.searchsorted(own, grid)
