@@ -393,3 +393,37 @@ def test_a_tackling_opponent_is_known_frozen_until_its_tackle_cycles_are_over():
     assert cycle(3, " t").frozen(3, tc) == tc - 2            # still the same tackle
     assert cycle(4, "").frozen(4, tc) == 0                   # the marker is gone
     assert cycle(30, " t").frozen(30, tc) == tc - 1          # a new tackle
+
+
+def test_a_ball_pushed_off_its_path_unseen_takes_its_seen_step_as_velocity():
+    """A ball felt behind us (``(B)``: within visible_distance outside the view cone, no
+    velocity) keeps its predicted velocity while it stays on its path; when it is pushed off
+    it (a defender's tackle), its velocity becomes its step between the two consecutive
+    sightings times ball_decay, and the estimate follows it once it is out of sight."""
+    w = WorldModel("TeamA")
+    w.update(P.Init("l", 1, "play_on"))
+    sb = P.parse(_SENSE_BODY_1)
+    decay = w.server_params.ball_decay
+
+    def cycle(t, ball):
+        w.update(P.SenseBody(**{**{f: getattr(sb, f) for f in sb.__slots__}, "time": t}))
+        w.update(P.parse(f"(see {t} {_FLAGS}{ball})"))
+        return w.ball
+
+    b = cycle(1, " ((B) 1.0 180)")
+    spot = (b.x, b.y)
+    b = cycle(2, " ((B) 1.0 180)")                       # on its path (at rest): kept
+    assert (b.vx, b.vy) == (0.0, 0.0)
+    b = cycle(3, " ((B) 2.6 180)")                       # 1.6 m further behind in a cycle
+    step = np.array([b.x - spot[0], b.y - spot[1]])
+    assert np.hypot(*step) == pytest.approx(1.6, abs=0.05)
+    assert np.allclose([b.vx, b.vy], step * decay) and b.vel_time == 3
+    there = np.array([b.x, b.y]) + np.array([b.vx, b.vy])
+    b = cycle(4, "")                                     # out of sight: predicted on
+    assert np.allclose([b.x, b.y], there)
+    # a small disagreement (sight noise) does not reset the velocity
+    w2 = WorldModel("TeamA")
+    w2.update(P.Init("l", 1, "play_on"))
+    w = w2
+    cycle(1, " ((B) 1.0 180)")
+    assert (cycle(2, " ((B) 1.2 180)").vx, w.ball.vy) == (0.0, 0.0)

@@ -1,0 +1,125 @@
+"""The tackle counter (agent.skills.duel.counter): when a tackle is expected, the kick chosen
+for both of its outcomes, checked on agent.physics (the server's rules: the two pushes add up,
+capped; the tackler frozen either way)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from agent import physics
+from agent.commands import Kick
+from agent.params import DEFAULT_PLAYER_TYPE as PT, DEFAULT_SERVER_PARAMS as SP
+from agent.physics import KIND_KICK, KIND_NONE, BallState, PlayerState
+from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill, DribbleState
+from agent.skills.duel import DuelParams, DuelPlanner
+
+
+def a(*v):
+    return np.array(v, float)
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return DuelPlanner(DuelParams(), SP, PT)
+
+
+# the dribbler at the origin facing +x, the ball at its feet; the defender 1.9 m ahead facing
+# it, still closing in: the ball 1.4 m in front of the defender (p ~ 0.88), out of its kickable
+# area: it tackles this cycle
+ME, BALL = (0.0, 0.0), (0.5, 0.05)
+DEF, DEF_VEL, DEF_BODY = (1.9, 0.1), (-0.3, 0.0), math.pi
+
+
+def defender(planner, pos=DEF, vel=DEF_VEL, body=DEF_BODY, frozen=0):
+    return planner._defender(a(pos[0]), a(pos[1]), a(vel[0]), a(vel[1]), a(body),
+                             frozen=np.array([frozen]))
+
+
+def test_a_tackle_is_expected_where_the_defender_tackles_at_p_half(planner):
+    expected, p = planner.tackle_expected(a(BALL[0]), a(BALL[1]), defender(planner))
+    ball = BallState.create(np.array([BALL]), np.zeros((1, 2)))
+    de = PlayerState.create(np.array([DEF]), np.array([DEF_VEL]), np.array([DEF_BODY]),
+                            sp=SP, ptype=PT)
+    assert expected[0] and p[0] == pytest.approx(float(physics.tackle_probability(de, ball, SP)[0]))
+    # behind it (no back tackle), frozen after its tackle, the ball in its kickable area
+    # (it kicks), or at p < 0.5 (1.85 m ahead): none
+    assert not planner.tackle_expected(a(BALL[0]), a(BALL[1]),
+                                       defender(planner, body=0.0))[0][0]
+    assert not planner.tackle_expected(a(BALL[0]), a(BALL[1]), defender(planner, frozen=5))[0][0]
+    assert not planner.tackle_expected(a(1.2), a(0.1), defender(planner))[0][0]
+    assert not planner.tackle_expected(a(0.05), a(0.1), defender(planner))[0][0]
+
+
+def test_the_expected_push_is_the_servers_tackle_towards_minus_x(planner):
+    de = PlayerState.create(np.array([DEF]), np.array([DEF_VEL]), np.array([2.6]), sp=SP, ptype=PT)
+    ball = BallState.create(np.array([BALL]), np.zeros((1, 2)))
+    direction = np.clip(physics.normalize_angle(math.pi - 2.6), -math.pi / 2, math.pi / 2)
+    want = physics.tackle_accel(de, ball, direction, SP, PT)[0]
+    got = planner._tackle_push(a(BALL[0]), a(BALL[1]), defender(planner, body=2.6))
+    assert np.allclose([got[0][0], got[1][0]], want)
+
+
+def _play(me, ball, de, kick, touched):
+    """One cycle on agent.physics: our kick (power, direction) or none, the defender's tackle
+    (touching or not), then 10 cycles with the defender frozen and the dribbler standing.
+    Returns the ball's positions (11, 2) and the defender's (11, 2)."""
+    kind = np.array([KIND_NONE if kick is None else KIND_KICK])
+    p1, p2 = (np.zeros(1), np.zeros(1)) if kick is None else (np.array([kick[0]]), np.array([kick[1]]))
+    me2, m_acc, b_acc = physics.command_effects(me, ball, kind, p1, p2, SP, PT)
+    if touched:
+        direction = np.clip(physics.normalize_angle(math.pi - de.body), -math.pi / 2, math.pi / 2)
+        b_acc = b_acc + physics.tackle_accel(de, ball, direction, SP, PT)
+    balls, des = [ball.pos[0]], [de.pos[0]]
+    zero = np.zeros((1, 2))
+    (me2, de2), ball2 = physics.step_players([me2, de], [PT, PT], ball, [m_acc, zero], b_acc, SP)
+    balls.append(ball2.pos[0]); des.append(de2.pos[0])
+    for _ in range(9):
+        (me2, de2), ball2 = physics.step_players([me2, de2], [PT, PT], ball2, [zero, zero], zero, SP)
+        balls.append(ball2.pos[0]); des.append(de2.pos[0])
+    return np.array(balls), np.array(des)
+
+
+def test_the_counter_kick_keeps_the_ball_whether_the_tackle_touches_or_not(planner):
+    """Without a kick a touching tackle sends the ball ~2.6 m/cycle back past the dribbler;
+    the counter kick takes most of that push off, and when the tackle misses its ball stays
+    out of the frozen defender's kickable area."""
+    rate = float(physics.kick_power_rate(
+        PlayerState.create(np.array([ME]), np.zeros((1, 2)), np.zeros(1), sp=SP, ptype=PT),
+        BallState.create(np.array([BALL]), np.zeros((1, 2))), SP, PT)[0])
+    d = defender(planner)
+    power, direction, kick, ev_kick, ev_none = planner.counter(
+        a(ME[0]), a(ME[1]), a(0.0), a(0.0), a(0.0), a(BALL[0]), a(BALL[1]), a(0.0), a(0.0),
+        a(rate), d)
+    assert kick[0] and ev_kick[0] > ev_none[0] + 0.2
+    me = PlayerState.create(np.array([ME]), np.zeros((1, 2)), np.zeros(1), sp=SP, ptype=PT)
+    ball = BallState.create(np.array([BALL]), np.zeros((1, 2)))
+    de = PlayerState.create(np.array([DEF]), np.array([DEF_VEL]), np.array([DEF_BODY]), sp=SP, ptype=PT)
+    area = PT.kickable_area(SP)
+    pushed, _ = _play(me, ball, de, None, touched=True)
+    countered, _ = _play(me, ball, de, (power[0], direction[0]), touched=True)
+    step_pushed = np.hypot(*(pushed[1] - pushed[0]))
+    step_countered = np.hypot(*(countered[1] - countered[0]))
+    assert step_pushed > 2.0 and step_countered < 0.5 * step_pushed
+    missed, des = _play(me, ball, de, (power[0], direction[0]), touched=False)
+    assert (np.hypot(*(missed - des).T)[1:] > area).all()
+
+
+def test_the_skill_sends_the_counter_in_the_tackle_cycle_and_not_without_it():
+    s = DribbleState(ME, (0.0, 0.0), 0.0, 8000.0, BALL, (0.0, 0.0), DEF, DEF_VEL,
+                     obstacle_body=DEF_BODY)
+    skill = DribbleSkill()
+    off = DribbleSkill(params=DribbleParams(duel=DuelParams(counter=False)))
+    one = skill.decide(s)
+    assert isinstance(one, Kick) and one != off.decide(s)
+    assert skill.decide_batch(DribbleBatch.of([s])).command(0) == one
+    # the defender frozen after its tackle: no tackle to counter, the courses decide
+    frozen = DribbleState(ME, (0.0, 0.0), 0.0, 8000.0, BALL, (0.0, 0.0), DEF, DEF_VEL,
+                          obstacle_body=DEF_BODY, obstacle_frozen=8)
+    assert skill.decide(frozen) == off.decide(frozen)
+
+
+def test_counter_params_are_checked():
+    with pytest.raises(ValueError, match="counter_directions"):
+        DuelParams(counter_directions=0)
