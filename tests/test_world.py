@@ -427,3 +427,10 @@ def test_a_ball_pushed_off_its_path_unseen_takes_its_seen_step_as_velocity():
     w = w2
     cycle(1, " ((B) 1.0 180)")
     assert (cycle(2, " ((B) 1.2 180)").vx, w.ball.vy) == (0.0, 0.0)
+    # a step no kick can make (the ball placed elsewhere): at rest there
+    w3 = WorldModel("TeamA")
+    w3.update(P.Init("l", 1, "play_on"))
+    w = w3
+    cycle(1, " ((B) 0.5 180)")
+    b = cycle(2, " ((B) 2.9 0)")
+    assert (b.vx, b.vy) == (0.0, 0.0) and b.vel_time == 2

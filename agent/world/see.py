@@ -17,7 +17,8 @@ log = logging.getLogger("agent.world")
 MATCH_GATE = 3.0
 #: A ball seen without its velocity (outside the view cone, or far) farther than this (m, plus
 #: 5% of its distance) from its predicted position has been pushed off its path (a tackle, a
-#: collision, another's kick): its velocity is then its last step, seen in consecutive cycles.
+#: collision, another's kick): its velocity is then its last step, seen in consecutive cycles
+#: (at rest after a step no kick can make: a placement by the referee or a trainer).
 BALL_OFF_PATH = 0.3
 #: A fix whose chi^2 per landmark is larger is not trusted (prediction kept instead).
 MAX_FIX_CHI2 = 400.0
@@ -98,10 +99,12 @@ class SeeMixin:
                 vx, vy, vel_time = old.vx, old.vy, old.vel_time
                 # ... unless the ball is off its predicted path (a tackle, a collision,
                 # another player's kick): then its last step, seen in consecutive cycles
+                # (a step longer than ball_speed_max is a placement: the ball at rest)
                 if last is not None and last[0] == t - 1 and \
                         math.hypot(x - old.x, y - old.y) > BALL_OFF_PATH + 0.05 * dist:
-                    vx = (x - last[1]) * self.ball_decay
-                    vy = (y - last[2]) * self.ball_decay
+                    sx, sy = x - last[1], y - last[2]
+                    fast = math.hypot(sx, sy) > self.server_params.ball_speed_max + BALL_OFF_PATH
+                    vx, vy = (0.0, 0.0) if fast else (sx * self.ball_decay, sy * self.ball_decay)
                     vel_time = t
             else:
                 vx, vy, vel_time = 0.0, 0.0, None
