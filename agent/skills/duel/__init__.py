@@ -31,13 +31,18 @@ within its own kickable area next cycle, out of the defender's next-cycle reach,
 farthest from it; otherwise, or with no hold, the valid course of the largest slack (the
 plan's choice among equal slack).
 
+In the cycle the defender tackles (the ball kickable for us and where it tackles at p >= 0.5)
+the *tackle counter* (`counter`) decides instead: the server adds our kick to the tackle's push,
+so the kick is chosen for both outcomes at once, the tackle missing (our kick alone) and
+touching (our kick plus its push, which it mostly cancels), the tackler frozen either way.
+
 Everything is vectorised over states (B,) x courses (K,) x path cycles (T,); `decide_batch`
 and the single-state `decide` run the same arrays (B = 1). Field frame, metres, m/cycle,
 radians.
 
 The package: `params` (DuelParams), `reach` (the defender's reach), `courses` (course
-generation and the first command), `hold` (hold kicks), `planner` (DuelPlanner: the tables and
-the choice).
+generation and the first command), `hold` (hold kicks), `counter` (the tackle counter),
+`planner` (DuelPlanner: the tables and the choice).
 """
 from __future__ import annotations
 
