@@ -133,16 +133,17 @@ class RolloutConfig:
         (`offline.sim_defender.chaser_go`; on the recorded states it picks the command the real
         chaser executed in 100% of 12,000 free cycles at information age 0, dash direction
         within 2.4 deg median), turn 25 deg, tackle at p >= 0.5, no delay. Duel mode only
-        (`offline.sim_duels`): the trial harness releases it a cycle late in ~47% of duels
-        (start_miss, measured), and our dribbler's own vision, fitted to the outcomes: its
-        information on a ball it chases 2 cycles old. Refitted (2026-12-17, the duel executor
-        with its progress reward) on 200 real duels of `duel_starts` against 3 controllers:
-        success within 3.5 points of real for each (lib 31.2 / 28.5, seed 27.5 / 24.0,
-        straight 18.8 / 19.0); the morning's fit (4 cycles, the defender 0.25 m off) read 4-14
-        points low on that skill."""
+        (`offline.sim_duels`): the trial harness releases it a cycle late in ~21% of duels
+        (start_miss, measured from the traces since the trial players run in processes),
+        and our dribbler's own vision, fitted to the outcomes: its information on a ball it
+        chases 1 cycle old. Refitted (2026-12-17, the tackle counter and the ball's off-path
+        velocity in the world model) on 200 real duels of `duel_starts` against 3 controllers:
+        success within 4 points of real for each (lib 49.0 / 50.5, seed 51.1 / 49.5, straight
+        27.5 / 31.5); the earlier fit (2 cycles old, released late in 47%) read 9-11 points
+        low on that skill."""
         base = dict(defender_rule="chaser", reaction_delay=0, view_period=1,
                     turn_threshold=math.radians(25), tackle_threshold=0.5, intercept_horizon=50,
-                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.47, dribbler_delay=2,
+                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.21, dribbler_delay=1,
                     obstacle_noise=0.0)
         base.update(kw)
         return cls(**base)
@@ -154,15 +155,15 @@ class RolloutConfig:
         (`offline.fit_defender`): intercept and go_to at 20 deg (the rule picks its executed
         command in 92% of free cycles at information age 0, 91% at age 1, 86% at 2), a see
         every 2 cycles (age 0 or 1), tackles at p >= 0.8 only at the dribbler's ball, straight at
-        its goal. Duel mode only (`offline.sim_duels`): released a cycle late in ~32% of duels
-        (start_miss, measured); our dribbler's vision fitted to the outcomes: fresh information
-        on a ball it chases. Refitted (2026-12-17, the duel executor with its progress reward)
-        on 200 real duels against 3 controllers: success within 7 points of real for each (lib
-        42.0 / 48.0, seed 46.5 / 47.5, straight 27.5 / 34.5; the morning's fit, 1 cycle and the
-        defender 0.25 m off, read 19-25 points low on that skill)."""
+        its goal. Duel mode only (`offline.sim_duels`): released a cycle late in ~12% of duels
+        (start_miss, measured from the traces); our dribbler's vision fitted to the outcomes:
+        fresh information on a ball it chases. Refitted (2026-12-17, the tackle counter and the
+        ball's off-path velocity in the world model) on 200 real duels against 3 controllers:
+        success within 4.5 points of real for each (lib 45.6 / 49.5, seed 45.8 / 50.0, straight
+        38.0 / 42.5; 1 cycle old reads 20-27 points low)."""
         base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
                     turn_threshold=math.radians(20), tackle_threshold=0.8, intercept_horizon=30,
-                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.32, dribbler_delay=0,
+                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.12, dribbler_delay=0,
                     obstacle_noise=0.0)
         base.update(kw)
         return cls(**base)

@@ -10,7 +10,8 @@ from agent.commands import Dash, Turn
 from agent.defenders.chaser import ChaserParams, ChaserState, decide
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS
 from agent.physics import KIND_DASH, KIND_TURN, BallState
-from agent.skills.dribble import DribbleSkill
+from agent.skills.dribble import DribbleParams, DribbleSkill
+from agent.skills.duel import DuelParams
 from offline import fit_defender as fd
 from offline.duel_traces import COL, COLUMNS, load_traces, save_traces
 from offline.real.rules import DuelConfig, Duels, Frame, judge_duel
@@ -89,7 +90,8 @@ def test_a_chaser_tackle_touches_pushes_and_freezes():
     # the ball 1.3 m in front of the chaser (p = 0.92 >= 0.5), outside its kickable area: it
     # tackles in the first cycle; without noise a tackle of p >= 0.5 succeeds
     duels = _one_duel((0.0, 0.0), (-1.6, 0.0), (0.3, 0.0))
-    sim = simulate_duels(DribbleSkill(), duels, RolloutConfig.chaser(), record=True)
+    no_counter = DribbleSkill(params=DribbleParams(duel=DuelParams(counter=False)))
+    sim = simulate_duels(no_counter, duels, RolloutConfig.chaser(), record=True)
     assert sim.result.touched[0]
     tk = sim.frames[0, :sim.length[0], COL["dtackle"]]
     assert tk[0] == 0 and tk[1] == 1
@@ -98,6 +100,10 @@ def test_a_chaser_tackle_touches_pushes_and_freezes():
     # the ball was pushed: faster than any dribble kick from the feet
     v1 = np.hypot(*sim.frames[0, 1, [COL["bvx"], COL["bvy"]]])
     assert v1 > 0.8
+    # the tackle counter's kick in that cycle takes most of the push off
+    countered = simulate_duels(DribbleSkill(), duels, RolloutConfig.chaser(), record=True)
+    assert countered.result.touched[0] and countered.frames[0, 1, COL["akick"]] == 1
+    assert np.hypot(*countered.frames[0, 1, [COL["bvx"], COL["bvy"]]]) < 0.5 * v1
 
 
 def test_strict_needs_no_touch_and_rules_end_duels():
