@@ -54,6 +54,24 @@ def test_a_ball_beside_or_behind_needs_turns_and_a_fast_defender_turns_slowly(pl
     assert fast_beside >= beside
 
 
+def test_the_tackle_area_reaches_off_its_body_axis_without_a_turn():
+    """The defender tackles the ball where it is, in its area (p >= 0.5 up to ~1.1 m to the
+    side): 45 deg off its body at 1.4 m (out of its kickable area) it needs no turn; beyond the area's width, or behind,
+    it still does; with the area model off it turned first. (No safety buffer here.)"""
+    area = DuelPlanner(DuelParams(safety_buffer=0.0), SP, PT)
+    turn_first = DuelPlanner(DuelParams(safety_buffer=0.0, tackle_area=False), SP, PT)
+    at45 = (1.4 * math.cos(math.radians(45)), 1.4 * math.sin(math.radians(45)))   # p ~ 0.74
+    assert cycles(area, at45, (0.0, 0.0)) == 0 and cycles(turn_first, at45, (0.0, 0.0)) == 1
+    # the superellipse's edge: 1.0 m ahead, 1.05 m aside is in (p > 0.5), 1.2 m aside is out
+    assert 1.0 - (1.0 / SP.tackle_dist) ** 6 - (1.05 / SP.tackle_width) ** 6 > 0.5
+    assert cycles(area, (1.0, 1.05), (0.0, 0.0)) == 0
+    assert cycles(area, (0.2, 1.2), (0.0, 0.0)) >= 1
+    assert cycles(area, (-1.3, 0.3), (0.0, 0.0)) >= 1
+    # it only adds ways to reach the ball: never more cycles than the turn-first model
+    for q in ((1.5, 0.9), (2.5, 0.5), (3.0, 2.0), (-2.0, 1.0), (1.2, -1.0)):
+        assert cycles(area, q, (0.0, 0.0)) <= cycles(turn_first, q, (0.0, 0.0))
+
+
 def state(ob=(8.0, 0.0), ob_vel=(0.0, 0.0), ob_body=math.pi, ball=(0.5, 0.0), vel=(0.0, 0.0),
           body=0.0, me=(0.0, 0.0), ball_vel=(0.0, 0.0)):
     return DribbleState(me, vel, body, 8000.0, ball, ball_vel, ob, ob_vel, obstacle_body=ob_body)

@@ -18,7 +18,9 @@ than ``t + min_margin - 1`` cycles to have that ball in reach (`DuelPlanner.defe
 from its inertia point at t (``PlayerObject::inertiaPoint``), the earlier of a kick (the ball
 within its kickable area in any direction; turns only when it must move towards it) and a
 tackle (the ball within ``defender_reach`` straight ahead: the tackle's p >= 0.5 distance,
-tackle_dist * 0.5^(1/tackle_exponent) = 1.78 m by default, after facing it), turns taking
+tackle_dist * 0.5^(1/tackle_exponent) = 1.78 m by default, after facing it; or, with
+``tackle_area``, without turning where its p >= 0.5 area already covers the ball, up to
+1.11 m to the side of its body axis, after dashes along it), turns taking
 180 deg / (1 + inertia_moment * speed) a cycle at its decaying speed beyond
 ``defender_turn``, dashes from `reach_table`, ``safety_buffer`` taken off every distance, and
 the cycles it is still frozen after a tackle (seen by its tackle marker) added.

@@ -40,6 +40,8 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter):
         reach = (sp.tackle_dist * 0.5 ** (1.0 / sp.tackle_exponent)
                  if prm.defender_reach is None else prm.defender_reach)
         self.reach = float(reach)
+        # the tackle area's half width at the same probability (the reach's superellipse)
+        self.tackle_width = float(sp.tackle_width * (reach / sp.tackle_dist))
         self.kick_area = float(dt.player_size + dt.kickable_margin + sp.ball_size)
         # the dribbler's run along theta from the first dash cycle ``begin`` (rows) for each
         # dash count (columns), cycle by cycle: (begins, N, T), and the course lengths

@@ -1,7 +1,8 @@
 """The defender's reach (`agent.skills.duel`'s safety test): from its inertia point, the cycles
 it needs to have a ball in reach, the earlier of a kick (its kickable area, any direction) and a
-tackle (``defender_reach`` straight ahead after facing the ball), its turns and dashes by the
-dash model, plus the cycles it is still frozen after a tackle. Field frame, metres, cycles."""
+tackle (``defender_reach`` straight ahead after facing the ball, or without a turn in its tackle
+area as its body points: the p >= 0.5 superellipse, ``tackle_area``), its turns and dashes by
+the dash model, plus the cycles it is still frozen after a tackle. Field frame, metres, cycles."""
 from __future__ import annotations
 
 import math
@@ -78,6 +79,15 @@ class _DefenderReach:
         d_kick = dist - self.kick_area
         kick = np.where(d_kick > 0.0, n_turn, 0) + self._dash_cycles(d_kick)
         tackle = n_turn + self._dash_cycles(dist - self.reach)
+        if self.params.tackle_area:
+            # or, without turning, the tackle's area as it is: the ball ahead, within the
+            # width, after dashes along the body bring it within the area's length there
+            rx = dx * ux + dy * uy - self.params.safety_buffer
+            ry = np.abs(-dx * uy + dy * ux) - self.params.safety_buffer
+            w = np.clip(ry / self.tackle_width, 0.0, 1.0) ** self.sp.tackle_exponent
+            length = self.reach * (1.0 - w) ** (1.0 / self.sp.tackle_exponent)
+            ahead = (rx > 0.0) & (ry < self.tackle_width)
+            tackle = np.where(ahead, np.minimum(tackle, self._dash_cycles(rx - length)), tackle)
         return np.minimum(kick, tackle) + frozen
 
     def _dash_cycles(self, dist):
