@@ -1,12 +1,14 @@
 """A regression test of the dribble on the real server: held-out duels against the chaser.
 
 The bar comes from measured rates (real rcssserver 19.0.0, the duel set of `offline.real.rules`,
-2026-12-17): the shipped skill won 24.5-30.0% of duels 0-199 against the chaser in five runs
-(each interval about +-6 points), the kick-and-run controller (the no-plan baseline with the plan
-executor alone: kick ahead, run after it) 0-1% of 300. Here 80 other duels of the set (220-299,
-never used for tuning): at p = 0.25 the skill falls below 10 successes with probability ~0.3%,
-while kick-and-run at p = 0.01 reaches 6 with probability < 1e-4. So the test fails when the skill
-loses most of what it has gained over kick-and-run, and not by chance.
+2026-12-17): with the tackle counter and the world's off-path ball velocity the shipped skill won
+50.5-55.7% of 200-400 duels against the chaser in seven runs (each interval about +-5 points;
+before them 24.5-37%), the kick-and-run controller (the no-plan baseline with the plan executor
+alone: kick ahead, run after it) 0-1% of 300. Here 80 other duels of the set (220-299, never used
+for tuning): at p = 0.45 the skill falls below 26 successes with probability ~1%, at p = 0.5
+~0.1%, while the skill as it was before the counter (p ~ 0.3) would fall below it in about half
+the runs, and kick-and-run at p = 0.01 reaches 6 with probability < 1e-4. So the test fails when
+the skill loses what the counter gained, and not by chance.
 """
 from __future__ import annotations
 
@@ -44,6 +46,6 @@ def test_the_skill_beats_kick_and_run_against_the_chaser(real_server_factory):
     won = {name: int((r.outcome == SUCCESS).sum()) for name, r in out.items()}
     print(f"\nduels {FIRST}-{FIRST + COUNT - 1} against the chaser: "
           + ", ".join(f"{k} {v}/{COUNT}" for k, v in won.items()))
-    assert won["skill"] >= 10, won
+    assert won["skill"] >= 26, won
     assert won["kick and run"] <= 5, won
-    assert won["skill"] - won["kick and run"] >= 6, won
+    assert won["skill"] - won["kick and run"] >= 20, won
