@@ -223,11 +223,26 @@ def test_a_frozen_defender_needs_its_frozen_cycles_more(planner):
         assert int(c9[0]) == int(c0[0]) + 9
 
 
+def test_a_ball_at_a_frozen_defenders_feet_is_its_ball(planner):
+    """The duel is lost once the defender has the ball within its kickable area, frozen or not:
+    a point within that area of its inertia point is in reach at once (0 cycles); just outside,
+    the frozen cycles still count; with ``frozen_feet`` off the frozen cycles counted there too."""
+    d9 = planner._defender(a(3.0), a(0.0), a(-0.4), a(0.0), a(math.pi), frozen=np.array([9]))
+    at = planner._at(d9, 1, 1)                       # its inertia point after a cycle: ~2.6 m
+    ix = float(at[0][0])
+    feet = ix - (PT.kickable_area(SP) + planner.params.safety_buffer) + 0.05
+    assert int(planner._cycles(a(feet), a(0.0), at)[0]) == 0
+    outside = ix - 1.9 - planner.params.safety_buffer      # beyond kick and tackle reach
+    assert int(planner._cycles(a(outside), a(0.0), at)[0]) >= 9
+    off = DuelPlanner(DuelParams(frozen_feet=False), SP, PT)
+    assert int(off._cycles(a(feet), a(0.0), off._at(d9, 1, 1))[0]) == 9
+
+
 def test_past_a_frozen_defender_the_skill_goes_on_where_it_held_before():
     """An adjacent defender that has just tackled (and missed): the skill no longer holds the
     ball against it but plays a course towards the plan's direction."""
     skill = DribbleSkill()
-    s = state(ob=(1.6, 0.4), ob_body=math.pi)
+    s = state(ob=(1.9, 0.4), ob_body=math.pi)
     planner, args, c = courses_of(skill, s)
     frozen = DribbleState(*[getattr(s, f) for f in (
         "self_pos", "self_vel", "body_dir", "stamina", "ball_pos", "ball_vel", "obstacle_pos",

@@ -23,7 +23,9 @@ tackle_dist * 0.5^(1/tackle_exponent) = 1.78 m by default, after facing it; or, 
 1.11 m to the side of its body axis, after dashes along it), turns taking
 180 deg / (1 + inertia_moment * speed) a cycle at its decaying speed beyond
 ``defender_turn``, dashes from `reach_table`, ``safety_buffer`` taken off every distance, and
-the cycles it is still frozen after a tackle (seen by its tackle marker) added.
+the cycles it is still frozen after a tackle (seen by its tackle marker) added; a ball within its
+kickable area is in its reach at once even while it is frozen (``frozen_feet``: the duel is lost
+once the defender has the ball within its kickable distance).
 
 Of the safe courses the cheapest against the plan is kept: (direction error / dir_tolerance)^2
 + w_speed * ((course speed - accel * speed_max) / speed_max)^2 + w_margin * (cycles of slack

@@ -20,6 +20,7 @@ class DuelParams:
     defender_reach: float | None = None   # m; None: the tackle's p >= 0.5 distance
     defender_turn: float = math.radians(25)   # the defender turns first beyond this angle
     tackle_area: bool = True       # also its tackle without turning, in the area as it is
+    frozen_feet: bool = True       # a ball within its kickable area is in reach even while frozen
     safety_buffer: float = 0.3     # m taken off the defender's distance (noise, its view)
     min_margin: int = 1            # safe: the defender needs at least t + min_margin cycles
     dir_tolerance: float = math.radians(30)

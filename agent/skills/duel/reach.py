@@ -88,7 +88,12 @@ class _DefenderReach:
             length = self.reach * (1.0 - w) ** (1.0 / self.sp.tackle_exponent)
             ahead = (rx > 0.0) & (ry < self.tackle_width)
             tackle = np.where(ahead, np.minimum(tackle, self._dash_cycles(rx - length)), tackle)
-        return np.minimum(kick, tackle) + frozen
+        reach = np.minimum(kick, tackle) + frozen
+        if self.params.frozen_feet:
+            # a ball within its kickable area is its ball even while it is frozen (the duel's
+            # rule: lost once the defender ever has it within its kickable distance)
+            reach = np.where(d_kick <= 0.0, 0, reach)
+        return reach
 
     def _dash_cycles(self, dist):
         """The defender's dash cycles to cover ``dist`` metres (0 for dist <= 0): the first
