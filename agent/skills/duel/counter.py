@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from agent import physics
 from agent.skills.duel.courses import _evenly, _wrap
 
 if TYPE_CHECKING:
@@ -60,16 +61,16 @@ class _TackleCounter:
 
     def _tackle_push(self, bx, by, defender: "_Defender") -> tuple:
         """The ball acceleration (x, y) (B,) of the defender's successful tackle (noiseless,
-        `agent.physics.tackle_accel`'s formula): towards -x, clipped to 90 deg of its body."""
-        sp = self.sp
+        `agent.physics.tackle_accel`): towards -x, clipped to 90 deg of its body."""
         body = np.arctan2(defender.uy, defender.ux)
-        ang = np.clip(_wrap(math.pi - body), -0.5 * math.pi, 0.5 * math.pi)
-        dx, dy = np.asarray(bx, float) - defender.x, np.asarray(by, float) - defender.y
-        ball_dir = np.abs(_wrap(np.arctan2(dy, dx) - body))
-        eff = ((sp.max_back_tackle_power + (sp.max_tackle_power - sp.max_back_tackle_power)
-                * (1.0 - np.abs(ang) / math.pi)) * sp.tackle_power_rate
-               * (1.0 - 0.5 * ball_dir / math.pi))
-        return eff * np.cos(body + ang), eff * np.sin(body + ang)
+        de = physics.PlayerState.create(np.stack([defender.x, defender.y], axis=1),
+                                        np.stack([defender.vx, defender.vy], axis=1), body,
+                                        sp=self.sp, ptype=self.dt)
+        ball = physics.BallState.create(np.stack([np.asarray(bx, float), np.asarray(by, float)],
+                                                 axis=1), np.zeros((len(body), 2)))
+        direction = np.clip(_wrap(math.pi - body), -0.5 * math.pi, 0.5 * math.pi)
+        push = physics.tackle_accel(de, ball, direction, self.sp, self.dt)
+        return push[:, 0], push[:, 1]
 
     def counter(self, x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate,
                 defender: "_Defender") -> tuple:
