@@ -66,7 +66,8 @@ def _play(me, ball, de, kick, touched):
     (touching or not), then 10 cycles with the defender frozen and the dribbler standing.
     Returns the ball's positions (11, 2) and the defender's (11, 2)."""
     kind = np.array([KIND_NONE if kick is None else KIND_KICK])
-    p1, p2 = (np.zeros(1), np.zeros(1)) if kick is None else (np.array([kick[0]]), np.array([kick[1]]))
+    p1, p2 = ((np.zeros(1), np.zeros(1)) if kick is None
+              else (np.array([kick[0]]), np.array([kick[1]])))
     me2, m_acc, b_acc = physics.command_effects(me, ball, kind, p1, p2, SP, PT)
     if touched:
         direction = np.clip(physics.normalize_angle(math.pi - de.body), -math.pi / 2, math.pi / 2)
@@ -76,7 +77,8 @@ def _play(me, ball, de, kick, touched):
     (me2, de2), ball2 = physics.step_players([me2, de], [PT, PT], ball, [m_acc, zero], b_acc, SP)
     balls.append(ball2.pos[0]); des.append(de2.pos[0])
     for _ in range(9):
-        (me2, de2), ball2 = physics.step_players([me2, de2], [PT, PT], ball2, [zero, zero], zero, SP)
+        (me2, de2), ball2 = physics.step_players([me2, de2], [PT, PT], ball2, [zero, zero],
+                                                 zero, SP)
         balls.append(ball2.pos[0]); des.append(de2.pos[0])
     return np.array(balls), np.array(des)
 
@@ -95,7 +97,8 @@ def test_the_counter_kick_keeps_the_ball_whether_the_tackle_touches_or_not(plann
     assert kick[0] and ev_kick[0] > ev_none[0] + 0.2
     me = PlayerState.create(np.array([ME]), np.zeros((1, 2)), np.zeros(1), sp=SP, ptype=PT)
     ball = BallState.create(np.array([BALL]), np.zeros((1, 2)))
-    de = PlayerState.create(np.array([DEF]), np.array([DEF_VEL]), np.array([DEF_BODY]), sp=SP, ptype=PT)
+    de = PlayerState.create(np.array([DEF]), np.array([DEF_VEL]), np.array([DEF_BODY]),
+                            sp=SP, ptype=PT)
     area = PT.kickable_area(SP)
     pushed, _ = _play(me, ball, de, None, touched=True)
     countered, _ = _play(me, ball, de, (power[0], direction[0]), touched=True)

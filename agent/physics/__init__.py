@@ -47,7 +47,7 @@ from agent.physics.movement import ball_trajectory
 from agent.physics.stamina import update_stamina
 from agent.physics.state import BallState, PlayerState, normalize_angle
 from agent.physics.cycle import step, step_players
-from agent.physics.tackle import tackle_accel, tackle_probability
+from agent.physics.tackle import tackle_accel, tackle_probability, tackle_probability_at
 from agent.physics.turn import turn_angle
 
 # Re-exported for code that reaches them as ``physics.<name>``: the private cores
@@ -72,7 +72,8 @@ __all__ = [
     "KIND_NONE", "KIND_DASH", "KIND_TURN", "KIND_KICK",
     "PlayerState", "BallState", "DashEffect",
     "normalize_angle", "dash_dir_rate", "normalize_dash", "dash_accel", "turn_angle",
-    "kickable", "kick_power_rate", "kick_accel", "tackle_probability", "tackle_accel",
+    "kickable", "kick_power_rate", "kick_accel",
+    "tackle_probability", "tackle_probability_at", "tackle_accel",
     "update_stamina", "step", "step_players", "apply_commands", "command_effects",
     "ball_trajectory",
     "in_field", "goal_crossed",

@@ -35,7 +35,14 @@ def tackle_probability(player: PlayerState, ball: BallState,
     when fail < 1, else 0. e = tackle_exponent, or foul_exponent where ``foul`` is true (a
     ``(tackle dir on)`` while an opponent has the ball kickable)."""
     rx, ry = _tackle_rel(player, ball)
-    fail = _tackle_fail(rx, ry, sp, foul)
+    return tackle_probability_at(rx, ry, sp, foul)
+
+
+def tackle_probability_at(rx: _ArrayLike, ry: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAMS,
+                          foul: _ArrayLike = False) -> _Array:
+    """`tackle_probability` with the ball already in the tackler's body frame: (rx, ry)
+    metres, rx > 0 ahead."""
+    fail = _tackle_fail(np.asarray(rx, dtype=float), np.asarray(ry, dtype=float), sp, foul)
     return np.where(fail < 1.0, 1.0 - fail, 0.0)
 
 

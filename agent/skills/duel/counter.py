@@ -46,15 +46,9 @@ class _TackleCounter:
         """(expected (B,), p (B,)): whether the defender tackles this cycle by the rule of
         the module docstring (p >= counter_p, not frozen, the ball outside its kickable area)
         and the tackle's success probability on the ball (bx, by) (B,)."""
-        sp = self.sp
         dx, dy = np.asarray(bx, float) - defender.x, np.asarray(by, float) - defender.y
-        rx = dx * defender.ux + dy * defender.uy
-        ry = -dx * defender.uy + dy * defender.ux
-        d = np.where(rx > 0.0, sp.tackle_dist, sp.tackle_back_dist)
-        ok = np.abs(d) > 1e-5
-        fail = ((np.abs(rx) / np.where(ok, d, 1.0)) ** sp.tackle_exponent
-                + (np.abs(ry) / sp.tackle_width) ** sp.tackle_exponent)
-        p = np.where(ok & (fail < 1.0), 1.0 - fail, 0.0)
+        p = physics.tackle_probability_at(dx * defender.ux + dy * defender.uy,
+                                          -dx * defender.uy + dy * defender.ux, self.sp)
         kickable = dx * dx + dy * dy <= self.kick_area ** 2
         expected = (p >= self.params.counter_p) & (defender.frozen <= 0) & ~kickable
         return expected, p

@@ -40,11 +40,12 @@ class DuelParams:
     counter_gap: float = 0.1       # m beyond the defender's kickable area the ball must stay
     counter_w_time: float = 0.02   # value lost per cycle until the dribbler controls the ball
     counter_w_progress: float = 0.03   # value per metre of the ball along the duel axis
-    counter_w_slack: float = 0.05  # value lost per cycle of the defender's slack short of margin_goal
+    counter_w_slack: float = 0.05  # value lost per cycle of slack short of margin_goal
 
     def __post_init__(self) -> None:
         if min(self.directions, self.hold_directions, self.counter_directions) < 1:
-            raise ValueError("DuelParams.directions, hold_directions and counter_directions must be at least 1")
+            raise ValueError("DuelParams.directions, hold_directions and counter_directions "
+                             "must be at least 1")
         if not self.dash_counts or min(self.dash_counts) < 1:
             raise ValueError("DuelParams.dash_counts must list dash counts >= 1")
         if self.threat_cycles < 1 or self.max_turns < 0:
