@@ -150,16 +150,21 @@ def _summary(r: DuelResult, n: int):
 
 @pytest.mark.realserver
 def test_duels_on_the_real_server_against_the_chaser_and_player(real_server_factory):
+    from dataclasses import replace
     from agent.skills.dribble import DribbleSkill
+    from agent.skills.duel import DuelParams
     from offline.evaluate import straight_skill
     srv = real_server_factory(synch_mode=True, extra_args=["server::fullstate_r=true"])
     duels = duel_starts(4)
-    out = run_duel_set({"library": DribbleSkill(), "straight": straight_skill()}, duels,
+    base = straight_skill()      # the no-plan baseline runs the duel executor (~49% of duels):
+    kick_and_run = DribbleSkill(base.library, replace(base.params, duel=DuelParams(enabled=False)))
+    out = run_duel_set({"library": DribbleSkill(), "kick and run": kick_and_run}, duels,
                        srv.port, srv.coach_port, defender="chaser", config=DuelConfig(cycles=60))
     for r in out.values():
         _summary(r, 4)
-    # the chaser wins standing duels against kick-and-run
-    assert (out["straight"].outcome == SUCCESS).sum() <= 2
+    # the chaser wins standing duels against kick-and-run (2-7.5% of duels won: more than 2 of 4
+    # by chance with probability < 0.2%)
+    assert (out["kick and run"].outcome == SUCCESS).sum() <= 2
     _summary(run_duels(DribbleSkill(), duel_starts(2), srv.port,
                        srv.coach_port, defender="player", config=DuelConfig(cycles=40)), 2)
 
