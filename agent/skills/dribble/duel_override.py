@@ -68,17 +68,18 @@ class _DuelOverride:
         # the ball in reach: the courses
         i = np.flatnonzero(active & (kick_rate > 0.0))
         if i.size:
+            d_i = defender.take(i)
             k, a1, a2, usable, _, _, _ = planner.choose(*(a[i] for a in (
                 x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, ob_body,
-                kick_rate, body_goal, ball_goal, accel_frac)), defender=defender.take(i))
+                kick_rate, body_goal, ball_goal, accel_frac)), defender=d_i)
             active[i] = usable
             k_out[i], a1_out[i], a2_out[i] = k, a1, a2
             if planner.params.counter:        # the defender tackles now: the tackle counter
-                expected, _ = planner.tackle_expected(bx[i], by[i], defender.take(i))
+                expected, _ = planner.tackle_expected(bx[i], by[i], d_i)
                 c = i[expected]
                 if c.size:
                     power, direction, kick, _, _ = planner.counter(*(a[c] for a in (
-                        x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), defender.take(c))
+                        x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), d_i.take(expected))
                     c, power, direction = c[kick], power[kick], direction[kick]
                     active[c] = True
                     k_out[c], a1_out[c], a2_out[c] = physics.KIND_KICK, power, direction

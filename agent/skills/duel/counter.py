@@ -35,6 +35,8 @@ import numpy as np
 from agent import physics
 from agent.skills.duel.courses import _evenly, _wrap
 
+from agent.skills.duel.reach import dash_table, turn_count
+
 if TYPE_CHECKING:
     from agent.skills.duel.reach import _Defender
 
@@ -72,7 +74,7 @@ class _TackleCounter:
         a tackle expected): the counter kick's power and direction (relative to the body),
         whether a kick beats no kick, and the expected values of the best kick and of no
         kick (B,) each."""
-        prm, sp, pt = self.params, self.sp, self.pt
+        prm, sp = self.params, self.sp
         col = lambda v: np.asarray(v, float)[:, None]              # noqa: E731
         x, y, vx, vy, body, bx, by, bvx, bvy, rate = map(col, (
             x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate))
@@ -87,21 +89,24 @@ class _TackleCounter:
         ky = np.concatenate([np.zeros((B, 1)), acc * np.sin(phi)], axis=1)
         px, py = (v[:, None] for v in self._tackle_push(bx[:, 0], by[:, 0], defender))
         frozen = defender._replace(frozen=np.full(B, sp.tackle_cycles - 1, np.int64))
-        values = []
-        for ax_, ay_ in ((kx, ky), (kx + px, ky + py)):            # missed, touched
-            values.append(self._counter_value(x, y, vx, vy, body, bx, by, bvx, bvy,
-                                              ax_, ay_, frozen))
+        t = np.arange(1, len(self.counter_sum) + 1)
+        # the same for both outcomes: the frozen defender's and our terms over the horizon
+        d_at = self._at(frozen, t, 3)
+        me_at = self._at(self._defender(x[:, 0], y[:, 0], vx[:, 0], vy[:, 0], body[:, 0]), t, 3)
+        values = [self._counter_value(bx, by, bvx, bvy, ax_, ay_, frozen, d_at, me_at)
+                  for ax_, ay_ in ((kx, ky), (kx + px, ky + py))]      # missed, touched
         ev = (1.0 - p)[:, None] * values[0] + p[:, None] * values[1]          # (B, K)
         best = ev[:, 1:].argmax(axis=1) + 1
         power = (frac * sp.maxpower)[0, best - 1]
         direction = _wrap(phi[0, best - 1] - body[:, 0])
         return power, direction, ev[rows, best] > ev[:, 0], ev[rows, best], ev[:, 0]
 
-    def _counter_value(self, x, y, vx, vy, body, bx, by, bvx, bvy, ax_, ay_,
-                       frozen: "_Defender") -> np.ndarray:
-        """The value (B, K) of the ball taking the accelerations (ax_, ay_) (B, K) this
-        cycle (capped at ball_accel_max, its speed at ball_speed_max), the defender frozen
-        (``frozen``), by the module docstring's rule."""
+    def _counter_value(self, bx, by, bvx, bvy, ax_, ay_, frozen: "_Defender", d_at: tuple,
+                       me_at: tuple) -> np.ndarray:
+        """The value (B, K) of the ball (bx, by, bvx, bvy: (B, 1)) taking the accelerations
+        (ax_, ay_) (B, K) this cycle (capped at ball_accel_max, its speed at ball_speed_max),
+        the defender frozen (``frozen``; ``d_at`` its `_at` terms over the counter's horizon,
+        ``me_at`` the dribbler's), by the module docstring's rule."""
         prm, sp, pt = self.params, self.sp, self.pt
         a = np.sqrt(ax_ * ax_ + ay_ * ay_)
         cap = np.minimum(1.0, sp.ball_accel_max / np.maximum(a, 1e-9))
@@ -113,21 +118,19 @@ class _TackleCounter:
         g = self.counter_sum[None, None, :]                         # (1, 1, H)
         qx, qy = bx[..., None] + v1x[..., None] * g, by[..., None] + v1y[..., None] * g
         t = np.arange(1, H + 1)
-        B = x.shape[0]
+        B = bx.shape[0]
         # the defender frozen, then reaching; and the ball in its kickable area on the way
-        dcyc = self._cycles(qx, qy, self._at(frozen, t, 3))
-        ix, iy = self._at(frozen, t, 3)[:2]
+        dcyc = self._cycles(qx, qy, d_at)
+        ix, iy = d_at[:2]
         near = (qx - ix) ** 2 + (qy - iy) ** 2 <= (self.kick_area + prm.counter_gap) ** 2
         # the dribbler: kicks this cycle, then turns and dashes (from its inertia point)
-        me = self._defender(x[:, 0], y[:, 0], vx[:, 0], vy[:, 0], body[:, 0])
-        mx, my, ux, uy, cos_lim, _ = self._at(me, t, 3)
+        mx, my, ux, uy, cos_lim, _ = me_at
         ddx, ddy = qx - mx, qy - my
         dist = np.sqrt(ddx * ddx + ddy * ddy)
-        c = (ddx * ux + ddy * uy) / np.maximum(dist, 1e-9)
-        n_turn = (c[..., None] < cos_lim).sum(axis=-1)
+        n_turn = turn_count(ddx, ddy, dist, ux, uy, cos_lim)
         reach = dist - (pt.player_size + pt.kickable_margin + sp.ball_size - prm.control_margin)
-        mine = 1 + np.where(reach > 0.0, n_turn, 0) + self._own_dash_cycles(reach)   # (B, K, H)
-        got = mine <= t
+        mine = 1 + np.where(reach > 0.0, n_turn, 0) + self._dash_cycles(reach, self.own_dash_table)
+        got = mine <= t                                                        # (B, K, H)
         t_me = np.where(got.any(axis=-1), got.argmax(axis=-1), H - 1)          # index
         upto = t[None, None, :] <= (t_me[..., None] + 1)
         hx, hy = sp.pitch_half_length, sp.pitch_half_width
@@ -145,11 +148,6 @@ class _TackleCounter:
                  - prm.counter_w_slack * np.maximum(prm.margin_goal - slack, 0))
         return np.where(lost, 0.0, np.maximum(value, 0.01))
 
-    def _own_dash_cycles(self, dist):
-        """The dribbler's dash cycles to cover ``dist`` metres (its own type's table)."""
-        i = np.minimum(np.maximum(dist * 100.0, 0.0), len(self.own_dash_table) - 1).astype(np.int64)
-        return self.own_dash_table[i]
-
 
 def _counter_tables(planner) -> None:
     """The counter's tables on ``planner`` (a `DuelPlanner` being made): candidate
@@ -160,6 +158,4 @@ def _counter_tables(planner) -> None:
     planner.counter_dirs = _evenly(prm.counter_directions)
     t = np.arange(1, prm.counter_horizon + 1, dtype=float)
     planner.counter_sum = (1.0 - sp.ball_decay ** t) / (1.0 - sp.ball_decay)
-    own = reach_table(planner.pt, prm.counter_horizon + 2, sp=sp)
-    grid = np.arange(int(own[-1] * 100.0) + 1) / 100.0
-    planner.own_dash_table = np.searchsorted(own, grid)
+    planner.own_dash_table = dash_table(reach_table(planner.pt, prm.counter_horizon + 2, sp=sp))

@@ -11,7 +11,7 @@ from agent.skills.duel.counter import _counter_tables, _TackleCounter
 from agent.skills.duel.courses import _CourseGeneration, _evenly
 from agent.skills.duel.hold import _Holds
 from agent.skills.duel.params import DuelParams
-from agent.skills.duel.reach import _Defender, _DefenderReach
+from agent.skills.duel.reach import _Defender, _DefenderReach, dash_table
 from agent.skills.intercept import reach_table
 
 
@@ -33,10 +33,7 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter):
         th = np.arange(self.horizon + 1, dtype=float)
         self.def_sum = (1.0 - dt.player_decay ** th) / (1.0 - dt.player_decay)
         self.def_reach = reach_table(dt, self.horizon + 2, sp=sp)
-        # cycles to cover each whole centimetre up to the table's end (a distance d is
-        # rounded down to the cm below, so the cycles never fall short by more than 1 cm)
-        grid = np.arange(int(self.def_reach[-1] * 100.0) + 1) / 100.0
-        self.dash_table = np.searchsorted(self.def_reach, grid)
+        self.dash_table = dash_table(self.def_reach)
         reach = (sp.tackle_dist * 0.5 ** (1.0 / sp.tackle_exponent)
                  if prm.defender_reach is None else prm.defender_reach)
         self.reach = float(reach)

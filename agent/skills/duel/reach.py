@@ -29,6 +29,22 @@ class _Defender(NamedTuple):
         return _Defender(*(v[rows] for v in self))
 
 
+def dash_table(reach: np.ndarray) -> np.ndarray:
+    """Cycles to cover each whole centimetre up to the end of ``reach`` (a `reach_table`): a
+    distance d is rounded down to the cm below, so the cycles never fall short by more than
+    1 cm (`_DefenderReach._dash_cycles` reads it)."""
+    grid = np.arange(int(reach[-1] * 100.0) + 1) / 100.0
+    return np.searchsorted(reach, grid)
+
+
+def turn_count(dx, dy, dist, ux, uy, cos_lim):
+    """The turn cycles (int, shaped like dx) a player with body unit vector (ux, uy) and turn
+    cosines ``cos_lim`` (`_Defender.cos_lim`, trailing axis 3) needs before it moves towards
+    (dx, dy) at distance ``dist``."""
+    c = (dx * ux + dy * uy) / np.maximum(dist, 1e-9)
+    return (c[..., None] < cos_lim).sum(axis=-1)
+
+
 class _DefenderReach:
     """`DuelPlanner`'s reach methods (mixed in; they use its tables: ``def_sum``,
     ``dash_table``, ``reach``, ``kick_area``, ``horizon``, ``params``, ``sp``, ``dt``)."""
@@ -73,8 +89,7 @@ class _DefenderReach:
         ix, iy, ux, uy, cos_lim, frozen = d
         dx, dy = qx - ix, qy - iy
         dist = np.sqrt(dx * dx + dy * dy)
-        c = (dx * ux + dy * uy) / np.maximum(dist, 1e-9)
-        n_turn = (c[..., None] < cos_lim).sum(axis=-1)
+        n_turn = turn_count(dx, dy, dist, ux, uy, cos_lim)
         dist = dist - self.params.safety_buffer
         d_kick = dist - self.kick_area
         kick = np.where(d_kick > 0.0, n_turn, 0) + self._dash_cycles(d_kick)
@@ -95,12 +110,14 @@ class _DefenderReach:
             reach = np.where(d_kick <= 0.0, 0, reach)
         return reach
 
-    def _dash_cycles(self, dist):
+    def _dash_cycles(self, dist, table=None):
         """The defender's dash cycles to cover ``dist`` metres (0 for dist <= 0): the first
-        k with def_reach[k] >= dist, read from a table on a 1 cm grid (rounded up; beyond
-        the table the horizon + 2)."""
-        i = np.minimum(np.maximum(dist * 100.0, 0.0), len(self.dash_table) - 1).astype(np.int64)
-        return self.dash_table[i]
+        k with def_reach[k] >= dist, read from a table on a 1 cm grid (`dash_table`; rounded
+        up; beyond the table the horizon + 2). ``table``: another player's (None: the
+        defender's)."""
+        table = self.dash_table if table is None else table
+        i = np.minimum(np.maximum(dist * 100.0, 0.0), len(table) - 1).astype(np.int64)
+        return table[i]
 
     def defender_cycles(self, px, py, ox, oy, ovx, ovy, obody, t: int) -> np.ndarray:
         """Cycles (B,) the defender needs to have a ball at (px, py) (B,) in reach, the point
