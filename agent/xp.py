@@ -10,6 +10,8 @@ and a batch of 10,000 states needs arrays; one piece of code serves both.
 The two give the same values: Python's math module and numpy's float64 ``cos``, ``sin``,
 ``arctan2``, ``sqrt``, ``fmod`` are libm's on the platforms this project runs on (x86-64
 without AVX-512 SVML; `tests/test_dribble_speedpath.py` checks and otherwise allows 1e-12);
+``searchsorted`` is the left insertion point in a sorted table (numpy's default side, the
+standard library's ``bisect_left``); ``index`` truncates a non-negative value to an int index;
 ``minimum``/``maximum`` return the second argument on ties as numpy's do (signed zeros), for
 finite values (the decision checks its inputs); ``rint`` rounds half to even and keeps the
 sign as numpy's does (tested in tests/test_xp.py). Avoid ``hypot`` in shared code:
@@ -21,6 +23,7 @@ work, e.g. a cap that binds nowhere).
 """
 from __future__ import annotations
 
+import bisect
 import math
 import operator
 from types import SimpleNamespace
@@ -42,11 +45,16 @@ def _np_all(a) -> bool:
     return np.count_nonzero(a) == np.size(a)
 
 
+def _np_index(a):
+    return a.astype(np.int64)
+
+
 #: numpy: arrays of any shape (and numpy scalars).
 ARRAYS = SimpleNamespace(
     sqrt=np.sqrt, cos=np.cos, sin=np.sin, arctan2=np.arctan2, fmod=np.fmod,
     where=np.where, minimum=np.minimum, maximum=np.maximum, rint=np.rint,
     logical_not=np.logical_not, clip=_np_clip, any=_np_any, all=_np_all,
+    searchsorted=np.searchsorted, index=_np_index,
 )
 
 
@@ -77,4 +85,5 @@ FLOATS = SimpleNamespace(
     sqrt=math.sqrt, cos=math.cos, sin=math.sin, arctan2=math.atan2, fmod=math.fmod,
     where=_where, minimum=_minimum, maximum=_maximum, rint=_rint,
     logical_not=operator.not_, clip=_clip, any=bool, all=bool,
+    searchsorted=bisect.bisect_left, index=int,
 )

@@ -15,6 +15,7 @@ from agent.physics import KIND_DASH, KIND_KICK, KIND_TURN, BallState, PlayerStat
 from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill, DribbleState
 from agent.skills.duel import DuelParams, DuelPlanner
 from agent.skills.intercept import reach_table
+from agent.xp import FLOATS
 
 
 def a(*v):
@@ -36,7 +37,7 @@ def test_defender_cycles_follow_its_dash_reach(planner):
     for d in (3.0, 6.0, 10.0):       # straight ahead of a standing defender: a tackle
         need = d - planner.reach - planner.params.safety_buffer
         want = int(np.searchsorted(reach, need))
-        assert cycles(planner, (d, 0.0), (0.0, 0.0)) in (want - 1, want)   # the 1 cm grid
+        assert cycles(planner, (d, 0.0), (0.0, 0.0)) == want
     assert cycles(planner, (1.5, 0.0), (0.0, 0.0)) == 0          # in tackle reach now
 
 
@@ -202,6 +203,28 @@ def test_decide_and_decide_batch_agree_in_duels():
         assert one == want, (i, one, want)
         kinds += isinstance(one, type(batch.command(0)))
     assert kinds >= 1
+
+
+def test_the_reach_on_one_states_floats_equals_the_reach_on_arrays(planner):
+    """`decide` runs the defender, the threat and the tackle test on floats (`_duel_one`),
+    `decide_batch` on arrays: the same cycles, threat, expected tackle and probability, for
+    defenders moving, turned and frozen, points all around (also in the tackle area)."""
+    rng = np.random.default_rng(11)
+    off = DuelPlanner(DuelParams(frozen_feet=False, tackle_area=False), SP, PT)
+    for k in range(400):
+        pl = planner if k % 2 else off
+        ox, oy, ovx, ovy = rng.uniform(-3, 3), rng.uniform(-3, 3), *rng.uniform(-0.5, 0.5, 2)
+        body, frozen = rng.uniform(-math.pi, math.pi), int(rng.integers(0, 3)) * int(rng.integers(0, 9))
+        qx, qy = ox + rng.uniform(-8, 8) * rng.random(), oy + rng.uniform(-8, 8) * rng.random()
+        d_f = pl._defender(ox, oy, ovx, ovy, body, frozen, xp=FLOATS)
+        d_a = pl._defender(a(ox), a(oy), a(ovx), a(ovy), a(body), np.array([frozen]))
+        for t in (1, 4):
+            want = int(pl._cycles(a(qx), a(qy), pl._at(d_a, t, 1))[0])
+            assert pl._cycles(qx, qy, pl._at(d_f, t, 1), FLOATS) == want, (k, t)
+        assert bool(pl.threat(qx, qy, d_f, FLOATS)) == bool(pl.threat(a(qx), a(qy), d_a)[0])
+        e_f, p_f = pl.tackle_expected(qx, qy, d_f, FLOATS)
+        e_a, p_a = pl.tackle_expected(a(qx), a(qy), d_a)
+        assert bool(e_f) == bool(e_a[0]) and p_f == float(p_a[0]), k
 
 
 def test_an_unseen_defender_body_is_taken_as_facing_the_ball():

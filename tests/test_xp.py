@@ -54,6 +54,16 @@ def test_where_clip_any_all_logical_not():
     assert ARRAYS.any(a) and not ARRAYS.all(a) and ARRAYS.logical_not(a).tolist() == [False, True]
 
 
+def test_searchsorted_and_index_agree():
+    table = np.array([0.0, 0.6, 1.44, 2.376, 2.376, 3.35])
+    for v in [-1.0, 0.0, 0.3, 0.6, 0.61, 2.376, 3.35, 3.36, 99.0]:
+        want = int(ARRAYS.searchsorted(table, np.float64(v)))
+        assert FLOATS.searchsorted(table, v) == want, v
+    for v in [0.0, 0.4, 0.999999, 1.0, 7.5, 1234.9]:
+        assert FLOATS.index(v) == int(ARRAYS.index(np.array([v]))[0]), v
+    assert ARRAYS.index(np.array([2.7])).dtype == np.int64
+
+
 def test_physics_cores_give_the_same_values_on_floats_and_arrays():
     """The generic physics cores (dash, kick, turn, movement, stamina, collision) on floats
     equal the same cores on arrays, element by element."""

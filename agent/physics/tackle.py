@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
+from agent.xp import ARRAYS
 from agent.physics.state import BallState, PlayerState, _Array, _ArrayLike, _th, _uniform, _xy
 
 
@@ -17,13 +18,14 @@ def _tackle_rel(player, ball):
     return dx * c + dy * s, -dx * s + dy * c  # rotated by -body
 
 
-def _tackle_fail(rx, ry, sp, foul):
-    tackle_dist = np.where(rx > 0.0, sp.tackle_dist, sp.tackle_back_dist)
-    exponent = np.where(np.asarray(foul, dtype=bool), sp.foul_exponent, sp.tackle_exponent)
-    possible = np.abs(tackle_dist) > 1.0e-5
-    safe = np.where(possible, tackle_dist, 1.0)
-    fail = (np.abs(rx) / safe) ** exponent + (np.abs(ry) / sp.tackle_width) ** exponent
-    return np.where(possible, fail, np.inf)
+def _tackle_fail(rx, ry, sp, foul, xp=ARRAYS):
+    tackle_dist = xp.where(rx > 0.0, sp.tackle_dist, sp.tackle_back_dist)
+    foul = np.asarray(foul, dtype=bool) if xp is ARRAYS else bool(foul)
+    exponent = xp.where(foul, sp.foul_exponent, sp.tackle_exponent)
+    possible = abs(tackle_dist) > 1.0e-5
+    safe = xp.where(possible, tackle_dist, 1.0)
+    fail = (abs(rx) / safe) ** exponent + (abs(ry) / sp.tackle_width) ** exponent
+    return xp.where(possible, fail, math.inf)
 
 
 def tackle_probability(player: PlayerState, ball: BallState,
@@ -39,11 +41,13 @@ def tackle_probability(player: PlayerState, ball: BallState,
 
 
 def tackle_probability_at(rx: _ArrayLike, ry: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAMS,
-                          foul: _ArrayLike = False) -> _Array:
+                          foul: _ArrayLike = False, xp=ARRAYS) -> _Array:
     """`tackle_probability` with the ball already in the tackler's body frame: (rx, ry)
-    metres, rx > 0 ahead."""
-    fail = _tackle_fail(np.asarray(rx, dtype=float), np.asarray(ry, dtype=float), sp, foul)
-    return np.where(fail < 1.0, 1.0 - fail, 0.0)
+    metres, rx > 0 ahead (arrays, or one ball's floats with ``xp`` `agent.xp.FLOATS`)."""
+    if xp is ARRAYS:
+        rx, ry = np.asarray(rx, dtype=float), np.asarray(ry, dtype=float)
+    fail = _tackle_fail(rx, ry, sp, foul, xp)
+    return xp.where(fail < 1.0, 1.0 - fail, 0.0)
 
 
 def tackle_accel(player: PlayerState, ball: BallState, direction: _ArrayLike,

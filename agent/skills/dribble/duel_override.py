@@ -1,7 +1,7 @@
 """The dribble skill's hand-over to the duel executor (`agent.skills.duel`): while the defender
 threatens the ball, its course (ball in reach) or the interception (`agent.skills.intercept`,
-ball away) overrides the plan's decision, for one state (`decide`) and a batch
-(`_duel_batch`) alike (`_duel`)."""
+ball away) overrides the plan's decision, for a batch (`_duel_batch`, `_duel`) and one state
+(`decide`, `_duel_one`: the same values, the per-state parts on floats)."""
 from __future__ import annotations
 
 import math
@@ -15,10 +15,11 @@ from agent.skills.dribble.situation import _kick_now
 from agent.skills.dribble.state import DribbleBatch
 from agent.skills.duel import DuelPlanner
 from agent.skills.intercept import go_to, intercept
-from agent.xp import ARRAYS
+from agent.xp import ARRAYS, FLOATS
 
 if TYPE_CHECKING:
     from agent.skills.dribble.batch import _Prepared
+    from agent.skills.dribble.situation import _Situation
 
 
 class _DuelOverride:
@@ -68,14 +69,15 @@ class _DuelOverride:
         # the ball in reach: the courses
         i = np.flatnonzero(active & (kick_rate > 0.0))
         if i.size:
-            d_i = defender.take(i)
-            k, a1, a2, usable, _, _, _ = planner.choose(*(a[i] for a in (
+            rows = (lambda a: a) if i.size == n else (lambda a: a[i])   # all: no copies
+            d_i = defender if i.size == n else defender.take(i)
+            k, a1, a2, usable, _, _, _ = planner.choose(*map(rows, (
                 x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, ob_body,
                 kick_rate, body_goal, ball_goal, accel_frac)), defender=d_i)
             active[i] = usable
             k_out[i], a1_out[i], a2_out[i] = k, a1, a2
             if planner.params.counter:        # the defender tackles now: the tackle counter
-                expected, _ = planner.tackle_expected(bx[i], by[i], d_i)
+                expected, _ = planner.tackle_expected(rows(bx), rows(by), d_i)
                 c = i[expected]
                 if c.size:
                     power, direction, kick, _, _ = planner.counter(*(a[c] for a in (
@@ -86,13 +88,48 @@ class _DuelOverride:
         # the ball away: intercept it as fast as possible, as the player does
         j = np.flatnonzero(active & (kick_rate <= 0.0))
         if j.size:
-            me = np.stack([x[j], y[j]], axis=1)
-            vel = np.stack([vx[j], vy[j]], axis=1)
-            ball = physics.BallState.create(np.stack([bx[j], by[j]], axis=1),
-                                            np.stack([bvx[j], bvy[j]], axis=1))
-            _, target = intercept(me, ball, pt, 30, self.server)
-            k_out[j], a1_out[j], a2_out[j] = go_to(me, vel, body[j], target, pt, arrive=0.0)
+            k_out[j], a1_out[j], a2_out[j] = self._intercept_ball(
+                pt, *(a[j] for a in (x, y, vx, vy, body, bx, by, bvx, bvy)))
         return active, k_out, a1_out, a2_out
+
+    def _duel_one(self, pt: PlayerType, s: "_Situation", ob_body: float | None,
+                  ob_frozen: int = 0) -> tuple | None:
+        """`_duel` for one state (``s`` its `_Situation` of floats): the body command
+        (kind, arg1, arg2) when the duel executor decides, else None. The defender, the
+        threat and the tackle test run on floats, the courses and the counter on arrays of
+        one row (the same values as `_duel`)."""
+        planner = self._duel_planner(pt)
+        if ob_body is None or math.isnan(ob_body):
+            ob_body = math.atan2(s.by - s.oy, s.bx - s.ox)
+        defender = planner._defender(s.ox, s.oy, s.ovx, s.ovy, ob_body, ob_frozen, xp=FLOATS)
+        if not planner.threat(s.bx, s.by, defender, xp=FLOATS):
+            return None
+        one = lambda *v: (np.array([a], float) for a in v)           # noqa: E731
+        if s.kick_rate <= 0.0:                  # the ball away: intercept it
+            k, a1, a2 = self._intercept_ball(pt, *one(s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by,
+                                                      s.bvx, s.bvy))
+            return int(k[0]), float(a1[0]), float(a2[0])
+        k, a1, a2, usable, _, _, _ = planner.choose(*one(
+            s.x, s.y, s.vx, s.vy, s.body, s.effort, s.bx, s.by, s.bvx, s.bvy, s.ox, s.oy,
+            s.ovx, s.ovy, ob_body, s.kick_rate, s.body_goal, s.ball_goal, s.accel_frac),
+            defender=defender)
+        if planner.params.counter and planner.tackle_expected(s.bx, s.by, defender, FLOATS)[0]:
+            d_rows = planner._defender(*one(s.ox, s.oy, s.ovx, s.ovy, ob_body), [ob_frozen])
+            power, direction, kick, _, _ = planner.counter(*one(
+                s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by, s.bvx, s.bvy, s.kick_rate), d_rows)
+            if kick[0]:
+                return physics.KIND_KICK, float(power[0]), float(direction[0])
+        if not usable[0]:
+            return None
+        return int(k[0]), float(a1[0]), float(a2[0])
+
+    def _intercept_ball(self, pt: PlayerType, x, y, vx, vy, body, bx, by, bvx, bvy) -> tuple:
+        """The command (kind, arg1, arg2) (n,) each of n players (n,) arrays that intercept
+        the ball as fast as possible, as the player does (`agent.skills.intercept`)."""
+        me = np.stack([x, y], axis=1)
+        ball = physics.BallState.create(np.stack([bx, by], axis=1), np.stack([bvx, bvy], axis=1))
+        _, target = intercept(me, ball, pt, 30, self.server)
+        return go_to(me, np.stack([vx, vy], axis=1), body, target, pt, arrive=0.0)
 
     def _duel_planner(self, pt: PlayerType) -> DuelPlanner:
         """The duel planner of player type ``pt`` (one per type, cached)."""

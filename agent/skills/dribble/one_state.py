@@ -31,7 +31,7 @@ if TYPE_CHECKING:
 
 class _OneStatePath:
     """`DribbleSkill`'s one-state methods (mixed in; they use its ``server``, ``params``,
-    ``library``, ``player_type``, `_constants`, `_control`, `decide_batch` and `_duel`)."""
+    ``library``, ``player_type``, `_constants`, `_control`, `decide_batch` and `_duel_one`)."""
 
     def decide(self, state: DribbleState) -> Command:
         """The body command for one state: the logic of `decide_batch` on plain floats, one
@@ -45,13 +45,9 @@ class _OneStatePath:
         if s is None:
             return self.decide_batch(_batch_of_one(state), player_type=pt).command(0)
         if self.params.duel.enabled:
-            ob_body = state.obstacle_body
-            duel = self._duel(pt, *(np.array([v]) for v in (
-                s.x, s.y, s.vx, s.vy, s.body, s.effort, s.bx, s.by, s.bvx, s.bvy, s.ox, s.oy,
-                s.ovx, s.ovy, math.nan if ob_body is None else ob_body, s.kick_rate,
-                s.body_goal, s.ball_goal, s.accel_frac)), np.array([state.obstacle_frozen]))
-            if duel is not None and duel[0][0]:
-                return _command(int(duel[1][0]), float(duel[2][0]), float(duel[3][0]))
+            duel = self._duel_one(pt, s, state.obstacle_body, state.obstacle_frozen)
+            if duel is not None:
+                return _command(*duel)
         a1, a2 = _candidates(FLOATS, s, tc, self.params, self.server, pt)
         costs = self._evaluate_one(s, a1, a2, tc, pt)
         best = costs.index(min(costs))           # the first of equal costs, as argmin

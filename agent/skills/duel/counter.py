@@ -34,8 +34,8 @@ import numpy as np
 
 from agent import physics
 from agent.skills.duel.courses import _evenly, _wrap
-
-from agent.skills.duel.reach import dash_table, turn_count
+from agent.skills.duel.reach import turn_count
+from agent.xp import ARRAYS
 
 if TYPE_CHECKING:
     from agent.skills.duel.reach import _Defender
@@ -44,15 +44,18 @@ if TYPE_CHECKING:
 class _TackleCounter:
     """`DuelPlanner`'s counter methods (mixed in; they use its tables and `_DefenderReach`)."""
 
-    def tackle_expected(self, bx, by, defender: "_Defender") -> tuple:
+    def tackle_expected(self, bx, by, defender: "_Defender", xp=ARRAYS) -> tuple:
         """(expected (B,), p (B,)): whether the defender tackles this cycle by the rule of
         the module docstring (p >= counter_p, not frozen, the ball outside its kickable area)
-        and the tackle's success probability on the ball (bx, by) (B,)."""
-        dx, dy = np.asarray(bx, float) - defender.x, np.asarray(by, float) - defender.y
+        and the tackle's success probability on the ball (bx, by) (B,) (or one state's
+        floats, ``xp`` FLOATS)."""
+        if xp is ARRAYS:
+            bx, by = np.asarray(bx, float), np.asarray(by, float)
+        dx, dy = bx - defender.x, by - defender.y
         p = physics.tackle_probability_at(dx * defender.ux + dy * defender.uy,
-                                          -dx * defender.uy + dy * defender.ux, self.sp)
-        kickable = dx * dx + dy * dy <= self.kick_area ** 2
-        expected = (p >= self.params.counter_p) & (defender.frozen <= 0) & ~kickable
+                                          -dx * defender.uy + dy * defender.ux, self.sp, xp=xp)
+        outside = dx * dx + dy * dy > self.kick_area ** 2      # not kickable for it
+        expected = (p >= self.params.counter_p) & (defender.frozen <= 0) & outside
         return expected, p
 
     def _tackle_push(self, bx, by, defender: "_Defender") -> tuple:
@@ -93,9 +96,11 @@ class _TackleCounter:
         # the same for both outcomes: the frozen defender's and our terms over the horizon
         d_at = self._at(frozen, t, 3)
         me_at = self._at(self._defender(x[:, 0], y[:, 0], vx[:, 0], vy[:, 0], body[:, 0]), t, 3)
-        values = [self._counter_value(bx, by, bvx, bvy, ax_, ay_, frozen, d_at, me_at)
-                  for ax_, ay_ in ((kx, ky), (kx + px, ky + py))]      # missed, touched
-        ev = (1.0 - p)[:, None] * values[0] + p[:, None] * values[1]          # (B, K)
+        # both outcomes in one pass (B, 2K): missed, touched
+        value = self._counter_value(bx, by, bvx, bvy, np.concatenate([kx, kx + px], axis=1),
+                                    np.concatenate([ky, ky + py], axis=1), frozen, d_at, me_at)
+        K = kx.shape[1]
+        ev = (1.0 - p)[:, None] * value[:, :K] + p[:, None] * value[:, K:]   # (B, K)
         best = ev[:, 1:].argmax(axis=1) + 1
         power = (frac * sp.maxpower)[0, best - 1]
         direction = _wrap(phi[0, best - 1] - body[:, 0])
@@ -127,9 +132,9 @@ class _TackleCounter:
         mx, my, ux, uy, cos_lim, _ = me_at
         ddx, ddy = qx - mx, qy - my
         dist = np.sqrt(ddx * ddx + ddy * ddy)
-        n_turn = turn_count(ddx, ddy, dist, ux, uy, cos_lim)
+        n_turn = turn_count(ddx * ux + ddy * uy, dist, cos_lim)
         reach = dist - (pt.player_size + pt.kickable_margin + sp.ball_size - prm.control_margin)
-        mine = 1 + np.where(reach > 0.0, n_turn, 0) + self._dash_cycles(reach, self.own_dash_table)
+        mine = 1 + np.where(reach > 0.0, n_turn, 0) + self._dash_cycles(reach, self.own_reach)
         got = mine <= t                                                        # (B, K, H)
         t_me = np.where(got.any(axis=-1), got.argmax(axis=-1), H - 1)          # index
         upto = t[None, None, :] <= (t_me[..., None] + 1)
@@ -152,10 +157,10 @@ class _TackleCounter:
 def _counter_tables(planner) -> None:
     """The counter's tables on ``planner`` (a `DuelPlanner` being made): candidate
     directions, the ball's free path sums over counter_horizon cycles and the dribbler's own
-    dash table."""
+    reach table."""
     from agent.skills.intercept import reach_table
     prm, sp = planner.params, planner.sp
     planner.counter_dirs = _evenly(prm.counter_directions)
     t = np.arange(1, prm.counter_horizon + 1, dtype=float)
     planner.counter_sum = (1.0 - sp.ball_decay ** t) / (1.0 - sp.ball_decay)
-    planner.own_dash_table = dash_table(reach_table(planner.pt, prm.counter_horizon + 2, sp=sp))
+    planner.own_reach = reach_table(planner.pt, prm.counter_horizon + 2, sp=sp)

@@ -45,24 +45,21 @@ def _evenly(n: int) -> np.ndarray:
 class _CourseGeneration:
     """`DuelPlanner`'s course methods (mixed in; they use its tables and `_DefenderReach`)."""
 
-    def _turn_limits(self, speed) -> list:
-        """The turn the dribbler at ``speed`` (B, 1) completes within 1, 2, ... max_turns + 1
-        cycles (radians, (B, 1) each; its speed decays while it turns)."""
+    def _turn_limits(self, speed) -> np.ndarray:
+        """The turn (radians, (B, max_turns + 1)) the dribbler at ``speed`` (B, 1) completes
+        within 1, 2, ... max_turns + 1 cycles (its speed decays while it turns)."""
         sp, pt = self.sp, self.pt
-        out, total = [], 0.0
-        for _ in range(self.params.max_turns + 1):
-            total = total + sp.maxmoment / (1.0 + pt.inertia_moment * speed)
-            out.append(total)
-            speed = speed * pt.player_decay
-        return out
+        decay = np.full((speed.shape[0], self.params.max_turns), pt.player_decay)
+        speeds = np.cumprod(np.concatenate([speed, decay], axis=1), axis=1)
+        return np.cumsum(sp.maxmoment / (1.0 + pt.inertia_moment * speeds), axis=1)
 
-    def _turn_cycles(self, offsets: np.ndarray, limits: list) -> np.ndarray:
-        """Turn cycles (B, D) to face body + ``offsets`` (D,), given `_turn_limits`: one
+    def _turn_cycles(self, limits: np.ndarray) -> np.ndarray:
+        """Turn cycles (B, Dk) to face body + each kick direction, given `_turn_limits`: one
         more than max_turns when beyond them (a degree of error is left to the dash)."""
-        left = np.abs(offsets)[None, :] - math.radians(1.0)
-        n = np.zeros((limits[0].shape[0], len(offsets)), dtype=np.int64) + (left > 0.0)
-        for lim in limits:
-            n += left > lim
+        left = self.turn_left[None, :]
+        n = np.zeros((limits.shape[0], left.shape[1]), dtype=np.int64) + (left > 0.0)
+        for r in range(limits.shape[1]):
+            n += left > limits[:, r:r + 1]
         return n
 
     def courses(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
@@ -74,22 +71,21 @@ class _CourseGeneration:
         sp, pt, prm = self.sp, self.pt, self.params
         if defender is None:
             defender = self._defender(ox, oy, ovx, ovy, obody)
-        col = (slice(None), None)
         x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody, rate, \
-            body_goal, ball_goal, accel_frac = (np.asarray(a, float)[col] for a in (
+            body_goal, ball_goal, accel_frac = np.array([
                 x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
-                kick_rate, body_goal, ball_goal, accel_frac))
+                kick_rate, body_goal, ball_goal, accel_frac], float)[:, :, None]   # (B, 1) each
         B, N = x.shape[0], len(self.dashes)
         speed = np.sqrt(vx * vx + vy * vy)
-        # directions (B, D) of both families and where their dashes begin
-        k_turn = self._turn_cycles(self.kick_offsets, self._turn_limits(speed * pt.player_decay))
-        offs = np.concatenate([self.kick_offsets, self.side])
-        Dk, Ds = len(self.kick_offsets), len(self.side)
-        ok = np.concatenate([k_turn <= prm.max_turns, np.ones((B, Ds), bool)], axis=1)
-        begin = np.concatenate([1 + np.minimum(k_turn, prm.max_turns),
-                                np.zeros((B, Ds), np.int64)], axis=1)
-        rate_d = np.concatenate([np.ones(Dk), self.side_rate])
-        theta = body + offs[None, :]                                         # (B, D)
+        # directions (B, D) of both families and where their dashes begin (the side dashes
+        # take -1 turn cycles: valid, their dashes begin at once)
+        k_turn = self._turn_cycles(self._turn_limits(speed * pt.player_decay))
+        Ds = len(self.side)
+        k_turn = np.concatenate([k_turn, np.full((B, Ds), -1, np.int64)], axis=1)
+        ok = k_turn <= prm.max_turns
+        begin = 1 + np.minimum(k_turn, prm.max_turns)
+        Dk, rate_d, kick = len(self.kick_offsets), self.course_rate, self.course_kick
+        theta = body + self.course_offsets[None, :]                          # (B, D)
         D = theta.shape[1]
         # where each course ends (B, D, N)
         eff_d = rate_d[None, :] * effort                                     # (B, D)
@@ -101,8 +97,6 @@ class _CourseGeneration:
         pTy = y[..., None] + vy[..., None] * drift + st[..., None] * runT
         g = self.ball_sum[Tc - 1]
         # kicks: the trap point off the body at the plan's ball direction, the kick to it
-        kick = np.zeros(D, bool)
-        kick[:Dk] = True
         ga = theta[..., :Dk, None] + ball_goal[..., None]
         tx = pTx.copy()
         ty = pTy.copy()
@@ -148,18 +142,18 @@ class _CourseGeneration:
         if m.size:
             b, d = m // K, (m // N) % D
             n = m % N
-            run = self.run[begin[b, d], n] * eff_d[b, d][:, None]           # (M, T)
-            px = (x[b] + vx[b] * self.self_sum) + ct[b, d][:, None] * run
-            py = (y[b] + vy[b] * self.self_sum) + st[b, d][:, None] * run
+            r = b if B > 1 else 0             # one state: its row (a view), broadcast
+            run = self.run[begin[r, d], n] * eff_d[r, d][:, None]           # (M, T)
+            px = (x[r] + vx[r] * self.self_sum) + ct[r, d][:, None] * run
+            py = (y[r] + vy[r] * self.self_sum) + st[r, d][:, None] * run
             w1x, w1y = v1x.reshape(-1)[m][:, None], v1y.reshape(-1)[m][:, None]
-            qx = bx[b] + w1x * self.ball_sum
-            qy = by[b] + w1y * self.ball_sum
+            qx = bx[r] + w1x * self.ball_sum
+            qy = by[r] + w1y * self.ball_sum
             T_m = Tc.reshape(-1)[m][:, None]
             gap2 = (qx - px) ** 2 + (qy - py) ** 2
             hit = ((self.t < T_m) & (gap2 < (pt.player_size + sp.ball_size + 0.05) ** 2)).any(axis=1)
-            t_int = np.arange(1, self.t_max + 1)
-            dcyc = self._cycles(qx, qy, self._at(defender, t_int, 2, rows=b))
-            sl = np.where(self.t <= T_m, dcyc - t_int, 99).min(axis=1)
+            dcyc = self._cycles(qx, qy, self._at(defender, self.t_int, 2, rows=b))
+            sl = np.where(self.t <= T_m, dcyc - self.t_int, 99).min(axis=1)
             slack.reshape(-1)[m] = np.where(hit, -99, sl)
             valid.reshape(-1)[m] = ~hit
         short = np.maximum(prm.margin_goal - slack, 0)

@@ -2,6 +2,8 @@
 among courses and holds (`choose`)."""
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from agent import physics
@@ -11,7 +13,7 @@ from agent.skills.duel.counter import _counter_tables, _TackleCounter
 from agent.skills.duel.courses import _CourseGeneration, _evenly
 from agent.skills.duel.hold import _Holds
 from agent.skills.duel.params import DuelParams
-from agent.skills.duel.reach import _Defender, _DefenderReach, dash_table
+from agent.skills.duel.reach import _Defender, _DefenderReach
 from agent.skills.intercept import reach_table
 
 
@@ -33,12 +35,16 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter):
         th = np.arange(self.horizon + 1, dtype=float)
         self.def_sum = (1.0 - dt.player_decay ** th) / (1.0 - dt.player_decay)
         self.def_reach = reach_table(dt, self.horizon + 2, sp=sp)
-        self.dash_table = dash_table(self.def_reach)
         reach = (sp.tackle_dist * 0.5 ** (1.0 / sp.tackle_exponent)
                  if prm.defender_reach is None else prm.defender_reach)
         self.reach = float(reach)
         # the tackle area's half width at the same probability (the reach's superellipse)
         self.tackle_width = float(sp.tackle_width * (reach / sp.tackle_dist))
+        # the area's length ahead of the defender by the ball's side offset (before the
+        # safety buffer), on a 1 mm grid, each bin's length at its far side (never longer)
+        side = np.arange(1, int((self.tackle_width + prm.safety_buffer) * 1000.0) + 3) / 1000.0
+        w = np.clip((side - prm.safety_buffer) / self.tackle_width, 0.0, 1.0) ** sp.tackle_exponent
+        self.area_length = self.reach * (1.0 - w) ** (1.0 / sp.tackle_exponent)
         self.kick_area = float(dt.player_size + dt.kickable_margin + sp.ball_size)
         # the dribbler's run along theta from the first dash cycle ``begin`` (rows) for each
         # dash count (columns), cycle by cycle: (begins, N, T), and the course lengths
@@ -53,6 +59,12 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter):
         self.side = np.radians(np.asarray(prm.side_dashes, float))
         self.side_rate = physics._dash_dir_rate(self.side, sp, np)
         self.hold_dirs = _evenly(prm.hold_directions)
+        # the courses' directions (D,): offsets from the body, dash rate, whether they kick
+        self.course_offsets = np.concatenate([self.kick_offsets, self.side])
+        self.course_rate = np.concatenate([np.ones(len(self.kick_offsets)), self.side_rate])
+        self.course_kick = np.arange(len(self.course_offsets)) < len(self.kick_offsets)
+        self.turn_left = np.abs(self.kick_offsets) - math.radians(1.0)   # to turn, less 1 deg
+        self.t_int = t                                                     # (T,) 1 .. t_max
         _counter_tables(self)
 
     # ------------------------------------------------------------------ defender

@@ -10,10 +10,14 @@ from typing import NamedTuple
 
 import numpy as np
 
+from agent.xp import ARRAYS
+
 
 class _Defender(NamedTuple):
-    """The defender of B states for the reach tests (`DuelPlanner._defender`), (B,) each
-    but the turn cosines (B, 3); ``frozen``: the cycles it cannot act yet (after a tackle)."""
+    """The defender of B states for the reach tests (`DuelPlanner._defender`): (B,) arrays,
+    or Python floats for one state (they broadcast as one row); ``cos_lim``: the three turn
+    cosines, each shaped as the rest; ``frozen``: the cycles it cannot act yet (after a
+    tackle)."""
 
     x: np.ndarray
     y: np.ndarray
@@ -21,103 +25,113 @@ class _Defender(NamedTuple):
     vy: np.ndarray
     ux: np.ndarray
     uy: np.ndarray
-    cos_lim: np.ndarray
+    cos_lim: tuple
     frozen: np.ndarray
 
     def take(self, rows) -> "_Defender":
-        """The defender of the states ``rows``."""
-        return _Defender(*(v[rows] for v in self))
+        """The defender of the states ``rows`` (one state's floats stand for any rows)."""
+        if isinstance(self.x, float):
+            return self
+        return _Defender(*(v[rows] for v in self[:6]), tuple(c[rows] for c in self.cos_lim),
+                         self.frozen[rows])
 
 
-def dash_table(reach: np.ndarray) -> np.ndarray:
-    """Cycles to cover each whole centimetre up to the end of ``reach`` (a `reach_table`): a
-    distance d is rounded down to the cm below, so the cycles never fall short by more than
-    1 cm (`_DefenderReach._dash_cycles` reads it)."""
-    grid = np.arange(int(reach[-1] * 100.0) + 1) / 100.0
-    return np.searchsorted(reach, grid)
-
-
-def turn_count(dx, dy, dist, ux, uy, cos_lim):
-    """The turn cycles (int, shaped like dx) a player with body unit vector (ux, uy) and turn
-    cosines ``cos_lim`` (`_Defender.cos_lim`, trailing axis 3) needs before it moves towards
-    (dx, dy) at distance ``dist``."""
-    c = (dx * ux + dy * uy) / np.maximum(dist, 1e-9)
-    return (c[..., None] < cos_lim).sum(axis=-1)
+def turn_count(along, dist, cos_lim, xp=ARRAYS):
+    """The turn cycles (int, shaped like ``along``) a player needs before it moves towards a
+    point at distance ``dist`` whose projection on its body direction is ``along``, given its
+    three turn cosines ``cos_lim`` (`_Defender.cos_lim`): one per cosine the direction's
+    cosine falls below (arrays, or floats with ``xp`` FLOATS)."""
+    c = along / xp.maximum(dist, 1e-9)
+    return 1 * (c < cos_lim[0]) + (c < cos_lim[1]) + (c < cos_lim[2])
 
 
 class _DefenderReach:
     """`DuelPlanner`'s reach methods (mixed in; they use its tables: ``def_sum``,
-    ``dash_table``, ``reach``, ``kick_area``, ``horizon``, ``params``, ``sp``, ``dt``)."""
+    ``def_reach``, ``reach``, ``tackle_width``, ``area_length``, ``kick_area``, ``horizon``,
+    ``params``, ``sp``, ``dt``)."""
 
-    def _defender(self, ox, oy, ovx, ovy, obody, frozen=None) -> "_Defender":
-        """What the reach tests need of the defender, from (B,) arrays: its position,
-        velocity, body unit vector, the cosines (B, 3) beyond which it needs 1, 2 and 3
-        turn cycles (180 deg / (1 + inertia_moment * speed) a cycle beyond defender_turn,
-        its speed decaying while it turns) and ``frozen`` (B,), the cycles it cannot act yet
-        after a tackle (None: 0; each of them adds a cycle to its reach, it drifts meanwhile)."""
+    def _defender(self, ox, oy, ovx, ovy, obody, frozen=None, xp=ARRAYS) -> "_Defender":
+        """What the reach tests need of the defender, from (B,) arrays (``xp`` ARRAYS) or
+        one state's floats (FLOATS): its position, velocity, body unit vector, the cosines
+        beyond which it needs 1, 2 and 3 turn cycles (180 deg / (1 + inertia_moment * speed)
+        a cycle beyond defender_turn, its speed decaying while it turns) and ``frozen``, the
+        cycles it cannot act yet after a tackle (None: 0; each of them adds a cycle to its
+        reach, it drifts meanwhile)."""
         prm, sp, dt = self.params, self.sp, self.dt
-        ox, oy, ovx, ovy, obody = (np.asarray(v, float).reshape(-1)
-                                   for v in (ox, oy, ovx, ovy, obody))
-        frozen = (np.zeros(ox.shape, np.int64) if frozen is None else
-                  np.maximum(np.asarray(frozen).reshape(-1).astype(np.int64), 0))
-        B = ox.shape[0]
-        # its speed in the turn cycles 1, 2 (decaying), the turn limits before cycles 1-3
-        speed = np.sqrt(ovx * ovx + ovy * ovy)[:, None] * np.array([1.0, dt.player_decay])
-        step = sp.maxmoment / (1.0 + dt.inertia_moment * speed)                  # (B, 2)
-        lim = np.cumsum(np.concatenate([np.full((B, 1), prm.defender_turn), step], axis=1), axis=1)
-        cos_lim = np.where(lim < math.pi, np.cos(np.minimum(lim, math.pi)), -2.0)
-        return _Defender(ox, oy, ovx, ovy, np.cos(obody), np.sin(obody), cos_lim, frozen)
+        if xp is ARRAYS:
+            ox, oy, ovx, ovy, obody = (np.asarray(v, float).reshape(-1)
+                                       for v in (ox, oy, ovx, ovy, obody))
+            frozen = (np.zeros(ox.shape, np.int64) if frozen is None else
+                      np.maximum(np.asarray(frozen).reshape(-1).astype(np.int64), 0))
+        else:
+            frozen = 0 if frozen is None else max(int(frozen), 0)
+        # the turn limits before cycles 1-3, its speed decaying in the turn cycles 1, 2
+        speed = xp.sqrt(ovx * ovx + ovy * ovy)
+        lim2 = prm.defender_turn + sp.maxmoment / (1.0 + dt.inertia_moment * speed)
+        lim3 = lim2 + sp.maxmoment / (1.0 + dt.inertia_moment * (speed * dt.player_decay))
+        first = math.cos(prm.defender_turn) if prm.defender_turn < math.pi else -2.0
+        cos_lim = (first + 0.0 * speed,) + tuple(
+            xp.where(lim < math.pi, xp.cos(xp.minimum(lim, math.pi)), -2.0) for lim in (lim2, lim3))
+        return _Defender(ox, oy, ovx, ovy, xp.cos(obody), xp.sin(obody), cos_lim, frozen)
 
     def _at(self, d: "_Defender", t, ndim: int, rows=None) -> tuple:
         """`_cycles`' terms of defender ``d`` (its ``rows``, or all) at the cycle(s) ``t``
         (an int, or an int array for a trailing cycle axis), shaped to broadcast against
-        (rows, ...) points of ``ndim`` dimensions: its inertia point then, body unit vector
-        and turn cosines."""
-        if rows is not None:
-            d = d.take(rows)
-        f = self.def_sum[np.minimum(t, self.horizon)]
-        shape = (len(d.x),) + (1,) * (ndim - 1)
-        fx = np.reshape(f, (1,) * (ndim - 1) + (-1,)) if np.ndim(t) else f
-        r = lambda v: v.reshape(shape)                               # noqa: E731
+        (rows, ...) points of ``ndim`` dimensions: its inertia point then, body unit vector,
+        turn cosines and frozen cycles (one state's floats broadcast as they are)."""
+        if rows is not None and not isinstance(d.x, float) and len(d.x) > 1:
+            d = d.take(rows)          # (one state's terms broadcast over the rows)
+        f = self.def_sum[min(t, self.horizon) if isinstance(t, int) else np.minimum(t, self.horizon)]
+        if isinstance(d.x, float):
+            r = lambda v: v                                          # noqa: E731
+            fx = float(f) if isinstance(t, int) else np.reshape(f, (1,) * (ndim - 1) + (-1,))
+        else:
+            shape = (len(d.x),) + (1,) * (ndim - 1)
+            fx = np.reshape(f, (1,) * (ndim - 1) + (-1,)) if np.ndim(t) else f
+            r = lambda v: v.reshape(shape)                           # noqa: E731
         return (r(d.x) + r(d.vx) * fx, r(d.y) + r(d.vy) * fx, r(d.ux), r(d.uy),
-                d.cos_lim.reshape(shape + (3,)), r(d.frozen))
+                tuple(r(c) for c in d.cos_lim), r(d.frozen))
 
-    def _cycles(self, qx, qy, d) -> np.ndarray:
+    def _cycles(self, qx, qy, d, xp=ARRAYS) -> np.ndarray:
         """The defender's cycles (int, shaped like qx) to have a ball at (qx, qy) in reach,
         ``d`` its `_at` terms: the earlier of a kick and a tackle (module docstring), plus
-        the cycles it is still frozen."""
+        the cycles it is still frozen (arrays, or one point's floats with ``xp`` FLOATS)."""
         ix, iy, ux, uy, cos_lim, frozen = d
+        prm = self.params
         dx, dy = qx - ix, qy - iy
-        dist = np.sqrt(dx * dx + dy * dy)
-        n_turn = turn_count(dx, dy, dist, ux, uy, cos_lim)
-        dist = dist - self.params.safety_buffer
-        d_kick = dist - self.kick_area
-        kick = np.where(d_kick > 0.0, n_turn, 0) + self._dash_cycles(d_kick)
-        tackle = n_turn + self._dash_cycles(dist - self.reach)
-        if self.params.tackle_area:
+        dist = xp.sqrt(dx * dx + dy * dy)
+        along = dx * ux + dy * uy
+        n_turn = turn_count(along, dist, cos_lim, xp)
+        dist = dist - prm.safety_buffer
+        tackle = n_turn + self._dash_cycles(dist - self.reach, xp=xp)
+        if self.reach < self.kick_area or not prm.frozen_feet:
+            # (else a kick never comes before the tackle: the tackle reaches farther after
+            # the same turns, and a ball within the kickable area is reach 0 below)
+            d_kick = dist - self.kick_area
+            tackle = xp.minimum(tackle, xp.where(d_kick > 0.0, n_turn, 0) +
+                                self._dash_cycles(d_kick, xp=xp))
+        if prm.tackle_area:
             # or, without turning, the tackle's area as it is: the ball ahead, within the
             # width, after dashes along the body bring it within the area's length there
-            rx = dx * ux + dy * uy - self.params.safety_buffer
-            ry = np.abs(-dx * uy + dy * ux) - self.params.safety_buffer
-            w = np.clip(ry / self.tackle_width, 0.0, 1.0) ** self.sp.tackle_exponent
-            length = self.reach * (1.0 - w) ** (1.0 / self.sp.tackle_exponent)
-            ahead = (rx > 0.0) & (ry < self.tackle_width)
-            tackle = np.where(ahead, np.minimum(tackle, self._dash_cycles(rx - length)), tackle)
-        reach = np.minimum(kick, tackle) + frozen
-        if self.params.frozen_feet:
+            rx = along - prm.safety_buffer
+            side = abs(dy * ux - dx * uy)
+            length = self.area_length[xp.index(xp.minimum(side * 1000.0,
+                                                          len(self.area_length) - 1.0))]
+            ahead = (rx > 0.0) & (side - prm.safety_buffer < self.tackle_width)
+            tackle = xp.where(ahead, xp.minimum(tackle, self._dash_cycles(rx - length, xp=xp)),
+                              tackle)
+        reach = tackle + frozen
+        if prm.frozen_feet:
             # a ball within its kickable area is its ball even while it is frozen (the duel's
             # rule: lost once the defender ever has it within its kickable distance)
-            reach = np.where(d_kick <= 0.0, 0, reach)
+            reach = xp.where(dist <= self.kick_area, 0, reach)
         return reach
 
-    def _dash_cycles(self, dist, table=None):
+    def _dash_cycles(self, dist, reach=None, xp=ARRAYS):
         """The defender's dash cycles to cover ``dist`` metres (0 for dist <= 0): the first
-        k with def_reach[k] >= dist, read from a table on a 1 cm grid (`dash_table`; rounded
-        up; beyond the table the horizon + 2). ``table``: another player's (None: the
-        defender's)."""
-        table = self.dash_table if table is None else table
-        i = np.minimum(np.maximum(dist * 100.0, 0.0), len(table) - 1).astype(np.int64)
-        return table[i]
+        k with def_reach[k] >= dist (len(def_reach) beyond it). ``reach``: another player's
+        `reach_table` (None: the defender's)."""
+        return xp.searchsorted(self.def_reach if reach is None else reach, dist)
 
     def defender_cycles(self, px, py, ox, oy, ovx, ovy, obody, t: int) -> np.ndarray:
         """Cycles (B,) the defender needs to have a ball at (px, py) (B,) in reach, the point
@@ -126,10 +140,13 @@ class _DefenderReach:
         return self._cycles(np.asarray(px, float).reshape(-1), np.asarray(py, float).reshape(-1),
                             self._at(d, int(t), 1))
 
-    def threat(self, bx, by, defender: "_Defender") -> np.ndarray:
-        """(B,) whether the defender (`_defender`) can reach the ball's current spot (bx, by)
-        (B,) within threat_cycles."""
-        c = self._cycles(np.asarray(bx, float), np.asarray(by, float), self._at(defender, 1, 1))
+    def threat(self, bx, by, defender: "_Defender", xp=ARRAYS) -> np.ndarray:
+        """Whether the defender (`_defender`) can reach the ball's current spot (bx, by)
+        within threat_cycles: (B,) for (B,) arrays, a bool for one state's floats (``xp``
+        FLOATS, ``defender`` of floats)."""
+        if xp is ARRAYS:
+            bx, by = np.asarray(bx, float), np.asarray(by, float)
+        c = self._cycles(bx, by, self._at(defender, 1, 1), xp)
         return c <= self.params.threat_cycles
 
     # ------------------------------------------------------------------ courses
