@@ -109,16 +109,18 @@ class _DuelOverride:
             k, a1, a2 = self._intercept_ball(pt, *one(s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by,
                                                       s.bvx, s.bvy))
             return int(k[0]), float(a1[0]), float(a2[0])
-        k, a1, a2, usable, _, _, _ = planner.choose(*one(
-            s.x, s.y, s.vx, s.vy, s.body, s.effort, s.bx, s.by, s.bvx, s.bvy, s.ox, s.oy,
-            s.ovx, s.ovy, ob_body, s.kick_rate, s.body_goal, s.ball_goal, s.accel_frac),
-            defender=defender)
         if planner.params.counter and planner.tackle_expected(s.bx, s.by, defender, FLOATS)[0]:
+            # the defender tackles now: the counter's kick, when it beats no kick, overrides
+            # the course (so the courses are not needed then)
             d_rows = planner._defender(*one(s.ox, s.oy, s.ovx, s.ovy, ob_body), [ob_frozen])
             power, direction, kick, _, _ = planner.counter(*one(
                 s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by, s.bvx, s.bvy, s.kick_rate), d_rows)
             if kick[0]:
                 return physics.KIND_KICK, float(power[0]), float(direction[0])
+        k, a1, a2, usable, _, _, _ = planner.choose(*one(
+            s.x, s.y, s.vx, s.vy, s.body, s.effort, s.bx, s.by, s.bvx, s.bvy, s.ox, s.oy,
+            s.ovx, s.ovy, ob_body, s.kick_rate, s.body_goal, s.ball_goal, s.accel_frac),
+            defender=defender)
         if not usable[0]:
             return None
         return int(k[0]), float(a1[0]), float(a2[0])

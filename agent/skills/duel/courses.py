@@ -49,15 +49,25 @@ class _CourseGeneration:
         """The turn (radians, (B, max_turns + 1)) the dribbler at ``speed`` (B, 1) completes
         within 1, 2, ... max_turns + 1 cycles (its speed decays while it turns)."""
         sp, pt = self.sp, self.pt
+        if speed.shape[0] == 1:       # one state: the same operations on floats, no calls
+            s, total, out = float(speed[0, 0]), 0.0, []
+            for _ in range(self.params.max_turns + 1):
+                total = total + sp.maxmoment / (1.0 + pt.inertia_moment * s)
+                out.append(total)
+                s = s * pt.player_decay
+            return np.array([out])
         decay = np.full((speed.shape[0], self.params.max_turns), pt.player_decay)
         speeds = np.cumprod(np.concatenate([speed, decay], axis=1), axis=1)
         return np.cumsum(sp.maxmoment / (1.0 + pt.inertia_moment * speeds), axis=1)
 
     def _turn_cycles(self, limits: np.ndarray) -> np.ndarray:
-        """Turn cycles (B, Dk) to face body + each kick direction, given `_turn_limits`: one
-        more than max_turns when beyond them (a degree of error is left to the dash)."""
-        left = self.turn_left[None, :]
-        n = np.zeros((limits.shape[0], left.shape[1]), dtype=np.int64) + (left > 0.0)
+        """Turn cycles (B, Dk) to face body + each kick direction, given `_turn_limits` (each
+        row increasing): one per limit below the turn, one more than max_turns when beyond
+        them all (a degree of error is left to the dash)."""
+        left = self.turn_left
+        if limits.shape[0] == 1:      # one state: the count of limits below, by bisection
+            return ((left > 0.0) + np.searchsorted(limits[0], left))[None, :]
+        n = np.zeros((limits.shape[0], len(left)), dtype=np.int64) + (left > 0.0)
         for r in range(limits.shape[1]):
             n += left > limits[:, r:r + 1]
         return n
