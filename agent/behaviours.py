@@ -151,13 +151,14 @@ class Brain:
             self.last_action = "tackle"
             to_goal = GOAL - me.pos
             return Tackle(_wrap(math.atan2(to_goal[1], to_goal[0]) - me.body))
-        if self._first_to_ball(world) or (set_play and self._nearest_to_ball(world)):
+        target = self._first_to_ball(world)
+        if target is not None or (set_play and self._nearest_to_ball(world)):
             self.last_action = "intercept"
             ob = world.obstacle(min_conf=0.1)
             if ob is not None and np.hypot(*(ob.pos - ball.pos)) <= self.params.duel_reach:
                 self._chasing_in_duel = True      # the neck keeps the opponent in view
                 self._dribbled = self._dribble_state(world)
-            return self._intercept(world)
+            return self._intercept(world, target)
         return self._hold(world, keep_off_ball=False)
 
     def _should_tackle(self, world: WorldModel) -> bool:
@@ -213,28 +214,28 @@ class Brain:
         ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - me.body)
         return Turn(ang) if abs(ang) > math.radians(10) else Dash(0.0)
 
-    def _intercept(self, world: WorldModel) -> Command:
-        me, ball = world.me, world.ball
-        _, target = intercept(me.pos[None], BallState.create(ball.pos[None], ball.vel[None]),
-                              world.player_type, 30, world.server_params)
-        return self._go(world, target[0], 100.0, arrive=0.0) or self._face_ball(world)
+    def _intercept(self, world: WorldModel, target: np.ndarray | None = None) -> Command:
+        """Go for the ball's interception point ``target`` (2,) (None: computed here)."""
+        if target is None:
+            _, target = self._reach_cycles(world, world.me.pos[None])
+            target = target[0]
+        return self._go(world, target, 100.0, arrive=0.0) or self._face_ball(world)
 
-    def _reach_cycles(self, world: WorldModel, pos: np.ndarray) -> np.ndarray:
+    def _reach_cycles(self, world: WorldModel, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The cycles (B,) players at ``pos`` (B, 2) need to intercept the ball, and where
+        (B, 2) (`agent.skills.intercept.intercept`, 30 cycles)."""
         ball = world.ball
         b = BallState.create(np.repeat(ball.pos[None], len(pos), 0), np.repeat(ball.vel[None], len(pos), 0))
-        k, _ = intercept(pos, b, world.player_type, 30, world.server_params)
-        return k
+        return intercept(pos, b, world.player_type, 30, world.server_params)
 
-    def _first_to_ball(self, world: WorldModel) -> bool:
+    def _first_to_ball(self, world: WorldModel) -> np.ndarray | None:
+        """Our interception point (2,) when no teammate (the goalie only for a goalie) gets
+        the ball sooner, else None (a goalie: also None out of its catchable zone)."""
+        if self.goalie and not self._catchable_zone(world):
+            return None
         mates = [p.pos for p in world.teammates(min_conf=0.2) if not p.goalie or self.goalie]
-        if self.goalie:
-            return self._catchable_zone(world) and self._nearest_cycles_ok(world, mates)
-        return self._nearest_cycles_ok(world, mates)
-
-    def _nearest_cycles_ok(self, world: WorldModel, mates: list[np.ndarray]) -> bool:
-        pos = np.array([world.me.pos] + mates)
-        k = self._reach_cycles(world, pos)
-        return bool(k[0] <= k.min())
+        k, target = self._reach_cycles(world, np.array([world.me.pos] + mates))
+        return target[0] if k[0] <= k.min() else None
 
     def _nearest_to_ball(self, world: WorldModel) -> bool:
         b = world.ball.pos

@@ -75,10 +75,10 @@ class PlayerState:
                                         capacity.shape)
         except ValueError as exc:
             raise ValueError(f"PlayerState.create: batch shapes do not broadcast: {exc}") from None
-        b = np.broadcast_to
-        return cls(b(pos, shape + (2,)).copy(), b(vel, shape + (2,)).copy(),
-                   b(body, shape).copy(), b(stamina, shape).copy(), b(effort, shape).copy(),
-                   b(recovery, shape).copy(), b(capacity, shape).copy())
+        b = _broadcast_copy          # (checked above: built without validating again)
+        return _new_player(b(pos, shape + (2,)), b(vel, shape + (2,)), b(body, shape),
+                           b(stamina, shape), b(effort, shape), b(recovery, shape),
+                           b(capacity, shape))
 
     @property
     def batch_shape(self) -> tuple[int, ...]:
@@ -133,7 +133,8 @@ class BallState:
             shape = np.broadcast_shapes(pos.shape, vel.shape)
         except ValueError as exc:
             raise ValueError(f"BallState.create: shapes do not broadcast: {exc}") from None
-        return cls(np.broadcast_to(pos, shape).copy(), np.broadcast_to(vel, shape).copy())
+        # (checked: built without validating again)
+        return _new_ball(_broadcast_copy(pos, shape), _broadcast_copy(vel, shape))
 
     @property
     def batch_shape(self) -> tuple[int, ...]:
@@ -167,6 +168,11 @@ def _new_player(pos, vel, body, stamina, effort, recovery, capacity) -> PlayerSt
     object.__setattr__(p, "recovery", recovery)
     object.__setattr__(p, "capacity", capacity)
     return p
+
+
+def _broadcast_copy(a: _Array, shape: tuple) -> _Array:
+    """A writable copy of ``a`` broadcast to ``shape`` (a plain copy when it has it)."""
+    return a.copy() if a.shape == shape else np.broadcast_to(a, shape).copy()
 
 
 def _new_ball(pos, vel) -> BallState:

@@ -53,7 +53,7 @@ def _instrument_decide() -> None:
     """Time `DribbleSkill.decide` (thread CPU) and note whether the duel executor chose the
     command; patched on the class before the player's process forks, so it inherits it."""
     from agent.skills.dribble import DribbleSkill
-    decide, duel = DribbleSkill.decide, DribbleSkill._duel
+    decide, duel = DribbleSkill.decide, DribbleSkill._duel_one
 
     def timed_decide(self, state):
         _DUEL_ACTIVE[0] = False
@@ -64,10 +64,10 @@ def _instrument_decide() -> None:
 
     def noted_duel(self, *a, **k):
         out = duel(self, *a, **k)
-        _DUEL_ACTIVE[0] = out is not None and bool(out[0][0])
+        _DUEL_ACTIVE[0] = out is not None
         return out
 
-    DribbleSkill.decide, DribbleSkill._duel = timed_decide, noted_duel
+    DribbleSkill.decide, DribbleSkill._duel_one = timed_decide, noted_duel
 
 
 def _collect(brain) -> list[tuple[float, bool]]:
