@@ -434,3 +434,32 @@ def test_a_ball_pushed_off_its_path_unseen_takes_its_seen_step_as_velocity():
     cycle(1, " ((B) 0.5 180)")
     b = cycle(2, " ((B) 2.9 0)")
     assert (b.vx, b.vy) == (0.0, 0.0) and b.vel_time == 2
+
+
+def test_the_own_kick_on_floats_equals_physics_kick_accel():
+    """The world model predicts its own kick with the kick core on floats: the same
+    acceleration as `agent.physics.kick_accel` (then capped at ball_accel_max)."""
+    from agent import physics
+    from agent.commands import Kick
+    from agent.params import DEFAULT_PLAYER_TYPE as PT, DEFAULT_SERVER_PARAMS as SP
+    from agent.world.objects import ObjectState
+    w = WorldModel()
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        w.me.x, w.me.y, w.me.vx, w.me.vy = *rng.uniform(-30, 30, 2), *rng.uniform(-0.5, 0.5, 2)
+        w.me.body = float(rng.uniform(-math.pi, math.pi))
+        a = rng.uniform(-math.pi, math.pi)
+        off = rng.uniform(0.2, 1.1) * np.array([math.cos(a), math.sin(a)])
+        w.ball = ObjectState(w.me.x + off[0], w.me.y + off[1], float(rng.uniform(-1, 1)),
+                             float(rng.uniform(-1, 1)))
+        kick = Kick(float(rng.uniform(-10, 110)), float(rng.uniform(-4, 4)))
+        got = w._kick_accel(kick, SP, PT)
+        player = physics.PlayerState.create((w.me.x, w.me.y), (w.me.vx, w.me.vy), w.me.body,
+                                            sp=SP, ptype=PT)
+        ball = physics.BallState.create((w.ball.x, w.ball.y), (w.ball.vx, w.ball.vy))
+        ax, ay = (float(v) for v in physics.kick_accel(player, ball, kick.power, kick.direction,
+                                                       SP, PT))
+        s = math.hypot(ax, ay)
+        if s > SP.ball_accel_max:
+            ax, ay = ax * SP.ball_accel_max / s, ay * SP.ball_accel_max / s
+        assert got == (ax, ay)

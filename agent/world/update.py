@@ -11,8 +11,10 @@ from agent import physics
 from agent.commands import Command, Dash, Kick, Move, Turn, TurnNeck
 from agent.localize import wrap
 from agent.params import PlayerType, ServerParams
+from agent.physics.kick import _kick_args, _kick_xy
 from agent.protocol import messages as m
 from agent.world.objects import CONF_DECAY, FORGET_CONFIDENCE
+from agent.xp import FLOATS
 
 log = logging.getLogger("agent.world")
 
@@ -93,11 +95,12 @@ class TimeUpdateMixin:
     def _kick_accel(self, kick: Kick, sp: ServerParams, pt: PlayerType) -> tuple[float, float]:
         me, ball = self.me, self.ball
         assert ball is not None
-        player = physics.PlayerState.create((me.x, me.y), (me.vx, me.vy), me.body, sp=sp,
-                                            ptype=pt)
-        bs = physics.BallState.create((ball.x, ball.y), (ball.vx, ball.vy))
-        a = physics.kick_accel(player, bs, kick.power, kick.direction, sp, pt)
-        ax, ay = float(a[0]), float(a[1])
+        # `physics.kick_accel` of one kick, its core on floats (the same values)
+        power, direction = _kick_args(float(kick.power), float(kick.direction), sp, FLOATS)
+        ax, ay = _kick_xy(me.x, me.y, me.body, ball.x, ball.y, ball.vx, ball.vy, power, direction,
+                          pt.player_size, pt.kickable_margin, pt.kick_power_rate, pt.kick_rand,
+                          sp, None, FLOATS)
+        ax, ay = float(ax), float(ay)
         s = math.hypot(ax, ay)
         if s > sp.ball_accel_max:
             ax, ay = ax * sp.ball_accel_max / s, ay * sp.ball_accel_max / s
