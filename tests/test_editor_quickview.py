@@ -16,7 +16,7 @@ import pytest
 
 import plans
 from offline.editor import document as docmod
-from offline.editor import quickview as qv
+from offline.editor import quickdoc, quickview as qv
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -56,7 +56,7 @@ def _same_view(q: dict, ref: dict) -> None:
 def test_document_and_view_equal_the_plans_path(tmp_path):
     shown = 0
     for f in _files(tmp_path):
-        q = qv.read_document(f, f.name)
+        q = quickdoc.read_document(f, f.name)
         full = docmod.read_document(f, f.name)
         rows = q.pop("_rows")
         assert q == full, f.name
@@ -68,7 +68,7 @@ def test_document_and_view_equal_the_plans_path(tmp_path):
             shown += 1
     assert shown >= 10                 # quickview answers nearly all (the seed grid included)
     # the shipped seed plan's grid has no unique triangulation: its triangles are recorded
-    seed = qv.read_document(plans.data_path("seed.yaml"), "seed.yaml")["_rows"]
+    seed = quickdoc.read_document(plans.data_path("seed.yaml"), "seed.yaml")["_rows"]
     assert qv._unique_delaunay([tuple(r[:2]) for r in seed]) is None
     assert qv.view(seed) is not None
 
@@ -97,7 +97,7 @@ def test_doubtful_files_go_to_plans(tmp_path, accel, plans_says):
     f = tmp_path / "p.yaml"
     f.write_text(text.replace("{x: -12.0, y: -7.0, accel: 1.0,",
                               "{x: -12.0, y: -7.0, accel: " + accel + ",", 1))
-    q = qv.read_document(f, "p.yaml")
+    q = quickdoc.read_document(f, "p.yaml")
     if accel == "1.0":
         assert q is not None
         return
@@ -112,14 +112,19 @@ def test_doubtful_files_go_to_plans(tmp_path, accel, plans_says):
 
 def test_first_page_open_and_view_are_served_without_numpy_or_scipy(tmp_path):
     """Fails if any of the page's first requests (the page, its JS and CSS, /api/info,
-    /api/open, /api/files, the first /api/view) makes the server import numpy or scipy."""
+    /api/open, /api/files, the first /api/view) makes the server import numpy or scipy, or if
+    a library's first view parses more than its header, cell heads and cell 0 (``yaml.safe_load``
+    counted); the cells read afterwards (/api/cells) make the full parse's document."""
     for name in ("seed.yaml", "library.yaml"):
         shutil.copy(plans.data_path(name), tmp_path / name)
     plans.save_plan(_jittered_200(0), tmp_path / "p200.yaml")
     script = textwrap.dedent("""
         import json, sys, threading, urllib.request
-        from offline.editor import server as S
-        S._BACKGROUND.set()                # no background import: see what the requests import
+        import yaml
+        parsed, safe_load = [], yaml.safe_load
+        yaml.safe_load = lambda text: parsed.append(len(text)) or safe_load(text)
+        from offline.editor import background, server as S
+        background.BACKGROUND.set()        # no background import: see what the requests import
         srv = S.EditorServer(sys.argv[1], port=0)
         threading.Thread(target=srv.serve_forever, daemon=True).start()
         def get(path, body=None):
@@ -132,16 +137,24 @@ def test_first_page_open_and_view_are_served_without_numpy_or_scipy(tmp_path):
         for p in ("/", "/static/editor.js", "/static/editor.css"):
             assert len(get(p)) > 100, p
         info = get("/api/info")
-        doc = get("/api/open")["document"]
+        opened = get("/api/open?lazy=1")
+        doc = opened["document"]
         get("/api/files")
         body = {"document": doc}
         if doc["kind"] == "library":
             body["cell"] = 0
         view = get("/api/view", body)
         loaded = sorted(m for m in ("numpy", "scipy", "plans", "offline.simulate") if m in sys.modules)
+        first = {"parsed": sum(parsed), "calls": len(parsed), "lazy": doc["kind"] == "library" and
+                 [i for i, c in enumerate(doc["cells"]) if c["values"] is None]}
+        if doc["kind"] == "library":    # the other cells, as the page asks for them
+            rest = ",".join(str(i) for i in first["lazy"])
+            got = get(f"/api/cells?token={opened['cells_token']}&cells={rest}")["values"]
+            for k, v in got.items():
+                doc["cells"][int(k)]["values"] = v
         print(json.dumps({"loaded": loaded, "ok": view.get("ok"), "tri": len(view["triangles"]),
                           "field": len(view["field"]["accel"]), "version": info["version"],
-                          "doc": doc, "view": view}))
+                          "doc": doc, "view": view, "first": first}))
     """)
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     for name in ("seed.yaml", "library.yaml", "p200.yaml", "new.yaml"):
@@ -152,6 +165,12 @@ def test_first_page_open_and_view_are_served_without_numpy_or_scipy(tmp_path):
         assert out["loaded"] == [], f"{name}: the first view imported {out['loaded']}"
         assert out["ok"] and out["tri"] > 0 and out["field"] > 100, name
         assert out["version"] == plans.__version__
+        if name == "library.yaml":      # header, heads and cell 0: ~5 % of the text, not all
+            size = len((tmp_path / name).read_text())
+            assert out["first"]["lazy"] == list(range(1, 35))
+            assert 0 < out["first"]["parsed"] < 0.1 * size, out["first"]
+        else:
+            assert out["first"]["calls"] == 1, out["first"]
         if name == "new.yaml":          # a new file: the seed plan, written on SAVE
             want = docmod.to_document(plans.seed_plan(), name)
             want["metadata"] = {"source": "new plan, from the seed plan"}

@@ -27,7 +27,7 @@ from plans import io as plan_io
 from plans import model as plan_model
 from plans.triangulation import Triangulation
 
-from .quickview import read_header  # noqa: F401  (the file's header comment; also used here)
+from .quickdoc import read_header  # noqa: F401  (the file's header comment; also used here)
 
 NODE_KEYS = plan_io.NODE_KEYS
 
@@ -108,24 +108,35 @@ def file_document(doc: dict) -> dict:
         nodes = _rows(doc.get("nodes"), 5, "nodes")
         return {"format": plan_io.FORMAT, "kind": "plan", "metadata": _meta(doc),
                 "nodes": [dict(zip(NODE_KEYS, r)) for r in nodes]}
+    positions, cells = _library_parts(doc)
+    out = [file_cell(c, i, positions) for i, c in enumerate(cells)]
+    return {"format": plan_io.FORMAT, "kind": "library", "metadata": _meta(doc), "cells": out}
+
+
+def _library_parts(doc: dict) -> tuple[list, list]:
     positions = _rows(doc.get("positions"), 2, "positions")
     cells = doc.get("cells")
     if not isinstance(cells, list):
         raise DocumentError("cells must be a list of {obstacle, metadata, values}")
-    out = []
-    for i, c in enumerate(cells):
-        if not isinstance(c, dict):
-            raise DocumentError(f"cells[{i}] must be an object with obstacle and values")
-        values = _rows(c.get("values"), 3, f"cells[{i}].values")
-        if len(values) != len(positions):
-            raise DocumentError(f"cells[{i}].values has {len(values)} rows but there are "
-                                f"{len(positions)} node positions")
-        cell = {"obstacle": c.get("obstacle")}
-        if _meta(c):
-            cell["metadata"] = _meta(c)
-        cell["nodes"] = [dict(zip(NODE_KEYS, list(p) + list(v))) for p, v in zip(positions, values)]
-        out.append(cell)
-    return {"format": plan_io.FORMAT, "kind": "library", "metadata": _meta(doc), "cells": out}
+    return positions, cells
+
+
+def file_cell(c: Any, i: int, positions: list) -> dict:
+    """Cell ``i`` of a page library document as the file's cell (obstacle, metadata, nodes)."""
+    if not isinstance(c, dict):
+        raise DocumentError(f"cells[{i}] must be an object with obstacle and values")
+    if c.get("values") is None:
+        raise DocumentError(f"cells[{i}].values: not loaded yet (a library opened with "
+                            "/api/open?lazy=1: fetch its cells with /api/cells first)")
+    values = _rows(c.get("values"), 3, f"cells[{i}].values")
+    if len(values) != len(positions):
+        raise DocumentError(f"cells[{i}].values has {len(values)} rows but there are "
+                            f"{len(positions)} node positions")
+    cell = {"obstacle": c.get("obstacle")}
+    if _meta(c):
+        cell["metadata"] = _meta(c)
+    cell["nodes"] = [dict(zip(NODE_KEYS, list(p) + list(v))) for p, v in zip(positions, values)]
+    return cell
 
 
 # ---------------------------------------------------------------- a quick plan for drawing
@@ -206,9 +217,9 @@ def plan_from_file_document(fdoc: dict, where: str, quick: bool = False) -> Traj
     return _plan_from(fdoc["nodes"], plan_io._metadata(fdoc, where, "metadata"), where, "nodes", quick)
 
 
-def cell_plan(fdoc: dict, i: int, where: str, quick: bool = False) -> TrajectoryPlan:
-    """Cell ``i``'s plan of a library file document, checked as `plans.load_library` does."""
-    cell = fdoc["cells"][i]
+def cell_plan(cell: dict, i: int, where: str, quick: bool = False) -> TrajectoryPlan:
+    """The plan of ``cell``, cell ``i`` of a library file document, checked as
+    `plans.load_library` does."""
     key = f"cells[{i}]"
     ob = cell["obstacle"]
     if (not isinstance(ob, list) or len(ob) != 2
@@ -228,7 +239,7 @@ def library_from_file_document(fdoc: dict, where: str, quick: bool = False) -> P
         raise PlanError(f"{where}: cells: must be a non-empty list of cells", path=where)
     obstacles, cell_plans = [], []
     for i in range(len(cells)):
-        plan = cell_plan(fdoc, i, where, quick)
+        plan = cell_plan(cells[i], i, where, quick)
         if cell_plans and not np.array_equal(plan.positions, cell_plans[0].positions):
             p0 = cell_plans[0].positions
             j = int(np.argmax((plan.positions != p0).any(axis=1))) if len(plan) == len(p0) \
@@ -256,18 +267,18 @@ def build(doc: dict) -> TrajectoryPlan | PlanLibrary:
 def build_view_plan(doc: dict, cell: int | None = None, obstacle=None,
                     quick: bool = False) -> TrajectoryPlan:
     """The plan a view shows: the document's plan; a library's cell ``cell`` (only that cell
-    checked); or, with ``obstacle`` (field frame), the library's blend there. ``quick``: on a
-    `QuickTriangulation` (for drawing)."""
-    fdoc = file_document(doc)
+    checked, and needed: the others may be not loaded yet); or, with ``obstacle`` (field
+    frame), the library's blend there. ``quick``: on a `QuickTriangulation` (for drawing)."""
     where = str(doc.get("name") or "document")
-    if fdoc["kind"] == "plan":
-        return plan_from_file_document(fdoc, where, quick)
+    if kind_of(doc) == "plan":
+        return plan_from_file_document(file_document(doc), where, quick)
     if obstacle is not None:
-        return library_from_file_document(fdoc, where).blend(obstacle)
-    n = len(fdoc["cells"])
+        return library_from_file_document(file_document(doc), where).blend(obstacle)
+    positions, cells = _library_parts(doc)
+    n = len(cells)
     if not isinstance(cell, int) or isinstance(cell, bool) or not 0 <= cell < n:
         raise DocumentError(f"cell must be an index in [0, {n - 1}], got {cell!r}")
-    return cell_plan(fdoc, cell, where, quick)
+    return cell_plan(file_cell(cells[cell], cell, positions), cell, where, quick)
 
 
 def error_json(exc: PlanError) -> dict:

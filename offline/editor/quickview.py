@@ -1,29 +1,23 @@
-"""The editor's first view without numpy or scipy: the standard library and PyYAML only.
+"""The editor's first view without numpy or scipy: the standard library only.
 
 A cold start of the editor spends most of its CPU importing numpy and scipy (``plans`` needs
 them), about 0.6 s of a 2-core machine's time. The page's first requests -- the opened file as
-a document (``/api/open``) and its first view, triangles and interpolated field (``/api/view``)
--- are answered here instead, while the server imports ``plans`` in a background thread for
-everything else (edits, validation of edits, SAVE, PLAY, EVOLVE).
+a document (``/api/open``, `offline.editor.quickdoc` / `offline.editor.lazylib`) and its first
+view, triangles and interpolated field (``/api/view``, here) -- are answered without them,
+while the server imports ``plans`` in a background thread for everything else (edits,
+validation of edits, SAVE, PLAY, EVOLVE).
 
 Every answer here is either exactly what the ``plans`` path gives or ``None`` ("ask plans"):
-
-- `read_document`: the file read with ``yaml.safe_load``,
-  checked conservatively: a file that is valid with a margin gives the same document as
-  `offline.editor.document.read_document` (same rounding: ``math.radians`` / ``math.degrees``
-  are numpy's ``x * (pi / 180)`` / ``x * (180 / pi)``); anything else -- an invalid value, a
-  value within 1e-9 of a range's end, a repeated position, nodes near one line, NaN, ... --
-  is None, and ``plans.io``'s readers give the error with their own message.
-- `view`: the Delaunay triangulation built here (Bowyer-Watson) and accepted only when it is
-  provably the unique one (every interior edge strictly locally Delaunay, a relative margin of
-  1e-9, the triangles tiling the convex hull, every node a vertex), so its triangles are
-  scipy's (as a set; order does not matter to the page). A node set with cocircular nodes
-  (a rectangular grid, as the shipped seed plan and library) has no unique triangulation:
-  its triangles come from ``known_triangles.json`` (qhull's, recorded for the shipped node set
-  and checked against scipy by the tests) or the view is None. The interpolated field is eq. (1)
-  computed as ``plans`` does, operation for operation; a grid point within 1e-9 (barycentric)
-  of a triangle edge, where eq. (1) is not continuous and qhull's point location might pick
-  the neighbouring triangle, makes the whole view None rather than risk a different value.
+`view` builds the Delaunay triangulation (Bowyer-Watson) and accepts it only when it is
+provably the unique one (every interior edge strictly locally Delaunay, a relative margin of
+1e-9, the triangles tiling the convex hull, every node a vertex), so its triangles are
+scipy's (as a set; order does not matter to the page). A node set with cocircular nodes
+(a rectangular grid, as the shipped seed plan and library) has no unique triangulation:
+its triangles come from ``known_triangles.json`` (qhull's, recorded for the shipped node set
+and checked against scipy by the tests) or the view is None. The interpolated field is eq. (1)
+computed as ``plans`` does, operation for operation; a grid point within 1e-9 (barycentric)
+of a triangle edge, where eq. (1) is not continuous and qhull's point location might pick
+the neighbouring triangle, makes the whole view None rather than risk a different value.
 """
 from __future__ import annotations
 
@@ -33,143 +27,9 @@ import math
 import re
 from pathlib import Path
 
-FORMAT = 1
-NODE_KEYS = ("x", "y", "accel", "body_dir", "ball_dir")
-_HALF_PI = math.pi / 2
-_EXACT = 1e-12
 _MARGIN = 1e-9          # relative margin of every geometric decision taken here
 _KNOWN = Path(__file__).with_name("known_triangles.json")
 _known_cache: dict | None = None
-
-
-def _num(v) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
-
-def _round(v: float, digits: int) -> float:
-    r = round(float(v), digits)
-    return 0.0 if r == 0 else r
-
-
-def _plain(v):
-    if isinstance(v, dict):
-        return {str(k): _plain(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_plain(x) for x in v]
-    return v
-
-
-def _meta(d: dict):
-    m = d.get("metadata", {})
-    if m is None:
-        return {}
-    return m if isinstance(m, dict) else None
-
-
-def _nodes(nodes) -> list | None:
-    """[[x, y, accel, body_dir_rad, ball_dir_rad], ...] of a valid node list (float, as numpy
-    would hold them), or None."""
-    if not isinstance(nodes, list) or len(nodes) < 3:
-        return None
-    out = []
-    for n in nodes:
-        if not isinstance(n, dict) or len(n) != 5 or any(k not in n for k in NODE_KEYS):
-            return None
-        v = [n[k] for k in NODE_KEYS]
-        if not all(_num(e) for e in v):
-            return None
-        x, y, a, b, c = (float(e) for e in v)
-        if not (0.0 <= a <= 1.0 and -90.0 <= b <= 90.0 and -90.0 <= c <= 90.0):
-            return None
-        out.append([x, y, a, math.radians(b), math.radians(c)])
-    pts = [(r[0], r[1]) for r in out]
-    if len(set(pts)) != len(pts):
-        return None
-    n = len(pts)
-    mx = sum(p[0] for p in pts) / n
-    my = sum(p[1] for p in pts) / n
-    sxx = sum((p[0] - mx) ** 2 for p in pts)
-    syy = sum((p[1] - my) ** 2 for p in pts)
-    sxy = sum((p[0] - mx) * (p[1] - my) for p in pts)
-    tr, det = sxx + syy, sxx * syy - sxy * sxy
-    disc = math.sqrt(max(tr * tr / 4 - det, 0.0))
-    s0 = math.sqrt(max(tr / 2 + disc, 0.0))
-    s1 = math.sqrt(max(tr / 2 - disc, 0.0))
-    if s1 <= 1e-6 * max(s0, 1.0):        # plans: s1 <= 1e-9 * max(s0, 1) is "on one line"
-        return None
-    return out
-
-
-def _doc_rows(rows) -> list:
-    return [[_round(x, 6), _round(y, 6), _round(a, 6), _round(math.degrees(b), 4),
-             _round(math.degrees(c), 4)] for x, y, a, b, c in rows]
-
-
-def read_header(text: str) -> str:
-    """The ``# `` comment lines at the top of a file, as `plans.save_plan`'s ``header``."""
-    lines = []
-    for line in text.splitlines():
-        if line.startswith("#"):
-            lines.append(line[2:] if line.startswith("# ") else line[1:])
-        else:
-            break
-    return "\n".join(lines)
-
-
-def read_document(path, name: str) -> dict | None:
-    """The page document of a valid plan or library file (as `document.read_document`), with
-    ``_rows`` (a plan's, or a library's cell 0's, node values as floats, radians) for `view`;
-    None for anything this module does not vouch for."""
-    import yaml
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-        fdoc = yaml.safe_load(text)
-    except (OSError, UnicodeError, yaml.YAMLError):
-        return None
-    if not isinstance(fdoc, dict) or fdoc.get("format") != FORMAT or isinstance(fdoc.get("format"), bool):
-        return None
-    meta = _meta(fdoc)
-    if meta is None:
-        return None
-    header = read_header(text)
-    if fdoc.get("kind") == "plan":
-        if set(fdoc) - {"format", "kind", "metadata", "nodes"}:
-            return None
-        rows = _nodes(fdoc.get("nodes"))
-        if rows is None:
-            return None
-        return {"kind": "plan", "name": name, "header": header, "metadata": _plain(meta),
-                "nodes": _doc_rows(rows), "_rows": rows}
-    if fdoc.get("kind") != "library" or set(fdoc) - {"format", "kind", "metadata", "cells"}:
-        return None
-    cells = fdoc.get("cells")
-    if not isinstance(cells, list) or not cells:
-        return None
-    out, obstacles, first, pos0 = [], [], None, None
-    for cell in cells:
-        if not isinstance(cell, dict) or set(cell) - {"obstacle", "metadata", "nodes"} \
-                or "obstacle" not in cell:
-            return None
-        ob = cell["obstacle"]
-        if not isinstance(ob, list) or len(ob) != 2 or not all(_num(v) for v in ob):
-            return None
-        cmeta = _meta(cell)
-        rows = _nodes(cell.get("nodes"))
-        if cmeta is None or rows is None:
-            return None
-        pos = [(r[0], r[1]) for r in rows]
-        if pos0 is None:
-            pos0, first = pos, rows
-        elif pos != pos0:
-            return None
-        obstacles.append((float(ob[0]), float(ob[1])))
-        d = _doc_rows(rows)
-        out.append({"obstacle": [_round(ob[0], 6), _round(ob[1], 6)], "metadata": _plain(cmeta),
-                    "values": [r[2:] for r in d]})
-    if len(set(obstacles)) != len(obstacles):
-        return None
-    return {"kind": "library", "name": name, "header": header, "metadata": _plain(meta),
-            "positions": [r[:2] for r in _doc_rows(first)], "cells": out, "_rows": first}
 
 
 # ---------------------------------------------------------------- Delaunay

@@ -11,7 +11,10 @@ not valid is 422 with the `plans.PlanError` message, and nothing is written.
 
 API (JSON; documents as in `offline.editor.document`):
 
-- ``GET /api/open[?name=F]``: the opened file (or F in the folder) as a document;
+- ``GET /api/open[?name=F][&lazy=1]``: the opened file (or F in the folder) as a document;
+  ``lazy=1``: a library in `plans.save_library`'s layout comes with only cell 0's values (the
+  others ``null``) and a ``cells_token``;
+- ``GET /api/cells?token=T&cells=I,J``: those cells' values, ``{"values": {"I": [...]}}``;
 - ``GET /api/files``: plan and trace files in the folder;
 - ``POST /api/view {document, cell | obstacle}``: triangles and interpolated field (or the error);
 - ``POST /api/query {document, cell | obstacle, points}``: interpolated values at points;
@@ -26,102 +29,27 @@ API (JSON; documents as in `offline.editor.document`):
 from __future__ import annotations
 
 import hashlib
-import json
 import os
-import subprocess
-import sys
 import threading
 import time
 import urllib.parse
-from http import HTTPStatus
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import ThreadingHTTPServer
 from pathlib import Path
 
-from . import quickview
-
-_MODULES: dict = {}
-_IMPORT_LOCK = threading.Lock()
-
-
-def _mods():
-    """`plans` and the document module, imported once. numpy and scipy take most of a cold
-    start's CPU: the page, its first document and its first view are answered without them
-    (`quickview`), and a background thread imports them once the first view is out."""
-    if not _MODULES:
-        with _IMPORT_LOCK:
-            if not _MODULES:
-                import plans
-                from . import document
-                _MODULES.update(plans=plans, doc=document)
-    return _MODULES
+from . import lazylib, quickdoc, quickview
+from . import background as bg
+from .background import docmod, plans
+from .firstview import FirstView, Libraries, quick_view
+from .httpjson import HOST, DocumentError, JsonHandler, Refused
+from .jobs import EvolveJob, stream_events
 
 
-def _quick() -> bool:
-    """True while `plans` is not imported yet: the first requests go to `quickview`."""
-    return not _MODULES
-
-
-_FIRST_VIEW = threading.Event()
-_BACKGROUND = threading.Event()
-
-
-def _start_background(wait: float = 3.0) -> None:
-    """Import `plans` (numpy, scipy), then the simulator, in a daemon thread, 0.3 s after the
-    first view is answered (or after ``wait`` s): not while the first requests are served
-    (they would share the GIL with the imports) nor while the page draws them. A request
-    that needs `plans` before then imports it itself (`_mods`), as before."""
-    if _BACKGROUND.is_set():
-        return
-    _BACKGROUND.set()
-
-    def imp() -> None:
-        if _FIRST_VIEW.wait(wait):
-            time.sleep(0.3)             # the page draws the first view meanwhile (2 cores)
-        _mods()
-        import offline.simulate  # noqa: F401
-        import agent.skills.dribble  # noqa: F401
-    threading.Thread(target=imp, daemon=True).start()
-
-
-def _warm_simulator() -> None:
-    """The first view is out: start the imports (PLAY then answers without their second)."""
-    _FIRST_VIEW.set()
-    _start_background()
-
-
-class _Lazy:
-    def __init__(self, key: str) -> None:
-        self._key = key
-
-    def __getattr__(self, name: str):
-        return getattr(_mods()[self._key], name)
-
-
-plans = _Lazy("plans")
-docmod = _Lazy("doc")
-
-
-class DocumentError(ValueError):
-    """A request whose JSON is not shaped as the API expects (400)."""
-
-HOST = "127.0.0.1"
 PLAN_EXTS = (".yaml", ".yml")
 TRACE_EXTS = (".jsonl",)
-MAX_BODY = 32 * 1024 * 1024
 STATIC = {"/": ("index.html", "text/html; charset=utf-8"),
           "/index.html": ("index.html", "text/html; charset=utf-8"),
           "/static/editor.js": ("editor.js", "text/javascript; charset=utf-8"),
           "/static/editor.css": ("editor.css", "text/css; charset=utf-8")}
-CSP = ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
-       "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
-
-
-class Refused(Exception):
-    """A request the server will not serve: an HTTP status and a message."""
-
-    def __init__(self, status: int, message: str) -> None:
-        super().__init__(message)
-        self.status = status
 
 
 _STATIC_DIR = Path(__file__).resolve().with_name("static")
@@ -129,68 +57,6 @@ _STATIC_DIR = Path(__file__).resolve().with_name("static")
 
 def static_text(name: str) -> bytes:
     return (_STATIC_DIR / name).read_bytes()
-
-
-# ---------------------------------------------------------------- EVOLVE jobs
-
-class EvolveJob:
-    """One `offline.editor.evolve_job` subprocess and what it reported."""
-
-    def __init__(self, job_id: str, spec: dict) -> None:
-        self.id = job_id
-        self.spec = spec
-        self.events: list[dict] = []
-        self.state = "running"
-        self.result: dict | None = None
-        self.error: str | None = None
-        self.cond = threading.Condition()
-        root = str(Path(__file__).resolve().parents[2])
-        env = dict(os.environ)
-        env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-        self.proc = subprocess.Popen([sys.executable, "-m", "offline.editor.evolve_job"],
-                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, text=True, env=env)
-        self.proc.stdin.write(json.dumps(spec))
-        self.proc.stdin.close()
-        self.t0 = time.monotonic()
-        threading.Thread(target=self._read, daemon=True).start()
-
-    def _read(self) -> None:
-        for line in self.proc.stdout:
-            try:
-                rec = json.loads(line)
-            except json.JSONDecodeError:
-                continue
-            with self.cond:
-                if rec.get("done"):
-                    self.result, self.state = rec, "done"
-                elif "error" in rec:
-                    self.error, self.state = rec["error"], "error"
-                rec["elapsed"] = round(time.monotonic() - self.t0, 2)
-                self.events.append(rec)
-                self.cond.notify_all()
-        rc = self.proc.wait()
-        err = self.proc.stderr.read()
-        with self.cond:
-            if self.state == "running":
-                self.state = "stopped" if rc < 0 else "error"
-                self.error = self.error or ("stopped" if rc < 0 else
-                                            f"the evolution ended with exit status {rc}: "
-                                            f"{err.strip().splitlines()[-1] if err.strip() else ''}")
-                self.events.append({"error": self.error, "state": self.state})
-            self.cond.notify_all()
-
-    def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.kill()
-
-    def status(self) -> dict:
-        with self.cond:
-            last = next((e for e in reversed(self.events) if "generation" in e), {})
-            return {"job": self.id, "state": self.state, "generation": last.get("generation", 0),
-                    "total": last.get("total", self.spec.get("generations")),
-                    "best": last.get("best"), "error": self.error, "result": self.result,
-                    "events": len(self.events)}
 
 
 # ---------------------------------------------------------------- the server
@@ -211,48 +77,17 @@ class EditorServer(ThreadingHTTPServer):
         self.jobs: dict[str, EvolveJob] = {}
         self.lock = threading.Lock()
         super().__init__((HOST, port), Handler)
-        self.first: tuple | None = None      # (stat, document, new, view): the first view
-        self.first_ready = threading.Event()
-        threading.Thread(target=self._prepare_first, daemon=True).start()
-        _start_background()
+        self.firstview = FirstView(self.folder / self.opened, self.opened)
+        self.libraries = Libraries()
+        bg.start_background()
         self.port = self.server_address[1]
         self.origins = {f"http://{HOST}:{self.port}", f"http://localhost:{self.port}"}
         self.hosts = {f"{HOST}:{self.port}", f"localhost:{self.port}"}
 
-    def _prepare_first(self) -> None:
-        """The opened file's document and first view by `quickview` (no numpy), computed while
-        the browser loads the page (a cold start's CPU is then spent in parallel)."""
-        try:
-            p = self.folder / self.opened
-            new = not p.exists()
-            src = quickview.seed_path() if new else p
-            doc = quickview.read_document(src, self.opened) if src is not None else None
-            if doc is not None:
-                if new:                 # as `document.to_document(plans.seed_plan(), name)`
-                    doc["header"] = ""
-                    doc["metadata"] = {"source": "new plan, from the seed plan"}
-                rows = doc.pop("_rows")
-                self.first = (self._stat(p), doc, new, quickview.view(rows))
-        except Exception:               # noqa: BLE001 - the plans path answers instead
-            self.first = None
-        finally:
-            self.first_ready.set()
-
-    @staticmethod
-    def _stat(p: Path):
-        try:
-            st = p.stat()
-        except OSError:
-            return None
-        return (st.st_mtime_ns, st.st_size, st.st_ino)
-
-    def first_view(self, p: Path) -> tuple | None:
-        """The prepared (document, new, view) of the opened file while `plans` is not
-        imported, if the file is as it was when prepared; else None."""
-        if not _quick() or not self.first_ready.wait(10.0) or self.first is None:
-            return None
-        stat, doc, new, view = self.first
-        return (doc, new, view) if self._stat(p) == stat else None
+    def first_view(self) -> tuple | None:
+        """The prepared (document, new, view, library) of the opened file while `plans` is
+        not imported, if the file is as it was when prepared; else None."""
+        return self.firstview.get() if bg.quick() else None
 
     @property
     def url(self) -> str:
@@ -285,98 +120,9 @@ class EditorServer(ThreadingHTTPServer):
         super().server_close()
 
 
-class Handler(BaseHTTPRequestHandler):
+class Handler(JsonHandler):
+    """The page and the API (`JsonHandler`: the checks, the JSON answers and errors)."""
     server: EditorServer
-    server_version = "rcss-dribble-editor/1"
-    protocol_version = "HTTP/1.1"
-
-    def log_message(self, fmt, *args) -> None:
-        if not self.server.quiet:
-            super().log_message(fmt, *args)
-
-    # ------------------------------------------------------------ plumbing
-
-    def _send(self, status: int, body: bytes, ctype: str, extra: dict | None = None) -> None:
-        self.send_response(status)
-        self.send_header("Content-Type", ctype)
-        self.send_header("Content-Length", str(len(body)))
-        self.send_header("Cache-Control", "no-store")
-        self.send_header("X-Content-Type-Options", "nosniff")
-        self.send_header("X-Frame-Options", "DENY")
-        self.send_header("Content-Security-Policy", CSP)
-        self.send_header("Referrer-Policy", "no-referrer")
-        for k, v in (extra or {}).items():
-            self.send_header(k, v)
-        self.end_headers()
-        if self.command != "HEAD":
-            self.wfile.write(body)
-
-    def _json(self, status: int, obj) -> None:
-        self._send(status, json.dumps(obj, allow_nan=False).encode(), "application/json")
-
-    def _error(self, status: int, message: str, **more) -> None:
-        self._json(status, {"error": message, **more})
-
-    def _check_origin(self) -> None:
-        host = self.headers.get("Host")
-        if host not in self.server.hosts:
-            raise Refused(403, f"Host {host!r} is not this server ({HOST}:{self.server.port})")
-        origin = self.headers.get("Origin")
-        if origin is not None and origin not in self.server.origins:
-            raise Refused(403, f"requests from origin {origin!r} are refused")
-        site = self.headers.get("Sec-Fetch-Site")
-        if site is not None and site not in ("same-origin", "none"):
-            raise Refused(403, f"cross-site request refused (Sec-Fetch-Site: {site})")
-
-    def _body(self):
-        ctype = (self.headers.get("Content-Type") or "").split(";")[0].strip().lower()
-        if ctype != "application/json":
-            raise Refused(415, "the request body must be JSON (Content-Type: application/json)")
-        try:
-            n = int(self.headers.get("Content-Length", ""))
-        except ValueError:
-            raise Refused(411, "Content-Length is required") from None
-        if n < 0 or n > MAX_BODY:
-            raise Refused(413, f"request body over {MAX_BODY // 2**20} MiB")
-        raw = self.rfile.read(n)
-        try:
-            body = json.loads(raw.decode("utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-            raise Refused(400, f"request body is not valid JSON: {exc}") from None
-        if not isinstance(body, dict):
-            raise Refused(400, "request body must be a JSON object")
-        return body
-
-    def _run(self, fn) -> None:
-        try:
-            self._check_origin()
-            fn()
-        except Refused as exc:
-            self._error(exc.status, str(exc))
-        except (BrokenPipeError, ConnectionResetError):
-            pass
-        except Exception as exc:
-            m = _mods()
-            if isinstance(exc, (DocumentError, m["doc"].DocumentError)):
-                self._error(400, f"malformed request: {exc}")
-            elif isinstance(exc, m["plans"].PlanError):
-                self._error(422, str(exc), plan_error=m["doc"].error_json(exc))
-            else:                       # a bug: say so, keep serving
-                self._error(500, f"internal error: {type(exc).__name__}: {exc}")
-
-    def do_GET(self) -> None:
-        self._run(self._get)
-
-    def do_HEAD(self) -> None:
-        self._run(self._get)
-
-    def do_POST(self) -> None:
-        self._run(self._post)
-
-    def _not_allowed(self) -> None:
-        self._run(lambda: (_ for _ in ()).throw(Refused(405, f"method {self.command} not allowed")))
-
-    do_PUT = do_DELETE = do_PATCH = do_OPTIONS = _not_allowed
 
     # ------------------------------------------------------------ GET
 
@@ -390,12 +136,15 @@ class Handler(BaseHTTPRequestHandler):
         if path == "/favicon.ico":
             return self._send(204, b"", "image/x-icon")
         if path == "/api/open":
-            return self._json(200, self._open(q.get("name", [self.server.opened])[0]))
+            lazy = q.get("lazy", ["0"])[0] in ("1", "true")
+            return self._json(200, self._open(q.get("name", [self.server.opened])[0], lazy))
+        if path == "/api/cells":
+            return self._json(200, self._cells(q))
         if path == "/api/files":
             return self._json(200, self._files())
         if path == "/api/info":
             from .defenders import DEFENDERS
-            version = quickview.plans_version() if _quick() else plans.__version__
+            version = quickview.plans_version() if bg.quick() else plans.__version__
             return self._json(200, {"opened": self.server.opened, "folder": str(self.server.folder),
                                     "defenders": {k: v[0] for k, v in DEFENDERS.items()},
                                     "version": version})
@@ -412,27 +161,74 @@ class Handler(BaseHTTPRequestHandler):
             if len(parts) == 3:
                 return self._json(200, job.status())
             if parts[3] == "events":
-                return self._events(job)
+                return stream_events(self, job)
         raise Refused(404, f"{path}: not found")
 
-    def _open(self, name: str) -> dict:
+    def _open(self, name: str, lazy: bool = False) -> dict:
+        """``/api/open``: the file as a document; ``lazy``: a library in `plans.save_library`'s
+        layout with only cell 0's values (the others ``None``, read by ``/api/cells``)."""
         p = self.server.safe_path(name, PLAN_EXTS)
-        if name == self.server.opened:   # a cold start: prepared without numpy (quickview)
-            first = self.server.first_view(p)
-            if first is not None:
-                return {"document": first[0], "new": first[1]}
+        if name == self.server.opened:   # a cold start: prepared without numpy
+            first = self.server.first_view()
+            if first is not None and (lazy or first[3] is None):
+                return self._opened(first[0], first[1], first[3])
         if not p.exists():
             if name != self.server.opened:
                 raise Refused(404, f"{name}: no such file in the editor's folder")
             doc = docmod.to_document(plans.seed_plan(), name)
             doc["metadata"] = {"source": "new plan, from the seed plan"}
             return {"document": doc, "new": True}
-        if _quick():                     # a cold start: without numpy, if quickview vouches
-            doc = quickview.read_document(p, p.name)
+        lib = lazylib.open_file(p, p.name) if lazy else None
+        if lib is not None:
+            doc = lib.document()
+            doc.pop("_rows")
+            return self._opened(doc, False, lib)
+        if bg.quick():                   # a cold start: without numpy, if quickdoc vouches
+            doc = quickdoc.read_document(p, p.name)
             if doc is not None:
                 doc.pop("_rows")
                 return {"document": doc, "new": False}
         return {"document": docmod.read_document(p, p.name), "new": False}
+
+    def _opened(self, doc: dict, new: bool, lib) -> dict:
+        out = {"document": doc, "new": new}
+        if lib is not None:
+            out["cells_token"] = self.server.libraries.add(lib)
+        return out
+
+    def _cells(self, q: dict) -> dict:
+        """``/api/cells?token=T&cells=1,2``: cells' values of a lazily opened library, read
+        from the text it was opened from."""
+        lib = self.server.libraries.get(q.get("token", [""])[0])
+        if lib is None:
+            raise Refused(404, "no lazily opened library with that token: open the file again")
+        raw = q.get("cells", [""])[0]
+        n = len(lib.heads)
+        try:
+            idx = [int(v) for v in raw.split(",")]
+        except ValueError:
+            idx = []
+        if not idx or not all(0 <= i < n for i in idx):
+            raise Refused(400, f"cells must be cell indices in [0, {n - 1}] separated by commas, "
+                               f"got {raw!r}")
+        try:
+            return {"values": {str(i): lib.cell_values(i) for i in idx}}
+        except lazylib.Doubtful:
+            return {"values": self._cells_by_plans(lib, idx)}
+
+    def _cells_by_plans(self, lib, idx: list) -> dict:
+        """Cells `lazylib` does not vouch for: the whole file read by `plans.io`, as opening it
+        does (an invalid file: PlanError, 422, with the message opening it gives)."""
+        try:
+            same = lib.path.read_text(encoding="utf-8") == lib.text
+        except (OSError, UnicodeError):
+            same = False
+        if not same:
+            raise Refused(409, f"{lib.name} changed on disk since it was opened: open it again")
+        if not lib.adopt(docmod.read_document(lib.path, lib.name)):
+            raise Refused(500, f"internal error: {lib.name} read by cells differs from plans.io's "
+                               "reading of it")
+        return {str(i): lib.values[i] for i in idx}
 
     def _files(self) -> dict:
         folder = self.server.folder
@@ -454,40 +250,6 @@ class Handler(BaseHTTPRequestHandler):
             self._json(200, parse_trace(text, name))
         except ValueError as exc:
             raise Refused(422, str(exc)) from None
-
-    def _events(self, job: EvolveJob) -> None:
-        self.send_response(200)
-        self.send_header("Content-Type", "text/event-stream")
-        self.send_header("Cache-Control", "no-store")
-        self.send_header("X-Content-Type-Options", "nosniff")
-        self.send_header("Connection", "close")
-        self.end_headers()
-        self.close_connection = True
-        i = 0
-        while True:
-            with job.cond:
-                while i >= len(job.events) and job.state == "running":
-                    job.cond.wait(15.0)
-                    if i >= len(job.events) and job.state == "running":
-                        break           # keep-alive comment below
-                new = job.events[i:]
-                i = len(job.events)
-                finished = job.state != "running" and i >= len(job.events)
-            try:
-                if not new:
-                    self.wfile.write(b": keep-alive\n\n")
-                for e in new:
-                    self.wfile.write(f"data: {json.dumps(e)}\n\n".encode())
-                self.wfile.flush()
-            except OSError:
-                return
-            if finished:
-                try:
-                    self.wfile.write(f"event: end\ndata: {json.dumps(job.status())}\n\n".encode())
-                    self.wfile.flush()
-                except OSError:
-                    pass
-                return
 
     # ------------------------------------------------------------ POST
 
@@ -534,74 +296,25 @@ class Handler(BaseHTTPRequestHandler):
 
     def _view(self, body: dict) -> None:
         t0 = time.perf_counter()
-        if _quick():
-            out = self._quick_view(body)
+        if bg.quick():
+            out = quick_view(body, self.server.first_view())
             if out is not None:
                 out["ms"] = round(1000 * (time.perf_counter() - t0), 2)
                 self._json(200, out)
-                _warm_simulator()
+                bg.first_view_out()
                 return
-        docmod = _mods()["doc"]
+        docmod = bg.mods()["doc"]
         try:
             plan = self._plan_for(body, quick=True)
-        except _mods()["plans"].PlanError as exc:
+        except bg.mods()["plans"].PlanError as exc:
             return self._json(200, {"ok": False, "error": docmod.error_json(exc)})
         out = docmod.view(plan)
         out["ok"] = True
-        _warm_simulator()
+        bg.first_view_out()
         if body.get("blend"):
             out["nodes"] = docmod.node_rows(plan)
         out["ms"] = round(1000 * (time.perf_counter() - t0), 2)
         self._json(200, out)
-
-    def _quick_view(self, body: dict) -> dict | None:
-        """`/api/view` by `quickview` (a cold start's first view), or None: let `plans` answer."""
-        doc = body.get("document")
-        if not isinstance(doc, dict) or body.get("blend"):
-            return None
-        first = self.server.first_view(self.server.folder / self.server.opened)
-        if first is not None and first[2] is not None and body.get("cell") in (0, None) \
-                and doc == first[0]:
-            return dict(first[2], ok=True)      # the document the page was given, unchanged
-        meta = doc.get("metadata", {})
-        if meta is not None and not isinstance(meta, dict):
-            return None
-        if doc.get("kind") == "plan":
-            rows = doc.get("nodes")
-        elif doc.get("kind") == "library":
-            cell = body.get("cell", 0)
-            cell = 0 if cell is None else cell
-            cells, pos = doc.get("cells"), doc.get("positions")
-            if (not isinstance(cell, int) or isinstance(cell, bool) or not isinstance(cells, list)
-                    or not 0 <= cell < len(cells) or not isinstance(cells[cell], dict)
-                    or not isinstance(pos, list)):
-                return None
-            if not all(isinstance(c, dict) and isinstance(c.get("values"), list)
-                       and len(c["values"]) == len(pos) for c in cells):
-                return None
-            c = cells[cell]
-            values = c.get("values")
-            cmeta = c.get("metadata", {})
-            ob = c.get("obstacle")
-            if (not isinstance(values, list) or len(values) != len(pos)
-                    or (cmeta is not None and not isinstance(cmeta, dict))
-                    or not isinstance(ob, list) or len(ob) != 2
-                    or not all(quickview._num(v) for v in ob)
-                    or not all(isinstance(p, list) and len(p) == 2 for p in pos)
-                    or not all(isinstance(v, list) and len(v) == 3 for v in values)):
-                return None
-            rows = [p + v for p, v in zip(pos, values)]
-        else:
-            return None
-        if not isinstance(rows, list) or not all(isinstance(r, list) and len(r) == 5 for r in rows):
-            return None
-        nodes = quickview._nodes([dict(zip(quickview.NODE_KEYS, r)) for r in rows])
-        if nodes is None:
-            return None
-        out = quickview.view(nodes)
-        if out is not None:
-            out["ok"] = True
-        return out
 
     def _query(self, body: dict) -> None:
         pts = body.get("points")
@@ -618,10 +331,10 @@ class Handler(BaseHTTPRequestHandler):
         self._json(200, {"values": docmod.query(self._plan_for(body), pts)})
 
     def _validate(self, body: dict) -> None:
-        docmod = _mods()["doc"]
+        docmod = bg.mods()["doc"]
         try:
             docmod.build(self._doc(body))
-        except _mods()["plans"].PlanError as exc:
+        except bg.mods()["plans"].PlanError as exc:
             return self._json(200, {"ok": False, "error": docmod.error_json(exc)})
         self._json(200, {"ok": True})
 
