@@ -3,6 +3,7 @@
 when any of them is missing; CI (.ci/run) installs them."""
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import tempfile
@@ -207,3 +208,113 @@ def test_drag_a_node_and_an_arrowhead(browser, editor):
     wait_for(lambda: drv.execute_script("return window.editor.state.error === null && "
                                         "!window.editor.state.inflight"), what="view")
     assert drv.find_element(By.ID, "dirty").text.strip().startswith("●")
+
+
+# ---------------------------------------------------------------- a library, its cells read lazily
+
+def _serve_library(folder: Path, text: str) -> EditorServer:
+    (folder / "library.yaml").write_text(text)
+    srv = EditorServer(folder / "library.yaml", port=0)
+    threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.05}, daemon=True).start()
+    return srv
+
+
+def test_library_cells_are_asked_for_when_needed(browser, tmp_path, tmp_path_factory):
+    """The page opens a library with cell 0 only, asks for a chosen cell alone, for all of
+    them before the blend and saving, and saves save_library's bytes."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support.ui import Select
+    from offline.editor import document as docmod
+    drv = browser
+    srv = _serve_library(tmp_path, Path(plans.data_path("library.yaml")).read_text())
+    js = lambda expr: drv.execute_script("return " + expr)     # noqa: E731
+    try:
+        drv.get(srv.url + "#nocellload")           # no background reading: only on request
+        drv.refresh()                               # (a new hash alone does not reload)
+        wait_for(lambda: js("document.body.dataset.ready === '1'"), what="page ready")
+        assert js("window.editor.state.stats.lazyCells") == 34
+        assert js("window.editor.cells.fetches") == []
+        assert "34 not read yet" in drv.find_element(By.ID, "docname").text
+        want = docmod.read_document(tmp_path / "library.yaml", "library.yaml")
+        Select(drv.find_element(By.ID, "cell")).select_by_value("12")
+        wait_for(lambda: js("window.editor.state.cell === 12 && window.editor.state.view !== null "
+                            "&& !window.editor.state.inflight"), what="cell 12 shown")
+        assert js("window.editor.cells.fetches") == [[12]]
+        assert js("window.editor.state.doc.cells[12].values") == want["cells"][12]["values"]
+        assert js("window.editor.state.error") is None
+        # edit a node of cell 12 (others still unread): its view is redrawn
+        for i in (20, 27, 33, 40):
+            x, y = want["positions"][i]
+            click_plan(drv, x, y)
+            if drv.find_element(By.ID, "nodeidx").text.startswith(str(i)):
+                break
+        node = int(drv.find_element(By.ID, "nodeidx").text.split()[0])
+        acc = drv.find_element(By.ID, "f-accel")
+        acc.clear()
+        acc.send_keys("0.25", Keys.ENTER)
+        wait_for(lambda: js(f"window.editor.state.doc.cells[12].values[{node}][0] === 0.25 && "
+                            "!window.editor.state.inflight"), what="edited")
+        assert js("window.editor.state.error") is None
+        assert len(js("window.editor.cells.missing()")) == 33
+        # the blended plan needs every cell: the page reads them first
+        drv.find_element(By.ID, "blend").click()
+        wait_for(lambda: js("window.editor.state.blend && window.editor.state.blendNodes !== null"),
+                 timeout=60, what="blend view")
+        assert js("window.editor.cells.missing()") == []
+        assert js("window.editor.state.doc.cells[12].values[%d][0]" % node) == 0.25
+        drv.find_element(By.ID, "blend").click()
+        before = (tmp_path / "library.yaml").read_bytes()
+        drv.find_element(By.ID, "save").click()
+        wait_for(lambda: (tmp_path / "library.yaml").read_bytes() != before, what="file written")
+        back = plans.load_library(tmp_path / "library.yaml")
+        lib = plans.load_library(plans.data_path("library.yaml"))
+        for k, (p, q) in enumerate(zip(lib.plans, back.plans)):
+            assert np.array_equal(p.positions, q.positions) and np.array_equal(p.body_dir, q.body_dir)
+            assert np.array_equal(p.accel, q.accel) == (k != 12)
+        assert back.plans[12].accel[node] == 0.25
+        # save_library's bytes for the page's document (its metadata went through JavaScript:
+        # 4.0 comes back as 4 -- as before cells were read lazily)
+        ref = tmp_path_factory.mktemp("ref") / "library.yaml"
+        page_doc = json.loads(js("JSON.stringify(window.editor.state.doc)"))   # its key order
+        plans.save_library(docmod.build(page_doc), ref, header=want["header"])
+        assert (tmp_path / "library.yaml").read_bytes() == ref.read_bytes()
+    finally:
+        srv.shutdown()
+        srv.server_close()
+
+
+def test_library_cells_are_read_in_the_background_and_a_broken_one_says_so(browser, tmp_path):
+    from selenium.webdriver.common.by import By
+    drv = browser
+    js = lambda expr: drv.execute_script("return " + expr)     # noqa: E731
+    text = Path(plans.data_path("library.yaml")).read_text()
+    srv = _serve_library(tmp_path, text)
+    try:
+        drv.get(srv.url)
+        wait_for(lambda: js("document.body.dataset.ready === '1'"), what="page ready")
+        wait_for(lambda: js("window.editor.state.stats.allCellsMs"), timeout=60, what="all cells")
+        assert js("window.editor.cells.missing()") == []
+        assert "not read yet" not in drv.find_element(By.ID, "docname").text
+    finally:
+        srv.shutdown()
+        srv.server_close()
+    lines = text.split("\n")
+    k = lines.index("- obstacle: [-30.0, 0.0]") + 8                 # a node line of cell 7
+    lines[k] = lines[k].replace("accel: ", "accel: 1", 1)            # 1.9..., outside [0, 1]
+    srv = _serve_library(tmp_path, "\n".join(lines))
+    try:
+        with pytest.raises(plans.PlanError) as exc:
+            plans.load_library(tmp_path / "library.yaml")
+        message = str(exc.value).replace(str(tmp_path / "library.yaml"), "library.yaml")
+        drv.get(srv.url)
+        wait_for(lambda: js("document.body.dataset.ready === '1'"), what="page ready")
+        wait_for(lambda: drv.find_element(By.ID, "status").text == message, what="the cell's error")
+        before = (tmp_path / "library.yaml").read_bytes()
+        drv.find_element(By.ID, "save").click()
+        wait_for(lambda: drv.find_element(By.ID, "status").text == "not saved: " + message,
+                 what="save refused")
+        assert (tmp_path / "library.yaml").read_bytes() == before
+    finally:
+        srv.shutdown()
+        srv.server_close()

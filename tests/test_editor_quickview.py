@@ -134,7 +134,7 @@ def test_first_page_open_and_view_are_served_without_numpy_or_scipy(tmp_path):
             with urllib.request.urlopen(req) as r:
                 data = r.read()
             return json.loads(data) if path.startswith("/api") else data
-        for p in ("/", "/static/editor.js", "/static/editor.css"):
+        for p in ("/", "/static/cells.js", "/static/editor.js", "/static/editor.css"):
             assert len(get(p)) > 100, p
         info = get("/api/info")
         opened = get("/api/open?lazy=1")

@@ -49,6 +49,7 @@ TRACE_EXTS = (".jsonl",)
 STATIC = {"/": ("index.html", "text/html; charset=utf-8"),
           "/index.html": ("index.html", "text/html; charset=utf-8"),
           "/static/editor.js": ("editor.js", "text/javascript; charset=utf-8"),
+          "/static/cells.js": ("cells.js", "text/javascript; charset=utf-8"),
           "/static/editor.css": ("editor.css", "text/css; charset=utf-8")}
 
 

@@ -15,6 +15,7 @@
     starts: [], play: null, replay: null, frame: 0, playing: false, lastTick: 0,
     xf: { cx: 0, cy: 0, scale: 30 }, drag: null, inflight: false, pending: false,
     viewSeq: 0, waiters: [], stats: { redraws: [] }, job: null, source: null,
+    openSeq: 0,
   };
 
   // ------------------------------------------------------------------ server
@@ -61,12 +62,14 @@
     if (!S.undo.length) return;
     S.redo.push(JSON.stringify(S.doc));
     S.doc = JSON.parse(S.undo.pop());
+    cells.fill(S.doc);
     afterEdit();
   }
   function redo() {
     if (!S.redo.length) return;
     S.undo.push(JSON.stringify(S.doc));
     S.doc = JSON.parse(S.redo.pop());
+    cells.fill(S.doc);
     afterEdit();
   }
   function afterEdit() {
@@ -81,6 +84,23 @@
     const b = { document: S.doc };
     if (isLib()) { b.cell = S.cell; if (S.blend) { b.blend = true; b.obstacle = S.obstacle; } }
     return b;
+  }
+
+  // ------------------------------------------------------------------ a library's cells (cells.js)
+  const cells = window.LibraryCells(api, () => S.doc, () => updateToolbar());
+  async function needAll(what) {
+    if (!cells.missing().length) return true;
+    status(`${what}: reading the library's cells…`);
+    try { await cells.all(); return true; } catch (e) { status(`${what}: ${e.message}`, true); return false; }
+  }
+  function loadRest() {    // once the page shows the document: the other cells, in the background
+    const seq = S.openSeq;
+    if (!cells.missing().length || location.hash.includes("nocellload")) return;   // (tests: on request only)
+    cells.all().then(() => {
+      if (seq !== S.openSeq) return;
+      S.stats.allCellsMs = performance.now();
+      updateToolbar();
+    }, (e) => { if (seq === S.openSeq) status(e.message, true); });
   }
 
   // ------------------------------------------------------------------ the view (server)
@@ -396,11 +416,17 @@
     if (S.blend) refreshView();
     draw();
   }
-  function selectCell(i) {
+  async function selectCell(i) {
+    if (isLib() && !S.doc.cells[i].values) {
+      status(`reading cell ${i}…`);
+      try { await cells.fetch([i]); } catch (e) { status(e.message, true); $("cell").value = String(S.cell); return; }
+      status(`cell ${i}`);
+    }
     S.cell = i; $("cell").value = String(i);
     S.obstacle = S.doc.cells[i].obstacle.slice();
     $("obx").value = S.obstacle[0]; $("oby").value = S.obstacle[1];
-    S.play = null; refreshView(); updatePanel(); draw();
+    S.play = null; updatePanel(); draw();
+    return refreshView();
   }
 
   // ------------------------------------------------------------------ mouse on the plan
@@ -467,6 +493,7 @@
 
   async function insertAt(x, y) {
     x = r4(x); y = r4(y);
+    if (isLib() && !(await needAll("insert"))) return;
     let vals;
     try {
       const body = viewBody(); body.points = [[x, y]];
@@ -482,8 +509,9 @@
     status(`inserted node ${S.selected} at (${x}, ${y}), values from the interpolation there`);
     afterEdit();
   }
-  function deleteSelected() {
+  async function deleteSelected() {
     if (S.selected === null || !editable()) return;
+    if (isLib() && !(await needAll("delete"))) return;
     snapshot();
     const i = S.selected;
     if (isLib()) { S.doc.positions.splice(i, 1); S.doc.cells.forEach((c) => c.values.splice(i, 1)); }
@@ -532,7 +560,8 @@
   // ------------------------------------------------------------------ toolbar
   function updateToolbar() {
     if (!S.doc) return;
-    $("docname").textContent = S.doc.name + (isLib() ? ` (library, ${S.doc.cells.length} cells, ${nNodes()} nodes)` : ` (plan, ${nNodes()} nodes)`);
+    const unread = cells.missing().length;
+    $("docname").textContent = S.doc.name + (isLib() ? ` (library, ${S.doc.cells.length} cells${unread ? ` (${unread} not read yet)` : ""}, ${nNodes()} nodes)` : ` (plan, ${nNodes()} nodes)`);
     $("dirty").textContent = S.dirty ? " ● unsaved" : "";
     $("undo").disabled = !S.undo.length; $("redo").disabled = !S.redo.length;
     $("save").disabled = !!S.error; $("saveasbtn").disabled = !!S.error;
@@ -540,6 +569,7 @@
     document.title = (S.dirty ? "* " : "") + S.doc.name + " — plan editor";
   }
   async function save(name, overwrite) {
+    if (!(await needAll("not saved"))) return;
     try {
       const r = await api("POST", "/api/save", { document: S.doc, name, overwrite });
       S.doc.name = r.name; S.dirty = false;
@@ -564,7 +594,13 @@
   $("fieldkind").addEventListener("change", draw);
   $("showtri").addEventListener("change", draw);
   $("cell").addEventListener("change", () => selectCell(Number($("cell").value)));
-  $("blend").addEventListener("change", () => { S.blend = $("blend").checked; S.play = null; refreshView(); updatePanel(); updateToolbar(); });
+  $("blend").addEventListener("change", () => setBlend($("blend").checked));
+  async function setBlend(on) {
+    if (on && !(await needAll("blend"))) { $("blend").checked = false; return; }
+    S.blend = on; $("blend").checked = on; S.play = null;
+    updatePanel(); updateToolbar();
+    return refreshView();
+  }
   for (const id of ["obx", "oby"]) $(id).addEventListener("change", () => setObstacle(Number($("obx").value) || 0, Number($("oby").value) || 0));
   document.addEventListener("keydown", (ev) => {
     if (ev.target.tagName === "INPUT" || ev.target.tagName === "SELECT") return;
@@ -589,6 +625,7 @@
     if (!name) return;
     if (S.dirty && !confirm("Discard the unsaved changes?")) { $("files").value = ""; return; }
     await openDoc(name);
+    loadRest();
   });
 
   // ------------------------------------------------------------------ PLAY and replay
@@ -728,9 +765,11 @@
   // ------------------------------------------------------------------ opening
   async function openDoc(name) {
     let r;
-    try { r = await api("GET", "/api/open" + (name ? "?name=" + encodeURIComponent(name) : "")); }
+    try { r = await api("GET", "/api/open?lazy=1" + (name ? "&name=" + encodeURIComponent(name) : "")); }
     catch (e) { status("cannot open: " + e.message, true); throw e; }
     S.doc = r.document; S.undo = []; S.redo = []; S.dirty = false; S.selected = null;
+    S.openSeq++; cells.opened(r.cells_token);
+    S.stats.lazyCells = cells.missing().length;
     S.cell = 0; S.blend = false; S.play = null; S.anim = null; S.view = null; S.error = null;
     $("blend").checked = false;
     $("libpanel").hidden = !isLib();
@@ -760,6 +799,7 @@
     await Promise.all([infoP, openDoc(null), loadFiles()]);
     document.body.dataset.ready = "1";
     S.stats.readyMs = performance.now();
+    loadRest();
   }
 
   // for tests and the benchmark
@@ -770,7 +810,7 @@
       return [px * r.width / canvas.width, py * r.height / canvas.height];
     },
     async moveNode(i, x, y) { snapshot(); const n = node(i).slice(); n[0] = x; n[1] = y; setNode(i, n); draw(); return refreshView(); },
-    play: runPlay, undo, redo, selectCell, setObstacle,
+    play: runPlay, undo, redo, selectCell, setObstacle, setBlend, cells, save,
     ready: null,
   };
   window.editor.ready = init().catch((e) => { status("cannot start: " + e.message, true); });
