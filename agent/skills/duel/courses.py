@@ -112,20 +112,21 @@ class _CourseGeneration:
         ty = pTy.copy()
         tx[:, :Dk] += prm.trap_distance * np.cos(ga)
         ty[:, :Dk] += prm.trap_distance * np.sin(ga)
-        v1x = np.where(kick[:, None], (tx - bx[..., None]) / g, bvx[..., None])
-        v1y = np.where(kick[:, None], (ty - by[..., None]) / g, bvy[..., None])
+        v1x, v1y = (tx - bx[..., None]) / g, (ty - by[..., None]) / g
+        v1x[:, Dk:], v1y[:, Dk:] = bvx[..., None], bvy[..., None]     # no kick: its own
         ax_, ay_ = v1x - bvx[..., None], v1y - bvy[..., None]
         acc = np.sqrt(ax_ * ax_ + ay_ * ay_)
         power = acc / np.maximum(rate[..., None], 1e-9)
         kick_ok = ((power <= sp.maxpower) & (acc <= sp.ball_accel_max) &
                    (v1x * v1x + v1y * v1y <= sp.ball_speed_max ** 2))
-        # no kick: the ball's own path, met within the kickable area at T
-        qTx, qTy = bx[..., None] + v1x * g, by[..., None] + v1y * g
-        near = (qTx - pTx) ** 2 + (qTy - pTy) ** 2 <= (
+        # no kick: the ball's own path, met within the kickable area at T (the side slice)
+        qTx = bx[..., None] + v1x[:, Dk:] * g[:, Dk:]
+        qTy = by[..., None] + v1y[:, Dk:] * g[:, Dk:]
+        near = (qTx - pTx[:, Dk:]) ** 2 + (qTy - pTy[:, Dk:]) ** 2 <= (
             pt.player_size + pt.kickable_margin + sp.ball_size - prm.control_margin) ** 2
-        valid = ok[..., None] & np.where(kick[:, None], kick_ok, near)
-        tx = np.where(kick[:, None], tx, qTx)
-        ty = np.where(kick[:, None], ty, qTy)
+        valid = ok[..., None] & kick_ok
+        valid[:, Dk:] = ok[:, Dk:, None] & near
+        tx[:, Dk:], ty[:, Dk:] = qTx, qTy
         hx, hy = sp.pitch_half_length - 1.0, sp.pitch_half_width - 1.0
         valid &= (np.abs(tx) <= hx) & (np.abs(ty) <= hy)
         # the plan's cost before the defender's margin (B, D, N)
@@ -144,11 +145,12 @@ class _CourseGeneration:
         flat_cost = np.where(valid, cost, np.inf).reshape(B, K)
         if prm.candidates < K:
             top = np.argpartition(flat_cost, prm.candidates - 1, axis=1)[:, :prm.candidates]
-            keep = np.zeros((B, K), bool)
-            keep[np.arange(B)[:, None], top] = True
-            valid &= keep.reshape(B, D, N)
+            m = (top + (np.arange(B) * K)[:, None]).reshape(-1)
+            m = m[valid.reshape(-1)[m]]            # the valid ones among the cheapest
+            valid = np.zeros((B, D, N), bool)      # valid again: those checked, not hit
+        else:
+            m = np.flatnonzero(valid)
         slack = np.full((B, D, N), -99, dtype=np.int64)
-        m = np.flatnonzero(valid)
         if m.size:
             b, d = m // K, (m // N) % D
             n = m % N
