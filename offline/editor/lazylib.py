@@ -33,7 +33,6 @@ from __future__ import annotations
 import hashlib
 import re
 import threading
-from dataclasses import dataclass
 from pathlib import Path
 
 from . import quickdoc
@@ -48,13 +47,12 @@ class Doubtful(Exception):
     """A cell this module does not vouch for: let `plans.io` read the whole file."""
 
 
-@dataclass(frozen=True)
 class Layout:
     """A library file's text cut into pieces: ``header`` (up to ``cells:``), and per cell its
     ``heads`` (obstacle and metadata lines) and ``bodies`` (``  nodes:`` and the node lines)."""
-    header: str
-    heads: tuple
-    bodies: tuple
+
+    def __init__(self, header: str, heads: tuple, bodies: tuple) -> None:
+        self.header, self.heads, self.bodies = header, heads, bodies
 
 
 def split(text: str) -> Layout | None:
