@@ -6,13 +6,14 @@ Targets:
 - PLAY of 8 starts (the paper's) answers in under 1 s: from the request in the page to the
   answer parsed (the simulation, 8 rollouts of up to 80 cycles, traces included);
 - the page loads in under 1 s from a cold start of the server: from launching
-  ``python -m offline.editor FILE`` to the page showing the plan (Chromium already running).
+  ``python -m offline.editor FILE`` to the page showing the plan (Chromium already running),
+  for the 200-node plan and for the shipped 35-cell library (plans/data/library.yaml: its first
+  view shows cell 0; the page reads the other cells afterwards, also timed).
 
 Needs chromium, chromedriver and selenium (as tests/test_editor_browser.py).
 """
 from __future__ import annotations
 
-import math
 import os
 import shutil
 import subprocess
@@ -69,6 +70,34 @@ def _cpu_ms(pid: int) -> float:
         return float("nan")
 
 
+def cold_start(drv, path: Path) -> dict:
+    """One cold start of the editor on ``path``: launch to the plan shown (wall, ms), the
+    page's part (navigation to shown), the server's CPU until then and, for a library, the
+    page's time (from navigation) until every cell is read."""
+    out = {}
+    t0 = time.perf_counter()
+    proc, url = start_server(path)
+    try:
+        drv.get(url)
+        wait_ready(drv)
+        out["cold"] = 1000 * (time.perf_counter() - t0)
+        out["cpu"] = _cpu_ms(proc.pid)
+        out["page"] = drv.execute_script("return window.editor.state.stats.readyMs")
+        if drv.execute_script("return window.editor.state.doc.kind === 'library' && "
+                              "window.editor.state.stats.lazyCells > 0"):
+            t_all = time.time()
+            while not drv.execute_script("return window.editor.state.stats.allCellsMs"):
+                if time.time() - t_all > 60:
+                    raise RuntimeError("the library's cells were not all read")
+                time.sleep(0.01)
+            out["all_cells"] = drv.execute_script("return window.editor.state.stats.allCellsMs")
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+    drv.get("about:blank")
+    return out
+
+
 def wait_ready(drv, timeout: float = 30.0) -> None:
     t0 = time.time()
     while not drv.execute_script("return document.body && document.body.dataset.ready === '1'"):
@@ -77,7 +106,7 @@ def wait_ready(drv, timeout: float = 30.0) -> None:
         time.sleep(0.005)
 
 
-def main() -> int:
+def main(runs: int = 7) -> int:
     found = chromium_paths()
     if isinstance(found, str):
         print(f"bench_editor skipped: {found}")
@@ -85,27 +114,22 @@ def main() -> int:
     folder = Path(tempfile.mkdtemp(prefix="bench-editor-"))
     path = folder / "plan200.yaml"
     plans.save_plan(plan_200(), path)
+    library = folder / "library.yaml"
+    shutil.copy(plans.data_path("library.yaml"), library)
     profile = tempfile.mkdtemp(prefix="bench-editor-chromium-")
     drv = start_chromium(profile)
     drv.set_script_timeout(120)
     try:
         drv.get("about:blank")
         # --- cold start: launch the server, load the page, until the plan is drawn
-        cold, page, cpu = [], [], []
-        for _ in range(7):
-            t0 = time.perf_counter()
-            proc, url = start_server(path)
-            try:
-                drv.get(url)
-                wait_ready(drv)
-                cold.append(1000 * (time.perf_counter() - t0))
-                cpu.append(_cpu_ms(proc.pid))
-                page.append(drv.execute_script(
-                    "return window.editor.state.stats.readyMs"))     # from navigation start
-            finally:
-                proc.terminate()
-                proc.wait(timeout=30)
-            drv.get("about:blank")
+        # (the plan and the library alternately, so that both see the same load)
+        load0 = os.getloadavg()[0]
+        plan_cs: dict = {k: [] for k in ("cold", "page", "cpu", "all_cells")}
+        lib_cs: dict = {k: [] for k in plan_cs}
+        for _ in range(runs):
+            for acc, p in ((plan_cs, path), (lib_cs, library)):
+                for k, v in cold_start(drv, p).items():
+                    acc[k].append(v)
         proc, url = start_server(path)
         try:
             drv.get(url)
@@ -141,11 +165,15 @@ def main() -> int:
         print(f"plan editor, {n} nodes; Chromium {drv.capabilities.get('browserVersion')}")
         line("edit (move a node) -> redrawn, 200 nodes", moves, 50)
         line("PLAY, 8 starts (request -> answer in the page)", play, 1000)
-        line("cold start: server launch -> page shows the plan", cold, 1000)
-        print(f"{'  of which the page (navigation -> ready)':<52} {stats(page)}")
-        print(f"{'  server CPU time until ready (user + sys)':<52} {stats(cpu)}")
-        print(f"  (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores: wall times include "
-              "waiting for the CPU)")
+        for what, cs in (("plan, 200 nodes", plan_cs), ("library, 35 cells", lib_cs)):
+            print(f"cold start, {what}:")
+            line("  server launch -> page shows the plan", cs["cold"], 1000)
+            print(f"{'    of which the page (navigation -> ready)':<52} {stats(cs['page'])}")
+            print(f"{'    server CPU time until ready (user + sys)':<52} {stats(cs['cpu'])}")
+            if cs["all_cells"]:
+                print(f"{'    page: navigation -> every cell read':<52} {stats(cs['all_cells'])}")
+        print(f"  (load average {load0:.1f} at the start, {os.getloadavg()[0]:.1f} at the end, on "
+              f"{os.cpu_count()} cores: wall times include waiting for the CPU)")
     finally:
         drv.quit()
         shutil.rmtree(profile, ignore_errors=True)
@@ -154,4 +182,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(int(sys.argv[1]) if len(sys.argv) > 1 else 7))
