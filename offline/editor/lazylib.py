@@ -60,25 +60,17 @@ def split(text: str) -> Layout | None:
     if "\r" in text or not text.endswith("\n"):
         return None
     lines = text[:-1].split("\n")
-    k = 0
-    while k < len(lines) and lines[k].startswith("#"):
-        k += 1
-    top = k                                 # the first line after the comment lines
+    top = k = _skip(lines, 0, lambda x: x.startswith("#"))   # after the comment lines
     if tuple(lines[k:k + 2]) != _HEADER_KEYS:
         return None
     k += 2
-    if k < len(lines) and lines[k] == "metadata:":
+    if k < len(lines) and lines[k] == "metadata: {}":
         k += 1
-        start = k
-        while k < len(lines) and lines[k].startswith("  "):
-            k += 1
-        if k == start:
-            return None
-    elif k < len(lines) and lines[k] == "metadata: {}":
-        k += 1
+    elif k < len(lines) and lines[k] == "metadata:":
+        k = _block(lines, k, "  ")
     else:
         return None
-    if k >= len(lines) or lines[k] != "cells:":
+    if k is None or k >= len(lines) or lines[k] != "cells:":
         return None
     if "&" in "\n".join(lines[top:k]):
         return None
@@ -102,23 +94,30 @@ def _cell(lines: list, k: int) -> tuple | None:
         return None
     k += 1
     if k < len(lines) and lines[k] == "  metadata:":
-        k += 1
-        first = k
-        while k < len(lines) and lines[k].startswith("    "):
-            k += 1
-        if k == first:
+        k = _block(lines, k, "    ")
+        if k is None:
             return None
     head = lines[start:k]
     if k >= len(lines) or lines[k] != "  nodes:" or "&" in "\n".join(head):
         return None
-    k += 1
-    first = k
-    while k < len(lines) and NODE_LINE.fullmatch(lines[k]):
-        k += 1
-    if k == first or (k < len(lines) and not lines[k].startswith("- ")):
+    end = _skip(lines, k + 1, NODE_LINE.fullmatch)
+    if end == k + 1 or (end < len(lines) and not lines[end].startswith("- ")):
         return None
-    return ("".join(x + "\n" for x in head),
-            "".join(x + "\n" for x in lines[first - 1:k]), k)
+    return "".join(x + "\n" for x in head), "".join(x + "\n" for x in lines[k:end]), end
+
+
+def _skip(lines: list, k: int, keep) -> int:
+    """The first line from ``k`` on that ``keep`` does not accept."""
+    while k < len(lines) and keep(lines[k]):
+        k += 1
+    return k
+
+
+def _block(lines: list, k: int, indent: str) -> int | None:
+    """The line after the block that key line ``k`` opens (its lines start with ``indent``;
+    at least one), or None."""
+    end = _skip(lines, k + 1, lambda x: x.startswith(indent))
+    return end if end > k + 1 else None
 
 
 def _load(text: str):
