@@ -150,7 +150,9 @@ class LazyLibrary:
         """The page document with cell 0's values and ``values: None`` for cells not read yet;
         ``_rows``: cell 0's node rows (for its first view)."""
         cells = [quickdoc.cell_entry(ob, m, None) for ob, m in self.heads]
-        for i, v in self.values.items():
+        with self.lock:                     # (another request may be reading a cell)
+            values = dict(self.values)
+        for i, v in values.items():
             cells[i]["values"] = v
         return quickdoc.library_document(self.name, quickdoc.read_header(self.text), self.metadata,
                                          self.rows0, cells)
