@@ -83,6 +83,30 @@ def test_save_unchanged_gives_the_same_bytes(server, folder):
     assert (folder / "seed.yaml").read_bytes() == before
 
 
+def as_javascript(doc):
+    """The document as the page's JavaScript sends it back: one kind of number (4.0 -> 4)."""
+    return json.loads(json.dumps(doc), parse_float=lambda t: int(float(t)) if float(t).is_integer() else float(t))
+
+
+def test_saving_through_the_page_keeps_the_files_number_types(server, folder):
+    """The shipped library's metadata has 4.0, 2.0, [-45.0, 45.0]: the page sends them back
+    as 4, 2, [-45, 45]; saving the unchanged library (to itself or under a new name) writes the
+    file's bytes; a metadata value the page changed is written as the page sent it."""
+    before = (folder / "library.yaml").read_bytes()
+    doc = as_javascript(opened(server, "library.yaml"))
+    assert doc["metadata"]["ga"]["mutation_coefficient"] == 4 and \
+        type(doc["metadata"]["ga"]["mutation_coefficient"]) is int
+    for name in ("library.yaml", "copy.yaml"):
+        st, r = call(server, "POST", "/api/save", {"document": doc, "name": name})
+        assert st == 200, r
+        assert (folder / name).read_bytes() == before, name
+    doc["metadata"]["ga"]["mutation_coefficient"] = 5
+    st, r = call(server, "POST", "/api/save", {"document": doc, "name": "changed.yaml"})
+    assert st == 200, r
+    assert plans.load_library(folder / "changed.yaml").metadata["ga"]["mutation_coefficient"] == 5
+    assert b"mutation_coefficient: 5\n" in (folder / "changed.yaml").read_bytes()
+
+
 def test_edit_and_save_equals_save_plan(server, folder, tmp_path_factory):
     doc = opened(server)
     doc["nodes"][3][2] = 0.5                     # accel

@@ -273,11 +273,15 @@ def test_library_cells_are_asked_for_when_needed(browser, tmp_path, tmp_path_fac
             assert np.array_equal(p.positions, q.positions) and np.array_equal(p.body_dir, q.body_dir)
             assert np.array_equal(p.accel, q.accel) == (k != 12)
         assert back.plans[12].accel[node] == 0.25
-        # save_library's bytes for the page's document (its metadata went through JavaScript:
-        # 4.0 comes back as 4 -- as before cells were read lazily)
+        # save_library's bytes for the edited library, its metadata as in the file (the page's
+        # JavaScript sends 4.0 back as 4: the file's number types are kept where equal)
+        acc = lib.plans[12].accel.copy()
+        acc[node] = 0.25
+        ref_lib = plans.PlanLibrary(lib.obstacle_positions, [
+            q.with_values(acc, q.body_dir, q.ball_dir) if i == 12 else q
+            for i, q in enumerate(lib.plans)], lib.metadata)
         ref = tmp_path_factory.mktemp("ref") / "library.yaml"
-        page_doc = json.loads(js("JSON.stringify(window.editor.state.doc)"))   # its key order
-        plans.save_library(docmod.build(page_doc), ref, header=want["header"])
+        plans.save_library(ref_lib, ref, header=want["header"])
         assert (tmp_path / "library.yaml").read_bytes() == ref.read_bytes()
     finally:
         srv.shutdown()

@@ -334,9 +334,13 @@ def query(plan: TrajectoryPlan, points) -> list:
             for a, b, c in zip(v.accel, v.body_dir, v.ball_dir)]
 
 
-def save(doc: dict, path) -> TrajectoryPlan | PlanLibrary:
+def save(doc: dict, path, source=None) -> TrajectoryPlan | PlanLibrary:
     """Validate and write atomically with `plans.save_plan` / `save_library` (the file's
-    header kept); nothing is written when the document is invalid."""
+    header kept; ``source``: the file the page opened, whose metadata number types are kept,
+    `file_numbers`); nothing is written when the document is invalid."""
+    if source is not None:
+        from .filenumbers import file_numbers
+        doc = file_numbers(doc, source)
     obj = build(doc)
     header = str(doc.get("header") or "")
     if isinstance(obj, TrajectoryPlan):

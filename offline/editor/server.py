@@ -346,12 +346,22 @@ class Handler(JsonHandler):
         own = name in (self.server.opened, doc.get("name"))    # the file it came from
         if p.exists() and not own and not body.get("overwrite"):
             raise Refused(409, f"{name}: exists; save with overwrite to replace it")
+        source = self._source(doc)
         doc = dict(doc, name=p.name)
         with self.server.lock:
-            docmod.save(doc, p)          # validates first: an invalid plan writes nothing
+            docmod.save(doc, p, source)  # validates first: an invalid plan writes nothing
         data = p.read_bytes()
         self._json(200, {"ok": True, "name": p.name, "bytes": len(data),
                          "sha256": hashlib.sha256(data).hexdigest()})
+
+    def _source(self, doc: dict):
+        """The file in the folder the page document was opened from (its metadata's number
+        types are kept on saving), or None."""
+        try:
+            p = self.server.safe_path(str(doc.get("name") or self.server.opened), PLAN_EXTS)
+        except Refused:
+            return None
+        return p if p.is_file() else None
 
     def _play(self, body: dict) -> None:
         from .play import parse_starts, play
