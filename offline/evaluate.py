@@ -42,6 +42,7 @@ from plans import PlanError
 
 from agent.skills.dribble import DribbleParams, DribbleSkill
 
+from .real.sides import SERVER_ARGS
 from .simulate import (LOSS_CAUSES, LOST, SUCCESS, TIMEOUT, RolloutConfig, RolloutResult,
                        Simulator, held_out_starts)
 from .stats import mean_interval, wilson_interval
@@ -249,9 +250,6 @@ def to_csv(rows: list[Row]) -> str:
     return buf.getvalue()
 
 
-# the chaser plays from the server's fullstate; the dribblers (side l) see as players do
-FULLSTATE_FLAGS = ("server::fullstate_r=true",)
-
 
 def _real_tables(tables: dict, controllers: dict[str, DribbleSkill], args, real,
                  where: str) -> bool:
@@ -327,8 +325,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"real-server duels skipped: {why}", file=sys.stderr)
         else:
             try:
+                # fullstate for the chaser (the dribblers see as players do), the (done)s
+                # polled every 200 us
                 with tempfile.TemporaryDirectory(prefix="rcss-evaluate-") as tmp, \
-                        running_real_server(Path(tmp), extra_args=FULLSTATE_FLAGS) as srv:
+                        running_real_server(Path(tmp), extra_args=SERVER_ARGS) as srv:
                     where = f"the rcssserver started here ({srv.host}:{srv.port})"
                     if _real_tables(tables, controllers, args,
                                     (srv.host, srv.port, srv.coach_port), where):
