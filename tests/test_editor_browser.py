@@ -3,7 +3,6 @@
 when any of them is missing; CI (.ci/run) installs them."""
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import tempfile
@@ -80,6 +79,21 @@ def wait_for(fn, timeout=30.0, what="condition"):
     raise AssertionError(f"timed out waiting for {what}")
 
 
+def type_into(drv, field_id, text):
+    """Replace an input's value as a user does: the page refills its fields when a request it
+    sent comes back, so wait until none is in flight and the field is empty, then type."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    wait_for(lambda: drv.execute_script("return !window.editor.state.inflight"), what="page idle")
+    el = drv.find_element(By.ID, field_id)
+
+    def cleared():
+        el.clear()
+        return el.get_attribute("value") == ""
+    wait_for(cleared, what=f"{field_id} cleared")
+    el.send_keys(text, Keys.ENTER)
+
+
 def open_page(drv, srv):
     drv.get(srv.url)
     wait_for(lambda: drv.execute_script("return document.body.dataset.ready === '1'"), what="page ready")
@@ -98,7 +112,6 @@ def click_plan(drv, x, y):
 
 def test_insert_edit_save_play(browser, editor, tmp_path_factory):
     from selenium.webdriver.common.by import By
-    from selenium.webdriver.common.keys import Keys
     srv, folder = editor
     drv = browser
     open_page(drv, srv)
@@ -118,21 +131,15 @@ def test_insert_edit_save_play(browser, editor, tmp_path_factory):
     assert drv.find_element(By.ID, "nodeidx").text.startswith("69")
 
     # EDIT: an invalid value shows PlanError's message next to the field and Save is refused
-    acc = drv.find_element(By.ID, "f-accel")
-    acc.clear()
-    acc.send_keys("1.5", Keys.ENTER)
+    type_into(drv, "f-accel", "1.5")
     wait_for(lambda: drv.find_element(By.ID, "e-accel").text, what="error next to the field")
     assert drv.find_element(By.ID, "e-accel").text == "seed.yaml: nodes[69].accel: 1.5 is outside [0, 1]"
     assert not drv.find_element(By.ID, "save").is_enabled()
     # ... then a valid one
-    acc = drv.find_element(By.ID, "f-accel")
-    acc.clear()
-    acc.send_keys("0.625", Keys.ENTER)
+    type_into(drv, "f-accel", "0.625")
     wait_for(lambda: drv.find_element(By.ID, "save").is_enabled(), what="valid again")
     assert drv.find_element(By.ID, "e-accel").text == ""
-    body = drv.find_element(By.ID, "f-body_dir")
-    body.clear()
-    body.send_keys("-33.5", Keys.ENTER)
+    type_into(drv, "f-body_dir", "-33.5")
     wait_for(lambda: drv.execute_script("return window.editor.state.doc.nodes[69][3]") == -33.5,
              what="body_dir edited")
     # undo and redo the body_dir edit
@@ -223,7 +230,6 @@ def test_library_cells_are_asked_for_when_needed(browser, tmp_path, tmp_path_fac
     """The page opens a library with cell 0 only, asks for a chosen cell alone, for all of
     them before the blend and saving, and saves save_library's bytes."""
     from selenium.webdriver.common.by import By
-    from selenium.webdriver.common.keys import Keys
     from selenium.webdriver.support.ui import Select
     from offline.editor import document as docmod
     drv = browser
@@ -250,9 +256,7 @@ def test_library_cells_are_asked_for_when_needed(browser, tmp_path, tmp_path_fac
             if drv.find_element(By.ID, "nodeidx").text.startswith(str(i)):
                 break
         node = int(drv.find_element(By.ID, "nodeidx").text.split()[0])
-        acc = drv.find_element(By.ID, "f-accel")
-        acc.clear()
-        acc.send_keys("0.25", Keys.ENTER)
+        type_into(drv, "f-accel", "0.25")
         wait_for(lambda: js(f"window.editor.state.doc.cells[12].values[{node}][0] === 0.25 && "
                             "!window.editor.state.inflight"), what="edited")
         assert js("window.editor.state.error") is None

@@ -6,8 +6,6 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from plans.frames import GOAL_CENTRE
 
 from agent import physics
