@@ -66,25 +66,27 @@ class _DuelOverride:
             return None
         n = len(active)
         k_out, a1_out, a2_out = np.zeros(n, dtype=np.int64), np.zeros(n), np.zeros(n)
-        # the ball in reach: the courses
+        # the ball in reach: the tackle counter where the defender tackles now (its kick,
+        # when it beats no kick, overrides the course), the courses for the rest
         i = np.flatnonzero(active & (kick_rate > 0.0))
+        if i.size and planner.params.counter:
+            d_i = defender if i.size == n else defender.take(i)
+            expected, _ = planner.tackle_expected(bx[i], by[i], d_i)
+            c = i[expected]
+            if c.size:
+                power, direction, kick, _, _ = planner.counter(*(a[c] for a in (
+                    x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), d_i.take(expected))
+                c = c[kick]
+                k_out[c], a1_out[c], a2_out[c] = physics.KIND_KICK, power[kick], direction[kick]
+                i = np.setdiff1d(i, c, assume_unique=True)
         if i.size:
             rows = (lambda a: a) if i.size == n else (lambda a: a[i])   # all: no copies
-            d_i = defender if i.size == n else defender.take(i)
             k, a1, a2, usable, _, _, _ = planner.choose(*map(rows, (
                 x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, ob_body,
-                kick_rate, body_goal, ball_goal, accel_frac)), defender=d_i)
+                kick_rate, body_goal, ball_goal, accel_frac)),
+                defender=defender if i.size == n else defender.take(i))
             active[i] = usable
             k_out[i], a1_out[i], a2_out[i] = k, a1, a2
-            if planner.params.counter:        # the defender tackles now: the tackle counter
-                expected, _ = planner.tackle_expected(rows(bx), rows(by), d_i)
-                c = i[expected]
-                if c.size:
-                    power, direction, kick, _, _ = planner.counter(*(a[c] for a in (
-                        x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), d_i.take(expected))
-                    c, power, direction = c[kick], power[kick], direction[kick]
-                    active[c] = True
-                    k_out[c], a1_out[c], a2_out[c] = physics.KIND_KICK, power, direction
         # the ball away: intercept it as fast as possible, as the player does
         j = np.flatnonzero(active & (kick_rate <= 0.0))
         if j.size:
@@ -112,9 +114,9 @@ class _DuelOverride:
         if planner.params.counter and planner.tackle_expected(s.bx, s.by, defender, FLOATS)[0]:
             # the defender tackles now: the counter's kick, when it beats no kick, overrides
             # the course (so the courses are not needed then)
-            d_rows = planner._defender(*one(s.ox, s.oy, s.ovx, s.ovy, ob_body), [ob_frozen])
             power, direction, kick, _, _ = planner.counter(*one(
-                s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by, s.bvx, s.bvy, s.kick_rate), d_rows)
+                s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by, s.bvx, s.bvy, s.kick_rate),
+                defender.rows())
             if kick[0]:
                 return physics.KIND_KICK, float(power[0]), float(direction[0])
         k, a1, a2, usable, _, _, _ = planner.choose(*one(

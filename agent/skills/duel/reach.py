@@ -28,6 +28,14 @@ class _Defender(NamedTuple):
     cos_lim: tuple
     frozen: np.ndarray
 
+    def rows(self) -> "_Defender":
+        """This defender as (B,) arrays (one state's floats as one row)."""
+        if not isinstance(self.x, float):
+            return self
+        one = lambda v: np.array([v], float)                      # noqa: E731
+        return _Defender(*(one(v) for v in self[:6]), tuple(one(c) for c in self.cos_lim),
+                         np.array([self.frozen], np.int64))
+
     def take(self, rows) -> "_Defender":
         """The defender of the states ``rows`` (one state's floats stand for any rows)."""
         if isinstance(self.x, float):
