@@ -6,7 +6,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import yaml
+from plans import PlanError
+from plans import io as plan_io
 
 from . import lazylib
 
@@ -42,17 +43,15 @@ def _typed_as(new: Any, old: Any) -> Any:
 
 def _file_metadata(path) -> tuple | None:
     """(metadata, each cell's metadata or None for a plan) of the plan or library file at
-    ``path`` as it is on disk (yaml.safe_load: the header and cell heads alone for a library in
-    `plans.save_library`'s layout); None when it cannot be read."""
+    ``path`` as it is on disk (`plans.io`'s reader; the header and cell heads alone for a
+    library in `plans.save_library`'s layout); None when it cannot be read."""
     path = Path(path)
     lib = lazylib.open_file(path, path.name)
     if lib is not None:
         return lib.metadata, [m for _, m in lib.heads]
     try:
-        fdoc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeError, yaml.YAMLError):
-        return None
-    if not isinstance(fdoc, dict):
+        fdoc = plan_io._read(path)           # the project's reader (safe_load, a dict)
+    except PlanError:
         return None
     cells = fdoc.get("cells")
     cell_metas = ([c.get("metadata", {}) if isinstance(c, dict) else None for c in cells]
