@@ -6,7 +6,7 @@ Two movement rules, chosen by `offline.simulate.RolloutConfig.defender_rule`:
   `agent.behaviours.Brain._intercept`): `agent.skills.intercept.intercept` (the earliest point of
   the ball's free path reachable from rest, no drift, no turn cycle) then ``go_to`` (turn beyond
   ``turn_threshold``, else a full-power dash towards it, v19 direction);
-- ``"chaser"``: `agent.defenders.chaser.intercept_point` (own drift, one turn cycle first when the
+- ``"chaser"``: `agent.defenders.chaser_rule.intercept_point` (own drift, one turn cycle first when the
   point is beyond ``turn_threshold`` off the body) and its ``go_to_one``, on arrays (`chaser_go`,
   tested equal to the chaser's own decision on random states).
 
@@ -29,48 +29,32 @@ import math
 import numpy as np
 
 from agent import physics
+from agent.defenders.chaser_rule import ChaserParams, ChaserRule
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
-from agent.physics import KIND_DASH, KIND_NONE, KIND_TURN, BallState, PlayerState
-from agent.skills.intercept import go_to, intercept, reach_table
+from agent.physics import BallState, PlayerState
+from agent.skills.intercept import go_to, intercept
 
 
 def chaser_go(pos: np.ndarray, vel: np.ndarray, body: np.ndarray, ball: BallState,
               pt: PlayerType = DEFAULT_PLAYER_TYPE, sp: ServerParams = DEFAULT_SERVER_PARAMS,
               turn_threshold: float = math.radians(25), horizon: int = 50,
               power: float = 100.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The chaser's movement command (kind, arg1, arg2), each (B,), for B players: the earliest
-    cycle k of the ball's free path at which |ball_k - drift_k| <= reach[k - turn] + kickable
-    area (``agent.defenders.chaser.intercept_point``), then turn towards, or dash at ``power``
-    towards, the aim point (the ball then, less the drift), as ``go_to_one``."""
-    H = horizon
-    reach = reach_table(pt, H, sp=sp)                                   # (H+1,)
-    area = pt.player_size + pt.kickable_margin + sp.ball_size
-    k = np.arange(1, H + 1, dtype=float)[:, None]                       # (H, 1)
-    bd, pd = sp.ball_decay, pt.player_decay
-    bpos = ball.pos[None] + ball.vel[None] * ((1.0 - bd ** k) / (1.0 - bd))[..., None]
-    drift = pos[None] + vel[None] * ((1.0 - pd ** k) / (1.0 - pd))[..., None]
-    d = bpos - drift                                                    # (H, B, 2)
-    dist = np.hypot(d[..., 0], d[..., 1])
-    off = np.abs(physics.normalize_angle(np.arctan2(d[..., 1], d[..., 0]) - body[None]))
-    turn = (dist > area) & (off > turn_threshold)
-    ks = np.arange(1, H + 1)[:, None]
-    can = dist <= reach[np.where(turn, ks - 1, ks)] + area
-    hit = can.any(axis=0)
-    first = np.where(hit, can.argmax(axis=0), H - 1)
-    cols = np.arange(len(first))
-    aim = pos + d[first, cols]
-    rel = aim - pos
-    ang = physics.normalize_angle(np.arctan2(rel[:, 1], rel[:, 0]) - body)
-    zero = (rel[:, 0] == 0.0) & (rel[:, 1] == 0.0)
-    do_turn = np.abs(ang) > turn_threshold
-    moment = ang * (1.0 + pt.inertia_moment * np.hypot(vel[:, 0], vel[:, 1]))
-    kind = np.where(do_turn, KIND_TURN, KIND_DASH)
-    a1 = np.where(do_turn, moment, power)
-    a2 = np.where(do_turn, 0.0, ang)
-    kind = np.where(zero, KIND_DASH, kind)
-    a1 = np.where(zero, 0.0, a1)
-    a2 = np.where(zero, 0.0, a2)
-    return kind, a1, a2
+    """The chaser's movement command (kind, arg1, arg2), each (B,), for B players at ``pos``
+    (B, 2) with ``vel`` (B, 2) and ``body`` (B,): `agent.defenders.chaser_rule.ChaserRule.go`
+    (the earliest cycle k of the ball's free path at which |ball_k - drift_k| <= reach[k - turn]
+    + kickable area, then turn towards, or dash at ``power`` towards, the ball then less the
+    drift), its tables made once per type, server and knobs."""
+    key = (id(pt), id(sp), float(turn_threshold), int(horizon), float(power))
+    rule = _RULES.get(key)
+    if rule is None or rule.pt is not pt or rule.sp is not sp:
+        rule = _RULES[key] = ChaserRule(pt, sp, ChaserParams(turn_threshold=turn_threshold,
+                                                             horizon=int(horizon),
+                                                             dash_power=power))
+    return rule.go(pos[:, 0], pos[:, 1], vel[:, 0], vel[:, 1], np.asarray(body, float),
+                   ball.pos[:, 0], ball.pos[:, 1], ball.vel[:, 0], ball.vel[:, 1])
+
+
+_RULES: dict[tuple, ChaserRule] = {}
 
 
 def view_ages(t: int, reaction_delay: int, view_period: int, phase: np.ndarray | int = 0):

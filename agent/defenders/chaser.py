@@ -2,24 +2,11 @@
 
 A UDP player of the defending team that reads the server's ``fullstate`` (start the server
 with ``server::fullstate_r=true``, or ``_l`` for a left-side chaser) instead of seeing, and each
-cycle, in the absolute field frame of the fullstate (not mirrored for the right side):
+cycle, in the absolute field frame of the fullstate (not mirrored for the right side), plays the
+chaser's rule (`agent.defenders.chaser_rule`: kick when kickable, else tackle at a success
+probability of at least 0.5, else run to the earliest reachable point of the ball's path).
 
-1. kicks the ball at full power towards its own attacking direction (+x for side l, -x for r)
-   when the ball is within its kickable area;
-2. else tackles when the ball is in its tackle area and the tackle's success probability
-   ``1 - ((x/tackle_dist)^e + (|y|/tackle_width)^e)`` (x, y: the ball in its body frame, x > 0
-   ahead; tackle_back_dist instead of tackle_dist for x <= 0, 0 by default: no back tackle;
-   e = tackle_exponent, 6) is at least ``tackle_threshold`` (0.5), towards its attacking
-   direction as far as the body allows (within 90 deg of the body, where the v12+ tackle keeps at
-   least half its power);
-3. else goes for the earliest point of the ball's free path (ball_decay) it can reach: at cycle k
-   its own drift plus the full-power dash reach from rest (`agent.skills.intercept.reach_table`)
-   over k cycles, one fewer when the point is more than ``turn_threshold`` (25 deg) off its body
-   (a turn cycle first), must bring the ball within its kickable area; it turns towards that
-   point, or dashes at full power towards it with the v19 dash direction
-   (`agent.skills.intercept.go_to`'s rule, `go_to_one`, aimed for its drift).
-
-`decide` is the decision on plain numbers (`ChaserState`); `Chaser` adds the socket:
+`decide` (`chaser_rule`) is the decision on plain numbers (`ChaserState`); `Chaser` adds the socket:
 synch mode (answers each ``(think)`` with ``(done)``) and plain mode (acts on each fullstate),
 one body command per cycle, and ``release_time``: it sends no body command while the server's
 time is below it (trials hold it during placement). `ChaserThread` runs one in a thread,
@@ -30,158 +17,24 @@ from __future__ import annotations
 
 import argparse
 import logging
-import math
 import select
 import sys
 import threading
 import time
 from dataclasses import dataclass, field
-from typing import NamedTuple
 
-from agent.commands import Command, Dash, Kick, Tackle, Turn
+from agent.commands import Command
 from agent.connection import ConnectionFailed, PlayerConnection
+# the rule on plain numbers, re-exported: the client's users import it from here
+from agent.defenders.chaser_rule import (ChaserParams, ChaserState, Intercept,  # noqa: F401
+                                         ball_in_body_frame, decide, go_to_one,
+                                         intercept_point, tackle_probability)
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.player import shared_int, value_property
 from agent.protocol import parse
 from agent.protocol.fullstate import FullState, own_attack_angle, parse_fullstate
-from agent.skills.intercept import reach_table
 
 log = logging.getLogger("agent.defenders.chaser")
-_PI, _TWO_PI = math.pi, 2.0 * math.pi
-
-
-@dataclass(frozen=True)
-class ChaserParams:
-    """The chaser's knobs: radians, probabilities, cycles."""
-
-    turn_threshold: float = math.radians(25)   # turn first when the point is further off the body
-    tackle_threshold: float = 0.5              # tackle when at least this likely to succeed
-    horizon: int = 50                          # cycles of the ball's path searched
-    kick_power: float = 100.0
-    dash_power: float = 100.0
-
-
-class ChaserState(NamedTuple):
-    """What the chaser decides on, absolute field frame: own position (m), velocity
-    (m/cycle), body (rad), the ball's position and velocity, and its attacking direction (rad:
-    0 attacks +x, pi attacks -x)."""
-
-    pos: tuple[float, float]
-    vel: tuple[float, float]
-    body: float
-    ball_pos: tuple[float, float]
-    ball_vel: tuple[float, float]
-    attack: float = 0.0
-
-
-def _norm(a: float) -> float:
-    """An angle into [-pi, pi]."""
-    a = math.fmod(a, _TWO_PI)
-    if a > _PI:
-        a -= _TWO_PI
-    elif a < -_PI:
-        a += _TWO_PI
-    return a
-
-
-def tackle_probability(rx: float, ry: float, sp: ServerParams = DEFAULT_SERVER_PARAMS) -> float:
-    """Success probability of a (non-foul) tackle with the ball at (rx, ry) in the tackler's
-    body frame (x > 0 ahead): 1 - ((|rx|/d)^e + (|ry|/tackle_width)^e), d = tackle_dist for
-    rx > 0, tackle_back_dist otherwise (no chance when d <= 1e-5), e = tackle_exponent; 0 when
-    that is negative (``Player::tackle``; `agent.physics.tackle_probability` on arrays)."""
-    d = sp.tackle_dist if rx > 0.0 else sp.tackle_back_dist
-    if abs(d) <= 1.0e-5:
-        return 0.0
-    e = sp.tackle_exponent
-    fail = (abs(rx) / d) ** e + (abs(ry) / sp.tackle_width) ** e
-    return 1.0 - fail if fail < 1.0 else 0.0
-
-
-def ball_in_body_frame(s: ChaserState) -> tuple[float, float]:
-    """The ball relative to the chaser, rotated into its body frame (x ahead, y to its left
-    in the server's sense)."""
-    dx, dy = s.ball_pos[0] - s.pos[0], s.ball_pos[1] - s.pos[1]
-    c, n = math.cos(s.body), math.sin(s.body)
-    return dx * c + dy * n, -dx * n + dy * c
-
-
-class Intercept(NamedTuple):
-    """The chosen point: cycle ``k`` (1..horizon; horizon when none is reachable), the ball's
-    position then, where to aim the dash now (the point less the chaser's own drift, from its
-    position) and whether a turn comes first."""
-
-    k: int
-    point: tuple[float, float]
-    aim: tuple[float, float]
-    turn_first: bool
-    reachable: bool
-
-
-def intercept_point(s: ChaserState, pt: PlayerType = DEFAULT_PLAYER_TYPE,
-                    sp: ServerParams = DEFAULT_SERVER_PARAMS,
-                    params: ChaserParams = ChaserParams()) -> Intercept:
-    """The earliest cycle k at which the chaser can have the ball of its free path within its
-    kickable area: |ball_k - drift_k| <= reach[k - turn] + kickable area, with drift_k its own
-    position after k cycles without a command, reach from `reach_table` (full power from rest;
-    superposes exactly on the drift below the speed cap) and turn = 1 when the direction of
-    ball_k - drift_k is more than ``turn_threshold`` off the body."""
-    H = params.horizon
-    reach = reach_table(pt, H, sp=sp)
-    area = pt.player_size + pt.kickable_margin + sp.ball_size
-    bd, pd = sp.ball_decay, pt.player_decay
-    bx, by = s.ball_pos
-    bvx, bvy = s.ball_vel
-    x0, y0 = s.pos
-    px, py = x0, y0
-    vx, vy = s.vel
-    thr = params.turn_threshold
-    dx = dy = 0.0
-    turn = False
-    for k in range(1, H + 1):
-        bx += bvx
-        by += bvy
-        bvx *= bd
-        bvy *= bd
-        px += vx
-        py += vy
-        vx *= pd
-        vy *= pd
-        dx, dy = bx - px, by - py
-        dist = math.hypot(dx, dy)
-        turn = dist > area and abs(_norm(math.atan2(dy, dx) - s.body)) > thr
-        if dist <= reach[k - 1 if turn else k] + area:
-            return Intercept(k, (bx, by), (x0 + dx, y0 + dy), turn, True)
-    return Intercept(H, (bx, by), (x0 + dx, y0 + dy), turn, False)
-
-
-def decide(s: ChaserState, pt: PlayerType = DEFAULT_PLAYER_TYPE,
-           sp: ServerParams = DEFAULT_SERVER_PARAMS,
-           params: ChaserParams = ChaserParams()) -> Command:
-    """The chaser's body command for one cycle (see the module docstring)."""
-    dx, dy = s.ball_pos[0] - s.pos[0], s.ball_pos[1] - s.pos[1]
-    area = pt.player_size + pt.kickable_margin + sp.ball_size
-    if dx * dx + dy * dy <= area * area:
-        return Kick(params.kick_power, _norm(s.attack - s.body))
-    rx, ry = ball_in_body_frame(s)
-    if tackle_probability(rx, ry, sp) >= params.tackle_threshold:
-        return Tackle(max(-0.5 * _PI, min(0.5 * _PI, _norm(s.attack - s.body))))
-    ic = intercept_point(s, pt, sp, params)
-    return go_to_one(s.pos, s.vel, s.body, ic.aim, pt, params.turn_threshold, params.dash_power)
-
-
-def go_to_one(pos, vel, body: float, target, pt: PlayerType = DEFAULT_PLAYER_TYPE,
-              turn_threshold: float = math.radians(25), power: float = 100.0) -> Command:
-    """`agent.skills.intercept.go_to` (arrive 0) for one player on floats (the same rule, a
-    tenth of its time): turn when the target is more than ``turn_threshold`` off the body (the
-    moment corrected for the turn inertia at the current speed), else dash at ``power`` towards
-    it (v19 dash direction); Dash(0) on the target."""
-    rx, ry = target[0] - pos[0], target[1] - pos[1]
-    if rx == 0.0 and ry == 0.0:
-        return Dash(0.0)
-    ang = _norm(math.atan2(ry, rx) - body)
-    if abs(ang) > turn_threshold:
-        return Turn(ang * (1.0 + pt.inertia_moment * math.hypot(vel[0], vel[1])))
-    return Dash(power, ang)
 
 
 def state_of(full: FullState, side: str, unum: int) -> ChaserState | None:

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from agent.physics import KIND_DASH, KIND_KICK
+from agent.skills.duel.rollout import CandidatePaths
 
 if TYPE_CHECKING:
     from agent.skills.duel.reach import _Defender
@@ -19,7 +20,8 @@ class Courses(NamedTuple):
     (B, D) (field frame), whether the direction's courses kick first (D,); length T (cycles),
     the kick's power and ball acceleration (x, y) (kicks only), whether it can be played (kick
     within limits, no collision, ball inside the field), the defender's slack (its cycles to
-    the ball less t, the least over the course's cycles) and the plan cost, (B, D, N).
+    the ball less t, the least over the course's cycles) and the plan cost, (B, D, N); the
+    ``paths`` of the candidates checked cycle by cycle (None when there were none).
     `DuelPlanner.first_command` turns one into a command."""
 
     theta: np.ndarray
@@ -31,6 +33,7 @@ class Courses(NamedTuple):
     valid: np.ndarray
     slack: np.ndarray
     cost: np.ndarray
+    paths: CandidatePaths | None = None
 
 
 def _wrap(a):
@@ -151,6 +154,7 @@ class _CourseGeneration:
         else:
             m = np.flatnonzero(valid)
         slack = np.full((B, D, N), -99, dtype=np.int64)
+        paths = None
         if m.size:
             b, d = m // K, (m // N) % D
             n = m % N
@@ -168,9 +172,12 @@ class _CourseGeneration:
             sl = np.where(self.t <= T_m, dcyc - self.t_int, 99).min(axis=1)
             slack.reshape(-1)[m] = np.where(hit, -99, sl)
             valid.reshape(-1)[m] = ~hit
+            paths = (m, qx, qy, w1x, w1y, T_m)
         short = np.maximum(prm.margin_goal - slack, 0)
         cost = cost + prm.w_margin * short * short
-        return Courses(theta, kick, Tc, power, ax_, ay_, valid, slack, cost)
+        if paths is not None:
+            paths = CandidatePaths(*paths)
+        return Courses(theta, kick, Tc, power, ax_, ay_, valid, slack, cost, paths)
 
     def first_command(self, c: Courses, body, rows, d, n) -> tuple:
         """The first command (kind, arg1, arg2 as in `agent.physics`) of the courses

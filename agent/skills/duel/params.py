@@ -41,6 +41,8 @@ class DuelParams:
     counter_w_time: float = 0.02   # value lost per cycle until the dribbler controls the ball
     counter_w_progress: float = 0.03   # value per metre of the ball along the duel axis
     counter_w_slack: float = 0.05  # value lost per cycle of slack short of margin_goal
+    rollout: bool = True           # no safe course: the chaser's rule played against each
+                                   # (`agent.skills.duel.rollout`), the likeliest kept first
 
     def __post_init__(self) -> None:
         if min(self.directions, self.hold_directions, self.counter_directions) < 1:

@@ -14,10 +14,11 @@ from agent.skills.duel.courses import _CourseGeneration, _evenly
 from agent.skills.duel.hold import _Holds
 from agent.skills.duel.params import DuelParams
 from agent.skills.duel.reach import _Defender, _DefenderReach
+from agent.skills.duel.rollout import _ChaserRollout
 from agent.skills.intercept import reach_table
 
 
-class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter):
+class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter, _ChaserRollout):
     """Course generation and the defender's reach for one player type and server (the
     tables that do not depend on the state are computed here, once)."""
 
@@ -66,8 +67,28 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter):
         self.turn_left = np.abs(self.kick_offsets) - math.radians(1.0)   # to turn, less 1 deg
         self.t_int = t                                                     # (T,) 1 .. t_max
         _counter_tables(self)
+        self._rollout_tables()
 
     # ------------------------------------------------------------------ defender
+
+    def _fallback_survival(self, paths, rows_fb, bx, by, bvx, bvy, defender: "_Defender",
+                           B: int, K: int) -> np.ndarray:
+        """`tackle_survival` (B, K), to 0.01, of the candidate courses of the states
+        ``rows_fb`` (B,) (0 elsewhere: the other states' choice does not use it)."""
+        out = np.zeros(B * K)
+        b = paths.index // K
+        sel = np.flatnonzero(rows_fb[b])
+        if sel.size:
+            if isinstance(defender.x, float):          # one state: its floats, its ball
+                d, ball = defender, (float(np.ravel(v)[0]) for v in (bx, by, bvx, bvy))
+            else:
+                rows = b[sel]
+                d = defender.take(rows)
+                ball = (np.asarray(v, float).reshape(-1)[rows] for v in (bx, by, bvx, bvy))
+            part = type(paths)(paths.index[sel], *(np.broadcast_to(a, (len(paths.index),) + a.shape[1:])[sel]
+                                                    for a in paths[1:]))
+            out[part.index] = np.round(self.tackle_survival(part, *ball, d), 2)
+        return out.reshape(B, K)
 
     def choose(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
                kick_rate, body_goal, ball_goal, accel_frac,
@@ -86,9 +107,13 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter):
         safe = valid & (slack >= self.params.min_margin)
         best = np.where(safe, cost, np.inf).argmin(axis=1)
         has_safe = safe[rows, best]
-        # no safe course: the valid course of most slack (among equal slack the plan's
-        # choice: 1e-3 keeps the slack first), unless a hold keeps the ball
+        # no safe course: the valid course the chaser's rule least likely tackles or kicks
+        # (`rollout`, to 0.01), then of most slack (among equal slack the plan's choice: 1e-3
+        # keeps the slack first), unless a hold keeps the ball
         fb = np.where(valid, slack - 1e-3 * np.minimum(cost, 100.0), -np.inf)
+        if self.params.rollout and c.paths is not None and not has_safe.all():
+            fb = fb + 100.0 * self._fallback_survival(c.paths, ~has_safe, bx, by, bvx, bvy,
+                                                      defender, B, D * N)
         pick = np.where(has_safe, best, fb.argmax(axis=1))
         d, n = pick // N, pick % N
         kind, a1, a2 = self.first_command(c, np.asarray(body, float), rows, d, n)
