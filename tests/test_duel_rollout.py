@@ -198,3 +198,26 @@ def test_the_fallback_takes_the_course_the_chaser_least_likely_wins(planner):
         assert s_with >= s_without
         better += s_with > s_without
     assert unsafe >= 10 and better >= 1, (unsafe, better)
+
+
+def test_one_state_and_batch_decide_alike_where_the_rollout_chooses():
+    """Duel states with no safe course: `decide` (the one-state path, the defender on floats)
+    and `decide_batch` give the same commands, and the rollout changes some of them."""
+    from dataclasses import replace
+
+    from agent.skills.dribble import DribbleBatch, DribbleSkill, DribbleState
+    skill = DribbleSkill()
+    off = DribbleSkill(params=replace(skill.params, duel=replace(skill.params.duel, rollout=False)))
+    rng = np.random.default_rng(4)
+    states = []
+    for me, body, ball, ob, ob_vel, ob_body in _duel_states(rng, 60):
+        base = np.array([rng.uniform(-30, 30), rng.uniform(-20, 20)])
+        states.append(DribbleState(base + me, (0.0, 0.0), body, 8000.0, base + np.array(ball),
+                                   (0.0, 0.0), base + np.array(ob), ob_vel, obstacle_body=ob_body))
+    batch = skill.decide_batch(DribbleBatch.of(states))
+    changed = 0
+    for i, s in enumerate(states):
+        one = skill.decide(s)
+        assert one == batch.command(i), i
+        changed += one != off.decide(s)
+    assert changed >= 3, changed

@@ -46,6 +46,35 @@ def dribbling_states(n: int, rng: np.random.Generator) -> list[DribbleState]:
     return out
 
 
+def fallback_states(n: int, rng: np.random.Generator, skill: DribbleSkill) -> list[DribbleState]:
+    """Duel states with no safe course (where the duel executor plays the chaser's rule against
+    its candidates, `agent.skills.duel.rollout`): the dribbler standing with the ball at its
+    feet, the defender 2-4.5 m ahead coming at it; kept when the planner finds no safe course."""
+    planner = skill._duel_planner(skill.player_type)   # the skill's own, cached
+    seen = {}
+
+    def spy(*args, **kw):                                # notes whether a course was safe
+        out = type(planner).choose(planner, *args, **kw)
+        seen["safe"] = bool(out[4][0])
+        return out
+
+    planner.choose = spy
+    out = []
+    while len(out) < n:
+        me, body = rng.uniform([-40, -25], [40, 25]), rng.uniform(-0.5, 0.5)
+        ball = me + 0.5 * np.array([np.cos(body), np.sin(body)])
+        ob = me + np.array([rng.uniform(2.0, 4.5), rng.uniform(-1.5, 1.5)])
+        state = DribbleState(me, (0.0, 0.0), body, 8000.0, ball, (0.0, 0.0), ob,
+                             (-rng.uniform(0.1, 0.4), 0.0),
+                             obstacle_body=float(np.arctan2(*(ball - ob)[::-1])))
+        seen.clear()
+        skill.decide(state)
+        if seen.get("safe") is False:
+            out.append(state)
+    del planner.choose                                   # the class's method again
+    return out
+
+
 def main() -> None:
     rng = np.random.default_rng(0)
     skill = DribbleSkill()
@@ -54,6 +83,14 @@ def main() -> None:
     report("decide, 1 state", measure(lambda: skill.decide(one[next(it) % 200]), 2000), 200)
     live = dribbling_states(200, np.random.default_rng(1))
     report("decide, 1 dribbling state", measure(lambda: skill.decide(live[next(it) % 200]), 2000), 200)
+    # duel states with no safe course: the chaser's rule played against the candidates, beside
+    # the same states without it (DuelParams(rollout=False)) in the same run
+    from dataclasses import replace
+    hard = fallback_states(100, np.random.default_rng(2), skill)
+    plain = DribbleSkill(params=replace(skill.params, duel=replace(skill.params.duel, rollout=False)))
+    report("decide, 1 duel state, no safe course", measure(lambda: skill.decide(hard[next(it) % 100]), 1000),
+           None)
+    report("  same states, rollout off", measure(lambda: plain.decide(hard[next(it) % 100]), 1000), None)
     # the input check alone (decide and decide_batch run it first; included in the lines above)
     report("  of which check_state, 1 dribbling state",
            measure(lambda: check_state(live[next(it) % 200], skill.server), 2000), None)

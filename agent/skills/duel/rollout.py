@@ -77,16 +77,18 @@ class _ChaserRollout:
         (M,) arrays)."""
         sp, dt = self.sp, self.dt
         M, T = paths.qx.shape
-        full = lambda v: np.broadcast_to(np.asarray(v, float), (M,)).copy()   # noqa: E731
-        # the open courses (no kick or tackle yet, not ended), compacted as they close
-        idx = np.arange(M)
-        x, y, vx, vy = full(defender.x), full(defender.y), full(defender.vx), full(defender.vy)
-        body = np.arctan2(full(defender.uy), full(defender.ux))
-        frozen = full(defender.frozen)
-        ball_x, ball_y, ball_vx, ball_vy = full(bx), full(by), full(bvx), full(bvy)
+        # the open courses (no kick or tackle yet, not ended), compacted as they close: the
+        # chaser's state, its frozen cycles, the course's index, length and ball velocity
+        # after the first command, one row each (one index operation compacts them all)
+        state = np.empty((10, M))
+        state[0], state[1], state[2], state[3] = defender.x, defender.y, defender.vx, defender.vy
+        state[4] = np.arctan2(defender.uy, defender.ux)
+        state[5], state[6] = defender.frozen, np.arange(M)
+        state[7], state[8], state[9] = paths.cycles[:, 0], paths.vx[:, 0], paths.vy[:, 0]
+        x, y, vx, vy, body, frozen, idx, cycles, pvx, pvy = state
         qx, qy = paths.qx, paths.qy
-        pvx, pvy = paths.vx[:, 0], paths.vy[:, 0]
-        cycles = paths.cycles.reshape(-1)
+        ball_x, ball_y, ball_vx, ball_vy = (np.broadcast_to(np.asarray(v, float), (M,))
+                                            for v in (bx, by, bvx, bvy))
         survive = np.ones(M)
         threshold = self.chaser_rule.params.tackle_threshold
         for t in range(T + 1):
@@ -99,16 +101,17 @@ class _ChaserRollout:
                 c, s = np.cos(body), np.sin(body)
                 p = physics.tackle_probability_at(dx * c + dy * s, -dx * s + dy * c, sp)
                 tackled = ~kicked & (p >= threshold) & (t >= frozen)
-                survive[idx[kicked]] = 0.0
-                survive[idx[tackled]] = 1.0 - p[tackled]
-                keep = ~(kicked | tackled) & (cycles > t)
+                closed = kicked | tackled
+                if closed.any():
+                    survive[idx[closed].astype(np.int64)] = np.where(kicked, 0.0, 1.0 - p)[closed]
+                keep = ~closed & (cycles > t)
                 if not keep.any():
                     break
                 if not keep.all():
-                    idx, x, y, vx, vy, body, frozen, ball_x, ball_y, ball_vx, ball_vy, qx, qy, \
-                        pvx, pvy, cycles = (v[keep] for v in (
-                            idx, x, y, vx, vy, body, frozen, ball_x, ball_y, ball_vx, ball_vy,
-                            qx, qy, pvx, pvy, cycles))
+                    state = np.stack([x, y, vx, vy, body, frozen, idx, cycles, pvx, pvy])[:, keep]
+                    x, y, vx, vy, body, frozen, idx, cycles, pvx, pvy = state
+                    qx, qy, ball_x, ball_y = qx[keep], qy[keep], ball_x[keep], ball_y[keep]
+                    ball_vx, ball_vy = ball_vx[keep], ball_vy[keep]
             acts = t >= frozen
             kind, a1, a2 = self.chaser_rule.go(x, y, vx, vy, body, ball_x, ball_y, ball_vx, ball_vy)
             turn = acts & (kind == KIND_TURN)
