@@ -133,18 +133,20 @@ class RolloutConfig:
         (`offline.sim_defender.chaser_go`; on the recorded states it picks the command the real
         chaser executed in 100% of 12,000 free cycles at information age 0, dash direction
         within 2.4 deg median), turn 25 deg, tackle at p >= 0.5, no delay. Duel mode only
-        (`offline.sim_duels`): the trial harness releases it a cycle late in ~21% of duels
+        (`offline.sim_duels`): the trial harness releases it a cycle late in ~14% of duels
         (start_miss, measured from the traces since the trial players run in processes),
         and our dribbler's own vision, fitted to the outcomes: its information on a ball it
-        chases 1 cycle old. Refitted (2026-12-17, the tackle counter and the ball's off-path
-        velocity in the world model) on 200 real duels of `duel_starts` against 3 controllers:
-        success within 4 points of real for each (lib 49.0 / 50.5, seed 51.1 / 49.5, straight
-        27.5 / 31.5); the earlier fit (2 cycles old, released late in 47%) read 9-11 points
-        low on that skill."""
+        chases 1 cycle old, the defender's position seen with 0.15 m of noise. Refitted
+        (2026-12-17, fifth session: the duel executor plays the chaser's rule against its
+        courses, so what it sees of the defender matters) on 200 real duels of
+        `duel_starts(200, seed=101)` against 3 controllers, two real runs each (released late in
+        14% of them): simulated lib 56.5 / real 62.5 and 55.0, seed 56.2 / 51.0 and 53.0,
+        straight 59.5 / 57.5 and 59.0; without the noise 62.7 / 62.3 / 65.5 (4-10 points high);
+        the fit before (0.21 released late, no noise) on the code before."""
         base = dict(defender_rule="chaser", reaction_delay=0, view_period=1,
                     turn_threshold=math.radians(25), tackle_threshold=0.5, intercept_horizon=50,
-                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.21, dribbler_delay=1,
-                    obstacle_noise=0.0)
+                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.14, dribbler_delay=1,
+                    obstacle_noise=0.15)
         base.update(kw)
         return cls(**base)
 
@@ -155,16 +157,18 @@ class RolloutConfig:
         (`offline.fit_defender`): intercept and go_to at 20 deg (the rule picks its executed
         command in 92% of free cycles at information age 0, 91% at age 1, 86% at 2), a see
         every 2 cycles (age 0 or 1), tackles at p >= 0.8 only at the dribbler's ball, straight at
-        its goal. Duel mode only (`offline.sim_duels`): released a cycle late in ~12% of duels
+        its goal. Duel mode only (`offline.sim_duels`): released a cycle late in ~6% of duels
         (start_miss, measured from the traces); our dribbler's vision fitted to the outcomes:
-        fresh information on a ball it chases. Refitted (2026-12-17, the tackle counter and the
-        ball's off-path velocity in the world model) on 200 real duels against 3 controllers:
-        success within 4.5 points of real for each (lib 45.6 / 49.5, seed 45.8 / 50.0, straight
-        38.0 / 42.5; 1 cycle old reads 20-27 points low)."""
+        fresh information on a ball it chases, the defender's position with 0.15 m of noise
+        (the chaser's fit; 0.3 fits as well here). Refitted (2026-12-17, fifth session) on 200
+        real duels of `duel_starts(200, seed=101)` against 3 controllers, two real runs each
+        (released late in 6%): simulated lib 46.6 / real 50.5 and 47.5, seed 50.5 / 47.5 and
+        50.5, straight 47.5 / 40.5 and 53.0 (a real rate moves by up to 12 points between two
+        runs of the same duels); 1 cycle old reads 15-20 points low."""
         base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
                     turn_threshold=math.radians(20), tackle_threshold=0.8, intercept_horizon=30,
-                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.12, dribbler_delay=0,
-                    obstacle_noise=0.0)
+                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.06, dribbler_delay=0,
+                    obstacle_noise=0.15)
         base.update(kw)
         return cls(**base)
 
