@@ -15,7 +15,7 @@ from agent.defenders.chaser_rule import ChaserRule, ChaserState, decide, tackle_
 from agent.params import DEFAULT_PLAYER_TYPE as PT, DEFAULT_SERVER_PARAMS as SP
 from agent.physics import KIND_DASH, KIND_TURN, BallState, PlayerState
 from agent.skills.duel import DuelParams, DuelPlanner
-from agent.skills.duel.rollout import CandidatePaths
+from agent.xp import FLOATS
 
 
 @pytest.fixture(scope="module")
@@ -131,6 +131,10 @@ def test_survival_is_the_chasers_rule_stepped_cycle_by_cycle(planner):
         qx = np.broadcast_to(c.paths.qx, (M, c.paths.qx.shape[1]))
         qy = np.broadcast_to(c.paths.qy, (M, c.paths.qy.shape[1]))
         got = planner.tackle_survival(c.paths, ball[0], ball[1], 0.0, 0.0, d)
+        # one state's defender as floats (what `decide` passes): the same survivals
+        d_one = planner._defender(ob[0], ob[1], ob_vel[0], ob_vel[1], ob_body, xp=FLOATS)
+        assert planner.tackle_survival(c.paths, ball[0], ball[1], 0.0, 0.0, d_one) == \
+            pytest.approx(got, abs=1e-12)
         for j in range(M):
             want = _reference_survival(qx[j], qy[j], (c.paths.vx[j, 0], c.paths.vy[j, 0]),
                                        int(c.paths.cycles[j, 0]), (ball, (0.0, 0.0)),
