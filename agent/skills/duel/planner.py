@@ -14,7 +14,7 @@ from agent.skills.duel.courses import _CourseGeneration, _evenly
 from agent.skills.duel.hold import _Holds
 from agent.skills.duel.params import DuelParams
 from agent.skills.duel.reach import _Defender, _DefenderReach
-from agent.skills.duel.rollout import _ChaserRollout
+from agent.skills.duel.rollout import CandidatePaths, _ChaserRollout
 from agent.skills.intercept import reach_table
 
 
@@ -79,15 +79,10 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter, _Ch
         b = paths.index // K
         sel = np.flatnonzero(rows_fb[b])
         if sel.size:
-            if isinstance(defender.x, float):          # one state: its floats, its ball
-                d, ball = defender, (float(np.ravel(v)[0]) for v in (bx, by, bvx, bvy))
-            else:
-                rows = b[sel]
-                d = defender.take(rows)
-                ball = (np.asarray(v, float).reshape(-1)[rows] for v in (bx, by, bvx, bvy))
-            part = type(paths)(paths.index[sel], *(np.broadcast_to(a, (len(paths.index),) + a.shape[1:])[sel]
-                                                    for a in paths[1:]))
-            out[part.index] = np.round(self.tackle_survival(part, *ball, d), 2)
+            rows = b[sel]                    # (one state's defender floats stand for any rows)
+            ball = (np.asarray(v, float).reshape(-1)[rows] for v in (bx, by, bvx, bvy))
+            part = CandidatePaths(*(a[sel] for a in paths))
+            out[part.index] = np.round(self.tackle_survival(part, *ball, defender.take(rows)), 2)
         return out.reshape(B, K)
 
     def choose(self, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx, ovy, obody,
@@ -107,30 +102,35 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter, _Ch
         safe = valid & (slack >= self.params.min_margin)
         best = np.where(safe, cost, np.inf).argmin(axis=1)
         has_safe = safe[rows, best]
-        # no safe course: the valid course the chaser's rule least likely tackles or kicks
-        # (`rollout`, to 0.01), then of most slack (among equal slack the plan's choice: 1e-3
-        # keeps the slack first), unless a hold keeps the ball
-        fb = np.where(valid, slack - 1e-3 * np.minimum(cost, 100.0), -np.inf)
-        if self.params.rollout and c.paths is not None and not has_safe.all():
-            fb = fb + 100.0 * self._fallback_survival(c.paths, ~has_safe, bx, by, bvx, bvy,
-                                                      defender, B, D * N)
-        pick = np.where(has_safe, best, fb.argmax(axis=1))
-        d, n = pick // N, pick % N
-        kind, a1, a2 = self.first_command(c, np.asarray(body, float), rows, d, n)
-        cycles, slack = c.cycles[rows, d, n], slack[rows, pick]
-        usable = has_safe | np.isfinite(fb[rows, pick])
-        # a hold waits for the defender: only while it closes in on the ball (else the
-        # course of most slack goes on: a hold against a defender that waits never ends)
+        # no safe course: a hold waits for the defender, only while it closes in on the ball
+        # (else the fallback's course goes on: a hold against a defender that waits never
+        # ends); decided first, so that the fallback is not rolled out where a hold keeps it
         dx, dy = np.asarray(bx, float) - defender.x, np.asarray(by, float) - defender.y
         closing = (defender.vx * dx + defender.vy * dy) > \
             self.params.hold_closing * np.sqrt(dx * dx + dy * dy)
         h = np.flatnonzero(~has_safe & closing)
+        held = np.zeros(B, bool)
         if h.size:
             col = lambda v: np.asarray(v, float)[h, None]           # noqa: E731
             power, direction, ok, h_slack = self._hold(
                 *map(col, (x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)),
                 defender.take(h))
             h = h[ok]
+            held[h] = True
+        # else the valid course the chaser's rule least likely tackles or kicks (`rollout`,
+        # to 0.01), then of most slack (among equal slack the plan's choice: 1e-3 keeps the
+        # slack first)
+        fb = np.where(valid, slack - 1e-3 * np.minimum(cost, 100.0), -np.inf)
+        fallback = ~has_safe & ~held
+        if self.params.rollout and c.paths is not None and fallback.any():
+            fb = fb + 100.0 * self._fallback_survival(c.paths, fallback, bx, by, bvx, bvy,
+                                                      defender, B, D * N)
+        pick = np.where(has_safe, best, fb.argmax(axis=1))
+        d, n = pick // N, pick % N
+        kind, a1, a2 = self.first_command(c, np.asarray(body, float), rows, d, n)
+        cycles, slack = c.cycles[rows, d, n], slack[rows, pick]
+        usable = has_safe | np.isfinite(fb[rows, pick])
+        if h.size:
             kind[h], a1[h], a2[h] = KIND_KICK, power[ok], direction[ok]
             cycles[h], slack[h], usable[h] = 1, h_slack[ok], True
         return kind, a1, a2, usable, has_safe, cycles, slack
