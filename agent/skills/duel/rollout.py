@@ -26,7 +26,8 @@ duel issue asks for them):
   tackle of the current ball is the tackle counter's business (`agent.skills.duel.counter`);
   from t = 1 it sees the ball on the course's path;
 - the dribbler follows the course open-loop and no collision is modelled;
-- only the fallback uses it (a safe course is safe against any defender, the chaser included);
+- only the fallback uses it (a safe course is safe against any defender, the chaser included),
+  and not where a hold kick keeps the ball (`DuelPlanner.choose` decides the holds first);
   survival is rounded to 0.01 so that courses equally likely to survive keep the fallback's
   own order (most slack, then the plan's cost).
 
