@@ -46,10 +46,30 @@ from .real.sides import (DEFENDER_KINDS, HELIOS_ENV, SERVER_ARGS, HeliosUnavaila
 from .simulate import LOST, LOST_KICK, LOST_OUT, LOST_TACKLE, SUCCESS  # noqa: F401
 
 
+def _wait_tackles_over(sides: _Sides, limit: int | None = None) -> int:
+    """Step (players held) until no player shows the tackle marker: a tackle in the last
+    cycles of a trial freezes its player for ``tackle_cycles`` (10) more, which the next trial
+    would inherit (13% of the duels vs the chaser started with it frozen for 1-6 cycles; a
+    move does not end the freeze). At most ``limit`` cycles (tackle_cycles + foul_cycles + 2);
+    returns the cycles waited."""
+    tr = sides.trainer
+    if limit is None:
+        sp = DEFAULT_SERVER_PARAMS
+        limit = sp.tackle_cycles + sp.foul_cycles + 2
+    waited = 0
+    while tr.seen is not None and waited < limit and \
+            any("t" in p.markers for p in tr.seen.players):
+        sides.hold_until(tr.seen.time + 2)
+        tr.step(1)
+        waited += 1
+    return waited
+
+
 def _start_trial(sides: _Sides, pos, vel, body, ball, ob, settle_cycles: int):
     """Place one trial and let everyone see it: our players hold while the trainer places
-    (twice, for HELIOS base, which moves while it settles), released for the first trial
-    cycle. Returns the see_global of the start."""
+    (twice, for HELIOS base, which moves while it settles; between the two, until no player is
+    still frozen by a tackle of the last trial), released for the first trial cycle. Returns
+    the see_global of the start."""
     tr = sides.trainer
     sides.check()           # a failed player process would leave the server waiting for it
     to_me = math.degrees(math.atan2(pos[1] - ob[1], pos[0] - ob[0]))
@@ -66,6 +86,8 @@ def _start_trial(sides: _Sides, pos, vel, body, ball, ob, settle_cycles: int):
         if k == 1 and seen is not None:     # act from the start's cycle on, known in advance:
             sides.hold_until(seen.time + settle_cycles)     # no race with the players' decisions
         seen = tr.step(settle_cycles)
+        if k == 0 and _wait_tackles_over(sides):    # placed far from the ball: no new tackle
+            seen = tr.seen
     sides.hold_until(seen.time)    # act from this cycle on (the state is the placed one)
     return seen
 

@@ -149,11 +149,19 @@ def _summary(r: DuelResult, n: int):
 
 
 @pytest.mark.realserver
-def test_duels_on_the_real_server_against_the_chaser_and_player(real_server_factory):
+def test_duels_on_the_real_server_against_the_chaser_and_player(real_server_factory, monkeypatch):
     from dataclasses import replace
+    import offline.real_trials as rt
     from agent.skills.dribble import DribbleSkill
     from agent.skills.duel import DuelParams
     from offline.evaluate import straight_skill
+    starts, start_duel = [], rt._start_duel
+
+    def recorded(*a, **k):
+        out = start_duel(*a, **k)
+        starts.append(out[1])
+        return out
+    monkeypatch.setattr(rt, "_start_duel", recorded)
     srv = real_server_factory(synch_mode=True, extra_args=["server::fullstate_r=true"])
     duels = duel_starts(4)
     base = straight_skill()      # the no-plan baseline runs the duel executor (~49% of duels):
@@ -165,6 +173,8 @@ def test_duels_on_the_real_server_against_the_chaser_and_player(real_server_fact
     # the chaser wins standing duels against kick-and-run (2-7.5% of duels won: more than 2 of 4
     # by chance with probability < 0.2%)
     assert (out["kick and run"].outcome == SUCCESS).sum() <= 2
+    # every duel starts rested: no player still frozen by a tackle of the duel before
+    assert len(starts) == 8 and not any("t" in p.markers for s in starts for p in s.players)
     _summary(run_duels(DribbleSkill(), duel_starts(2), srv.port,
                        srv.coach_port, defender="player", config=DuelConfig(cycles=40)), 2)
 
@@ -187,3 +197,42 @@ def test_duels_against_helios(real_server_factory):
     srv = real_server_factory(synch_mode=True)
     _summary(run_duels(DribbleSkill(), duel_starts(3), srv.port, srv.coach_port,
                        defender="helios", config=DuelConfig(cycles=60)), 3)
+
+
+class _FrozenTrainer:
+    """A trainer whose see_global shows the defender's tackle marker for ``frozen`` cycles."""
+
+    def __init__(self, frozen: int) -> None:
+        from types import SimpleNamespace as NS
+        self._ns, self.frozen, self.time = NS, frozen, 100
+        self.seen = self._see()
+
+    def _see(self):
+        marks = ("t",) if self.frozen > 0 else ()
+        return self._ns(time=self.time, players=[self._ns(team="Dribblers", unum=1, markers=()),
+                                                 self._ns(team="Defenders", unum=1, markers=marks)])
+
+    def step(self, n: int = 1):
+        self.time += n
+        self.frozen -= n
+        self.seen = self._see()
+        return self.seen
+
+
+class _FrozenSides:
+    def __init__(self, frozen: int) -> None:
+        self.trainer, self.released = _FrozenTrainer(frozen), []
+
+    def hold_until(self, t: int) -> None:
+        self.released.append(t)
+
+
+def test_a_trial_waits_until_the_last_trials_tackle_freeze_is_over():
+    from offline.real_trials import _wait_tackles_over
+    sides = _FrozenSides(4)          # the defender tackled in the last trial's last cycles
+    assert _wait_tackles_over(sides) == 4
+    assert not any("t" in p.markers for p in sides.trainer.seen.players)
+    assert sides.released and all(t > sides.trainer.time - 4 for t in sides.released)   # held
+    assert _wait_tackles_over(_FrozenSides(0)) == 0
+    assert _wait_tackles_over(_FrozenSides(50)) == 10 + 5 + 2    # tackle + foul cycles + 2 at most
+    assert _wait_tackles_over(_FrozenSides(50), limit=3) == 3
