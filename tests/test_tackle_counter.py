@@ -126,3 +126,50 @@ def test_the_skill_sends_the_counter_in_the_tackle_cycle_and_not_without_it():
 def test_counter_params_are_checked():
     with pytest.raises(ValueError, match="counter_directions"):
         DuelParams(counter_directions=0)
+    for bad in (-0.1, 1.5, float("nan")):
+        with pytest.raises(ValueError, match="counter_w_touched"):
+            DuelParams(counter_w_touched=bad)
+
+
+def _tackle_states(rng, n):
+    """The ball at the dribbler's feet, the defender 1.3-2 m from it facing it (p >= 0.5)."""
+    me = np.zeros((n, 2))
+    body = rng.uniform(-0.5, 0.5, n)
+    ball = 0.5 * np.stack([np.cos(body + rng.uniform(-1, 1, n)),
+                           np.sin(body + rng.uniform(-1, 1, n))], axis=1)
+    r, side = rng.uniform(1.3, 1.75, n), rng.uniform(-0.6, 0.6, n)
+    de = ball + np.stack([r * np.cos(body + side), r * np.sin(body + side)], axis=1)
+    de_body = np.arctan2(ball[:, 1] - de[:, 1], ball[:, 0] - de[:, 0])
+    return me, body, ball, de, de_body
+
+
+def test_the_touched_outcome_counts_counter_w_touched_of_the_missed_one():
+    """The counter kick maximises (1 - p) * missed + w * p * touched over its candidates; a
+    smaller w never picks a kick worse for the missed tackle (the clean dribble), and 0.5 (the
+    default) picks other kicks than 1.0 in some states."""
+    rng = np.random.default_rng(3)
+    me, body, ball, de, de_body = _tackle_states(rng, 60)
+    n = len(body)
+    z = np.zeros(n)
+    rate = physics.kick_power_rate(PlayerState.create(me, body=body), BallState.create(ball),
+                                   SP, PT)
+    picks, miss_of_pick = {}, {}
+    for w in (1.0, 0.5, 0.0):
+        pl = DuelPlanner(DuelParams(counter_w_touched=w), SP, PT)
+        d = pl._defender(de[:, 0], de[:, 1], z, z, de_body)
+        args = (me[:, 0], me[:, 1], z, z, body, ball[:, 0], ball[:, 1], z, z, rate, d)
+        assert pl.tackle_expected(ball[:, 0], ball[:, 1], d)[0].all()
+        missed, touched, p, power, direction = pl.counter_outcomes(*args)
+        got_power, got_dir, use, ev_best, ev_none = pl.counter(*args)
+        ev = (1 - p)[:, None] * missed + w * p[:, None] * touched
+        best = ev[:, 1:].argmax(axis=1) + 1
+        rows = np.arange(n)
+        assert np.allclose(ev_best, ev[rows, best]) and np.allclose(ev_none, ev[:, 0])
+        assert np.allclose(got_power, power[best - 1])
+        assert np.allclose(np.cos(got_dir + body - direction[best - 1]), 1.0)
+        assert (use == (ev[rows, best] > ev[:, 0])).all()
+        picks[w], miss_of_pick[w] = best, missed[rows, best]
+    assert (miss_of_pick[0.5] >= miss_of_pick[1.0] - 1e-12).all()
+    assert (miss_of_pick[0.0] >= miss_of_pick[0.5] - 1e-12).all()
+    assert (picks[0.5] != picks[1.0]).sum() >= 3
+    assert DuelParams().counter_w_touched == 0.5

@@ -41,6 +41,7 @@ class DuelParams:
     counter_w_time: float = 0.02   # value lost per cycle until the dribbler controls the ball
     counter_w_progress: float = 0.03   # value per metre of the ball along the duel axis
     counter_w_slack: float = 0.05  # value lost per cycle of slack short of margin_goal
+    counter_w_touched: float = 0.5  # the touched outcome's value, relative to the missed one
     rollout: bool = True           # no safe course: the chaser's rule played against each
                                    # (`agent.skills.duel.rollout`), the likeliest kept first
 
@@ -52,3 +53,6 @@ class DuelParams:
             raise ValueError("DuelParams.dash_counts must list dash counts >= 1")
         if self.threat_cycles < 1 or self.max_turns < 0:
             raise ValueError("DuelParams.threat_cycles must be >= 1 and max_turns >= 0")
+        if not 0.0 <= self.counter_w_touched <= 1.0:
+            raise ValueError(f"DuelParams.counter_w_touched must be within [0, 1], "
+                             f"got {self.counter_w_touched}")
