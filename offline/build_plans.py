@@ -15,14 +15,16 @@ an error). When every cell is done the library is written atomically by `plans.s
 with its parameters in the metadata (no timestamp), the fitness history beside it as
 ``<out stem>.history.csv`` (cell, generation, best, mean, worst; generation 0 is the initial
 population), and the checkpoint folder is removed.
+
+The work is split by job: `offline.evolve_cell` (one cell's task, result and GA run),
+`offline.checkpoints` (the checkpoint files and the fitness history CSV),
+`offline.build_progress` (the progress display) and `offline.build_executors` (where the cells
+run); this module runs the build and is the command line.
 """
 from __future__ import annotations
 
 import argparse
 import concurrent.futures as cf
-import hashlib
-import json
-import math
 import multiprocessing
 import os
 import queue as queue_mod
@@ -30,290 +32,27 @@ import shutil
 import sys
 import time
 from collections import deque
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Sequence, TextIO
+from typing import Sequence, TextIO
 
 import numpy as np
-import yaml
 
-from plans.io import atomic_write
-
+from .build_executors import InlineExecutor, _dask_executor, available_cores
+from .build_progress import Progress, _fmt_seconds
+from .checkpoints import (build_identity, cells_dir, history_path, prepare_checkpoints,
+                          read_checkpoints, write_checkpoint, write_history)
 from .config import CONFIG_KEYS, BuildConfig, ConfigError, build_config, load_config_file
-from .fitness import FitnessConfig, make_fitness, rollout_available
-from .ga import GAConfig, SELECTIONS, evolve
+from .evolve_cell import CellTask, _init_worker, run_cell
+from .fitness import rollout_available
+from .ga import SELECTIONS
+# Re-exported: they keep the old import paths (``from offline.build_plans import X``) working.
+from .checkpoints import CHECKPOINT_FORMAT, package_version  # noqa: F401
+from .evolve_cell import CellResult, cell_seeds  # noqa: F401
 
 DEFAULT_OUT = "plans/data/library.yaml"
-CHECKPOINT_FORMAT = 1
-
-
-# ---------------------------------------------------------------- one cell (runs in a worker)
-
-@dataclass(frozen=True)
-class CellTask:
-    """What a worker needs to evolve one cell's plan (picklable)."""
-
-    index: int
-    obstacle: tuple[float, float]        # field frame, metres
-    nodes: np.ndarray                    # (n, 2) plan frame, metres
-    seed_genome: np.ndarray              # (n, 3) accel, body_dir, ball_dir (radians)
-    ga: GAConfig
-    fitness_kind: str
-    fitness: FitnessConfig
-    seed: int
-
-
-@dataclass(frozen=True)
-class CellResult:
-    """An evolved cell: best genome (n, 3), its fitness, history (G, 3), initial stats (3,)."""
-
-    index: int
-    genome: np.ndarray
-    best_fitness: float
-    history: np.ndarray
-    initial_stats: np.ndarray
-    seconds: float
-
-
-_PROGRESS_QUEUE: Any = None              # set in pool workers by _init_worker
-
-
-def _init_worker(q) -> None:
-    global _PROGRESS_QUEUE
-    _PROGRESS_QUEUE = q
-
-
-def cell_seeds(seed: int, index: int) -> tuple[np.random.SeedSequence, int]:
-    """Cell ``index``'s GA seed sequence and rollout seed, from the build seed only."""
-    ga_ss, rollout_ss = np.random.SeedSequence([seed, index]).spawn(2)
-    return ga_ss, int(rollout_ss.generate_state(1)[0])
-
-
-def run_cell(task: CellTask, progress: Callable[[int, int, float], None] | None = None) -> CellResult:
-    """Evolve one cell's plan. ``progress(cell, generation, best)`` is called now and then."""
-    t0 = time.perf_counter()
-    ga_ss, rollout_seed = cell_seeds(task.seed, task.index)
-    fitness = make_fitness(task.fitness_kind, task.nodes, np.asarray(task.obstacle, float),
-                           task.fitness, seed=rollout_seed)
-    report = progress
-    if report is None and _PROGRESS_QUEUE is not None:
-        q = _PROGRESS_QUEUE
-        report = lambda c, g, b: q.put((c, g, b))   # noqa: E731
-    on_gen = None
-    if report is not None:
-        last = [0.0]
-        total = task.ga.generations
-
-        def on_gen(g: int, stats: np.ndarray) -> None:
-            now = time.perf_counter()
-            if now - last[0] >= 0.25 or g == total:
-                last[0] = now
-                report(task.index, g, float(stats[0]))
-    res = evolve(task.seed_genome, fitness, task.ga, np.random.default_rng(ga_ss), on_generation=on_gen)
-    return CellResult(task.index, res.best_genome, res.best_fitness, res.history,
-                      res.initial_stats, time.perf_counter() - t0)
-
-
-# ---------------------------------------------------------------- checkpoints
-
-def cells_dir(out: Path) -> Path:
-    """The checkpoint folder of a build writing ``out``."""
-    return out.with_name(out.name + ".cells")
-
-
-def history_path(out: Path) -> Path:
-    """The fitness-history CSV beside the library ``out``."""
-    return out.with_name(out.stem + ".history.csv")
-
-
-def _atomic_write(path: Path, write: Callable[[Any], None], mode: str = "wb") -> None:
-    atomic_write(path, write, mode)
-
-
-def build_identity(settings: BuildConfig, nodes: np.ndarray, seed_genome: np.ndarray) -> dict:
-    """What decides a build's output, as plain data, with its sha256 fingerprint."""
-    seed_hash = hashlib.sha256(np.ascontiguousarray(nodes, float).tobytes()
-                               + np.ascontiguousarray(seed_genome, float).tobytes()).hexdigest()
-    ident = {"format": CHECKPOINT_FORMAT, "version": package_version(),
-             "seed_plan_sha256": seed_hash, **settings.to_dict()}
-    ident["fingerprint"] = hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()
-    return ident
-
-
-def _cell_file(folder: Path, index: int) -> Path:
-    return folder / f"cell_{index:04d}.npz"
-
-
-def write_checkpoint(folder: Path, result: CellResult, fingerprint: str) -> None:
-    """One finished cell, atomically."""
-    def write(f) -> None:
-        np.savez(f, index=np.int64(result.index), genome=result.genome,
-                 best_fitness=np.float64(result.best_fitness), history=result.history,
-                 initial_stats=result.initial_stats, seconds=np.float64(result.seconds),
-                 fingerprint=np.array(fingerprint))
-    _atomic_write(_cell_file(folder, result.index), write)
-
-
-def read_checkpoints(folder: Path, fingerprint: str, n_cells: int, n_nodes: int,
-                     generations: int, log: Callable[[str], None]) -> dict[int, CellResult]:
-    """The finished cells of the build with this fingerprint (unreadable files are redone)."""
-    found: dict[int, CellResult] = {}
-    for i in range(n_cells):
-        p = _cell_file(folder, i)
-        if not p.exists():
-            continue
-        try:
-            with np.load(p, allow_pickle=False) as z:
-                r = CellResult(int(z["index"]), z["genome"].copy(), float(z["best_fitness"]),
-                               z["history"].copy(), z["initial_stats"].copy(), float(z["seconds"]))
-                fp = str(z["fingerprint"])
-        except Exception as exc:  # a damaged file: redo the cell
-            log(f"checkpoint {p.name} is unreadable ({exc}); cell {i} will be evolved again")
-            continue
-        if (fp != fingerprint or r.index != i or r.genome.shape != (n_nodes, 3)
-                or r.history.shape != (generations, 3)):
-            log(f"checkpoint {p.name} belongs to another build; cell {i} will be evolved again")
-            continue
-        found[i] = r
-    return found
-
-
-def prepare_checkpoints(folder: Path, identity: dict, resume: bool,
-                        log: Callable[[str], None]) -> None:
-    """Check (with --resume) or reset (without) the checkpoint folder; write its build.yaml."""
-    build_file = folder / "build.yaml"
-    if resume and build_file.exists():
-        try:
-            old = yaml.safe_load(build_file.read_text(encoding="utf-8")) or {}
-        except (OSError, yaml.YAMLError) as exc:
-            raise ConfigError(f"cannot read {build_file}: {exc}") from None
-        if old.get("fingerprint") != identity["fingerprint"]:
-            diff = sorted(k for k in set(old) | set(identity)
-                          if k != "fingerprint" and old.get(k) != identity.get(k))
-            raise ConfigError(
-                f"--resume: the checkpoints in {folder} come from a build with other parameters "
-                f"(differing: {', '.join(diff) or 'unknown'}); rerun with the same parameters, "
-                f"or without --resume to start afresh")
-        return
-    if not resume and folder.exists():
-        old_cells = sorted(folder.glob("cell_*.npz"))
-        if old_cells:
-            log(f"starting afresh: discarding {len(old_cells)} checkpoint(s) in {folder} "
-                f"(use --resume to keep them)")
-        for p in old_cells:
-            p.unlink()
-    text = yaml.safe_dump(identity, sort_keys=True)
-    _atomic_write(build_file, lambda f: f.write(text), mode="w")
-
-
-# ---------------------------------------------------------------- executors and progress
-
-class InlineExecutor(cf.Executor):
-    """Runs each call at submit, in this process (``--workers 1``)."""
-
-    def submit(self, fn, /, *args, **kwargs) -> cf.Future:
-        fut: cf.Future = cf.Future()
-        try:
-            fut.set_result(fn(*args, **kwargs))
-        except BaseException as exc:
-            if isinstance(exc, (KeyboardInterrupt, SystemExit)):
-                raise
-            fut.set_exception(exc)
-        return fut
-
-
-def _fmt_seconds(s: float) -> str:
-    if not math.isfinite(s):
-        return "?"
-    s = int(round(s))
-    if s < 60:
-        return f"{s}s"
-    if s < 3600:
-        return f"{s // 60}m{s % 60:02d}s"
-    return f"{s // 3600}h{(s % 3600) // 60:02d}m"
-
-
-class Progress:
-    """Cells done, generation, best fitness, ETA: one live line on a terminal, log lines otherwise."""
-
-    def __init__(self, total: int, already: int, generations: int, stream: TextIO,
-                 live: bool | None = None) -> None:
-        self.total = total
-        self.done = already
-        self.new_done = 0
-        self.generations = max(generations, 1)
-        self.stream = stream
-        self.live = stream.isatty() if live is None else live
-        self.partial: dict[int, int] = {}
-        self.t0 = time.perf_counter()
-        self._last_draw = 0.0
-        self._line = ""
-
-    def eta(self) -> float:
-        work_done = self.new_done * self.generations + sum(self.partial.values())
-        work_left = (self.total - self.done) * self.generations - sum(self.partial.values())
-        if work_done <= 0 or time.perf_counter() - self.t0 < 2.0:
-            return math.inf                   # too early to tell: shown as "?"
-        return (time.perf_counter() - self.t0) * work_left / work_done
-
-    def log(self, text: str) -> None:
-        if self.live and self._line:
-            self.stream.write("\r\x1b[K")
-        self.stream.write(text + "\n")
-        if self.live and self._line:
-            self.stream.write(self._line)
-        self.stream.flush()
-
-    def generation(self, cell: int, gen: int, best: float) -> None:
-        self.partial[cell] = gen
-        if not self.live:
-            return
-        now = time.perf_counter()
-        if now - self._last_draw < 0.1:
-            return
-        self._last_draw = now
-        self._line = (f"cells {self.done}/{self.total} | cell {cell}: generation {gen}/"
-                      f"{self.generations} best {best:.6g} | ETA {_fmt_seconds(self.eta())}")
-        self.stream.write("\r\x1b[K" + self._line)
-        self.stream.flush()
-
-    def cell_done(self, r: CellResult, obstacle: Sequence[float]) -> None:
-        self.partial.pop(r.index, None)
-        self.done += 1
-        self.new_done += 1
-        msg = (f"cell {r.index} done ({self.done}/{self.total}): obstacle ({obstacle[0]:g}, "
-               f"{obstacle[1]:g}), best fitness {r.best_fitness:.6g} (seed {r.initial_stats[0]:.6g}), "
-               f"{r.seconds:.1f}s; ETA {_fmt_seconds(self.eta()) if self.done < self.total else '0s'}")
-        if self.live:
-            self._line = f"cells {self.done}/{self.total} | ETA {_fmt_seconds(self.eta())}"
-        self.log(msg)
-
-    def close(self) -> None:
-        if self.live and self._line:
-            self.stream.write("\r\x1b[K")
-            self.stream.flush()
-            self._line = ""
 
 
 # ---------------------------------------------------------------- the build
-
-def available_cores() -> int:
-    """Cores this process may run on."""
-    try:
-        return max(len(os.sched_getaffinity(0)), 1)
-    except (AttributeError, OSError):
-        return os.cpu_count() or 1
-
-
-def package_version() -> str:
-    """The installed package's version (rcss-dribble), else plans.__version__."""
-    try:
-        from importlib.metadata import version
-        return version("rcss-dribble")
-    except Exception:
-        import plans
-        return str(getattr(plans, "__version__", "unknown"))
-
 
 def load_seed_plan():
     """The hand-made seed plan (plans.seed_plan), or a ConfigError saying why not."""
@@ -443,18 +182,6 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
     return lib
 
 
-def write_history(path: Path, results: dict[int, CellResult], generations: int) -> None:
-    """CSV: cell, generation, best, mean, worst (generation 0 = initial population), atomically."""
-    lines = ["cell,generation,best,mean,worst"]
-    for i in sorted(results):
-        r = results[i]
-        rows = np.vstack([r.initial_stats[None], r.history])
-        for g, (b, m, w) in enumerate(rows):
-            lines.append(f"{i},{g},{float(b)!r},{float(m)!r},{float(w)!r}")
-    text = "\n".join(lines) + "\n"
-    _atomic_write(path, lambda f: f.write(text), mode="w")
-
-
 class BuildError(RuntimeError):
     """A cell failed while evolving."""
 
@@ -527,19 +254,6 @@ def settings_from_args(args: argparse.Namespace) -> BuildConfig:
     values.setdefault("population_size", BUILD_POPULATION)
     values.setdefault("rollout", dict(BUILD_ROLLOUT))
     return build_config(values)
-
-
-def _dask_executor(address: str):
-    try:
-        from distributed import Client
-    except ImportError:
-        raise ConfigError("--dask needs the 'dask' extra (pip install 'rcss-dribble[dask]'), "
-                          "which is not installed") from None
-    try:
-        client = Client(address, timeout="10s")
-    except Exception as exc:
-        raise ConfigError(f"cannot reach the Dask scheduler at {address!r}: {exc}") from None
-    return client
 
 
 def main(argv: Sequence[str] | None = None) -> int:
