@@ -107,7 +107,8 @@ class RolloutConfig:
     tackle_needs_owner: bool = False
     tackle_clip: bool = True
     # duel mode only (`offline.sim_duels`): the chance that the defender loses the trial's first
-    # cycle (real trials release it a cycle late about half the time), and how old (cycles) our
+    # cycle (0 in real trials since they wait for a tackle's freeze to pass: 0.14 and 0.06 were
+    # measured while ~13% of the chaser's duels started with it frozen), and how old (cycles) our
     # dribbler's information on the ball is while it chases it (its own vision: a ball kicked
     # or tackled away is seen late)
     start_miss: float = 0.0
@@ -133,20 +134,18 @@ class RolloutConfig:
         (`offline.sim_defender.chaser_go`; on the recorded states it picks the command the real
         chaser executed in 100% of 12,000 free cycles at information age 0, dash direction
         within 2.4 deg median), turn 25 deg, tackle at p >= 0.5, no delay. Duel mode only
-        (`offline.sim_duels`): the trial harness releases it a cycle late in ~14% of duels
-        (start_miss, measured from the traces since the trial players run in processes),
-        and our dribbler's own vision, fitted to the outcomes: its information on a ball it
-        chases 1 cycle old, the defender's position seen with 0.15 m of noise. Refitted
-        (2026-12-17, fifth session: the duel executor plays the chaser's rule against its
-        courses, so what it sees of the defender matters) on 200 real duels of
-        `duel_starts(200, seed=101)` against 3 controllers, two real runs each (released late in
-        14% of them): simulated lib 56.5 / real 62.5 and 55.0, seed 56.2 / 51.0 and 53.0,
-        straight 59.5 / 57.5 and 59.0; without the noise 62.7 / 62.3 / 65.5 (4-10 points high);
-        the fit before (0.21 released late, no noise) on the code before."""
+        (`offline.sim_duels`), our dribbler's own vision, fitted to the outcomes: its
+        information on a ball it chases fresh, the defender's position seen with 0.3 m of noise.
+        Refitted (2026-12-17, sixth session: the trials now start with no player frozen by the
+        duel before's tackle, which the earlier fits had taken for a defender released late,
+        start_miss 0.14) on 200 real duels of `duel_starts(200, seed=101)` against 3
+        controllers, two real runs each: simulated lib 57.3 / real 52.5 and 59.5, seed 56.7 /
+        56.5 and 58.5, straight 56.0 / 56.0 and 58.0 (1 cycle old and 0.15 m: 56.9 / 53.8 /
+        61.2; fresh and 0.15 m: 65.9 / 64.9 / 60.6)."""
         base = dict(defender_rule="chaser", reaction_delay=0, view_period=1,
                     turn_threshold=math.radians(25), tackle_threshold=0.5, intercept_horizon=50,
-                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.14, dribbler_delay=1,
-                    obstacle_noise=0.15)
+                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.0, dribbler_delay=0,
+                    obstacle_noise=0.3)
         base.update(kw)
         return cls(**base)
 
@@ -157,18 +156,16 @@ class RolloutConfig:
         (`offline.fit_defender`): intercept and go_to at 20 deg (the rule picks its executed
         command in 92% of free cycles at information age 0, 91% at age 1, 86% at 2), a see
         every 2 cycles (age 0 or 1), tackles at p >= 0.8 only at the dribbler's ball, straight at
-        its goal. Duel mode only (`offline.sim_duels`): released a cycle late in ~6% of duels
-        (start_miss, measured from the traces); our dribbler's vision fitted to the outcomes:
-        fresh information on a ball it chases, the defender's position with 0.15 m of noise
-        (the chaser's fit; 0.3 fits as well here). Refitted (2026-12-17, fifth session) on 200
-        real duels of `duel_starts(200, seed=101)` against 3 controllers, two real runs each
-        (released late in 6%): simulated lib 46.6 / real 50.5 and 47.5, seed 50.5 / 47.5 and
-        50.5, straight 47.5 / 40.5 and 53.0 (a real rate moves by up to 12 points between two
-        runs of the same duels); 1 cycle old reads 15-20 points low."""
+        its goal. Duel mode only (`offline.sim_duels`), our dribbler's vision fitted to the
+        outcomes: fresh information on a ball it chases, the defender's position with 0.1 m of
+        noise. Refitted (sixth session, rested starts: the earlier start_miss 0.06 was the frozen
+        starts) on the chaser's 200 duels, two real runs each: simulated lib 50.8 / real 46.5
+        and 54.5, seed 50.2 / 50.5 and 51.5, straight 50.4 / 55.0 and 49.0 (no noise 50.1 /
+        53.6 / 50.8, 0.15 m 49.3 / 50.4 / 47.2, 1 cycle old 28-32)."""
         base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
                     turn_threshold=math.radians(20), tackle_threshold=0.8, intercept_horizon=30,
-                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.06, dribbler_delay=0,
-                    obstacle_noise=0.15)
+                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.0, dribbler_delay=0,
+                    obstacle_noise=0.1)
         base.update(kw)
         return cls(**base)
 
