@@ -27,8 +27,8 @@ value, (1 - p) * missed + ``counter_w_touched`` * p * touched, is sent, unless n
 issue's choice): a ball a tackle touched is kept at best, no clean dribble past the defender
 (its strict success), so that outcome counts half; on 2,400 real tuning duels against the
 chaser, the same runs with 1.0 beside it, strict success rose from 25.0% to 27.2% and success
-went from 58.4% to 57.7% (simulated, 12,000 duels: strict +1.2, success -0.1). Field frame,
-metres, m/cycle, radians.
+went from 58.4% to 57.7% (simulated against the refitted chaser, 6,000 duels on each of two
+duel sets: strict +1.1 and +0.8, success +1.0 and +2.3). Field frame, metres, m/cycle, radians.
 """
 from __future__ import annotations
 
@@ -82,7 +82,7 @@ class _TackleCounter:
         a tackle expected): the counter kick's power and direction (relative to the body),
         whether a kick beats no kick, and the expected values of the best kick and of no
         kick (B,) each: (1 - p) * missed + counter_w_touched * p * touched."""
-        prm, sp = self.params, self.sp
+        prm = self.params
         missed, touched, p, power, direction = self.counter_outcomes(
             x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate, defender)
         ev = (1.0 - p)[:, None] * missed + (prm.counter_w_touched * p)[:, None] * touched
