@@ -1,4 +1,5 @@
-"""The mock server's true world state: ball, players, play mode, time.
+"""The mock server's true world state: ball, players, play mode, time; and the frozen
+snapshots of it that tests get (``PlayerSnapshot``, ``WorldSnapshot``).
 
 Field frame = the server's global frame (metres, +y down, radians); a right-side player's
 state is kept in that global frame too, exactly as rcssserver keeps it (its ``(move x y)`` is
@@ -239,3 +240,41 @@ class World:
         if team and team == self.team_r:
             return "r"
         return None
+
+
+@dataclass(frozen=True)
+class PlayerSnapshot:
+    """A player's true state: field frame (global, +y down), m, m/cycle, radians."""
+
+    side: str
+    unum: int
+    team: str
+    x: float
+    y: float
+    vx: float
+    vy: float
+    body: float
+    neck: float
+    stamina: float
+    effort: float
+    recovery: float
+    capacity: float
+    view_width: str
+    counts: dict[str, int]
+    tackle_cycles: int
+    enabled: bool
+    scripted: bool
+
+
+@dataclass(frozen=True)
+class WorldSnapshot:
+    """The true world at one moment: ``time``, ``play_mode``, ``cycles`` (simulation steps
+    run since start, advancing before kick-off too), ``ball`` (x, y, vx, vy), ``players``
+    keyed by (side, unum)."""
+
+    time: int
+    cycles: int
+    play_mode: str
+    ball: tuple[float, float, float, float]
+    players: dict[tuple[str, int], PlayerSnapshot] = field(default_factory=dict)
+    score: tuple[int, int] = (0, 0)
