@@ -143,18 +143,12 @@ class CommandHandlers:
         name = cmd.name
         if name == "done":
             t.done = True
-        elif name == "eye":
+        elif name in ("eye", "ear"):
             if a[0] not in ("on", "off"):
                 t.send("(error illegal_command_form)")
                 return
-            t.eye = a[0] == "on"
-            t.send(f"(ok eye {a[0]})")
-        elif name == "ear":
-            if a[0] not in ("on", "off"):
-                t.send("(error illegal_command_form)")
-                return
-            t.ear = a[0] == "on"
-            t.send(f"(ok ear {a[0]})")
+            setattr(t, name, a[0] == "on")
+            t.send(f"(ok {name} {a[0]})")
         elif name == "look":
             t.send(see_mod.look(w))
         elif name == "team_names":
