@@ -94,7 +94,8 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
     if resume:
         log(f"resuming: {len(results)} of {len(obstacles)} cells already done")
     tasks = [CellTask(i, (float(o[0]), float(o[1])), nodes, seed_genome, settings.ga,
-                      settings.fitness_kind, settings.fitness, settings.seed)
+                      settings.fitness_kind, settings.cell_fitness(), settings.seed,
+                      settings.validation_top, settings.validation_duels)
              for i, o in enumerate(obstacles)]
     progress = Progress(len(tasks), len(results), G, stream, live)
     log(f"building {len(tasks)} cells ({settings.grid[0]}x{settings.grid[1]}), "
@@ -163,9 +164,7 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
     for i in range(len(tasks)):
         r = results[i]
         lib_plans.append(seed.with_values(
-            r.genome[:, 0], r.genome[:, 1], r.genome[:, 2],
-            metadata={"cell": i, "best_fitness": float(r.best_fitness),
-                      "seed_fitness": float(r.initial_stats[0])}))
+            r.genome[:, 0], r.genome[:, 1], r.genome[:, 2], metadata=cell_metadata(r)))
     meta = {"generator": "offline.build_plans", "version": identity["version"],
             **settings.to_dict(), "seed_plan_sha256": identity["seed_plan_sha256"],
             "cell_order": "cell i = ix * NY + iy (x-major)",
@@ -182,6 +181,20 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
     return lib
 
 
+def cell_metadata(r: CellResult) -> dict:
+    """A library cell's metadata: its index, the GA's best and the seed's fitness (training
+    duels), and with validation the kept plan (``kept``: "seed" or "GA rank r") with its and
+    the seed's validation scores."""
+    meta = {"cell": r.index, "best_fitness": float(r.best_fitness)}
+    if np.isfinite(r.seed_fitness):
+        meta["seed_fitness"] = float(r.seed_fitness)
+    if r.validation is not None:
+        meta["kept"] = "seed" if r.chosen == 0 else f"GA rank {r.chosen}"
+        meta["validation_score"] = float(r.validation[r.chosen])
+        meta["seed_validation_score"] = float(r.validation[0])
+    return meta
+
+
 class BuildError(RuntimeError):
     """A cell failed while evolving."""
 
@@ -189,18 +202,32 @@ class BuildError(RuntimeError):
 # ---------------------------------------------------------------- command line
 
 #: The build's default generation count and population. Each evaluated plan plays duels against
-#: the simulated chaser (below), which costs ~40 ms a plan (the duel executor weighs ~100
-#: courses a decision): 20 individuals x 30 generations keep the default 7x5 build within 10
-#: minutes on 2 cores. `offline.ga.GAConfig` keeps Table I's 1000 generations (population 50).
-BUILD_GENERATIONS = 30
+#: the simulated chaser (below), ~50 ms a plan with 24 duels in a batch of 35 plans (the duel
+#: executor weighs ~100 courses a decision): 20 individuals x 12 generations, with the
+#: validation, keep the default 7x5 build within 10 minutes on 2 cores (7 min here). Fewer
+#: duels for more generations found worse plans (`docs/duel-executor.md`, seventh session).
+#: `offline.ga.GAConfig` keeps Table I's 1000 generations (population 50).
+BUILD_GENERATIONS = 12
 BUILD_POPULATION = 20
 
 #: The build's default rollout options: duels against the simulated defender fitted to the real
 #: chaser (`RolloutConfig.chaser`, `offline.sim_duels`: the real duel set's rules, our player's
-#: brain), 6 duel starts drawn as the held-out duel set's but from the training seed, the
-#: server's noise on (the same noise for every plan of a generation). A config file's
-#: ``rollout`` replaces it.
-BUILD_ROLLOUT = {"defender": "chaser", "n_starts": 6, "noise": True}
+#: brain), 24 duel starts drawn as the held-out duel set's but from the training seed, the
+#: server's noise on (the same noise for every plan of a generation), the duels' defenders
+#: spread over the cell's share of the grid (``obstacle_spread: cell``: up to half a grid step
+#: from the cell, within the duel sets' range). A config file's ``rollout`` replaces it.
+BUILD_ROLLOUT = {"defender": "chaser", "n_starts": 24, "noise": True, "obstacle_spread": "cell"}
+
+#: The build's initial population (`offline.ga`'s heading variants): the seed turned by these
+#: angles and straight plans at these headings (degrees), then mutants of the seed.
+BUILD_SEED_ROTATIONS = [-60.0, -45.0, -30.0, -15.0, 15.0, 30.0, 45.0, 60.0]
+BUILD_STRAIGHT_HEADINGS = [-60.0, -30.0, 0.0, 30.0, 60.0]
+
+#: The build's validation (`offline.evolve_cell.validate`): the seed and the GA's 5 best on
+#: 240 other duels, the best of them kept.
+BUILD_VALIDATION_TOP = 5
+BUILD_VALIDATION_DUELS = 240
+
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -250,10 +277,25 @@ def settings_from_args(args: argparse.Namespace) -> BuildConfig:
              "population_size": args.population, "selection": args.selection,
              "fitness": args.fitness, "seed": args.seed}
     values.update({k: v for k, v in flags.items() if v is not None})
+    return build_config(with_build_defaults(values))
+
+
+def with_build_defaults(values: dict) -> dict:
+    """``values`` (flat settings) with the build's defaults for what they leave out: the
+    generations, population and rollout options, and with a rollout fitness the heading
+    variants and the validation (the constants above). Changes and returns ``values``."""
     values.setdefault("generations", BUILD_GENERATIONS)
     values.setdefault("population_size", BUILD_POPULATION)
     values.setdefault("rollout", dict(BUILD_ROLLOUT))
-    return build_config(values)
+    if values.get("fitness", "mixed") == "paper":
+        return values
+    values.setdefault("seed_rotations", list(BUILD_SEED_ROTATIONS))
+    values.setdefault("straight_headings", list(BUILD_STRAIGHT_HEADINGS))
+    rollout = values["rollout"] if isinstance(values["rollout"], dict) else {}
+    if rollout.get("defender") is not None or rollout.get("starts") == "random":
+        values.setdefault("validation_top", BUILD_VALIDATION_TOP)     # drawn starts only
+        values.setdefault("validation_duels", BUILD_VALIDATION_DUELS)
+    return values
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -71,8 +71,13 @@ class Progress:
         self.partial.pop(r.index, None)
         self.done += 1
         self.new_done += 1
+        seed = f" (seed {r.seed_fitness:.6g})" if math.isfinite(r.seed_fitness) else ""
+        kept = ""
+        if r.validation is not None:
+            kept = (f", kept {'the seed' if r.chosen == 0 else f'GA rank {r.chosen}'} "
+                    f"(validation {r.validation[r.chosen]:.4g}, seed {r.validation[0]:.4g})")
         msg = (f"cell {r.index} done ({self.done}/{self.total}): obstacle ({obstacle[0]:g}, "
-               f"{obstacle[1]:g}), best fitness {r.best_fitness:.6g} (seed {r.initial_stats[0]:.6g}), "
+               f"{obstacle[1]:g}), best fitness {r.best_fitness:.6g}{seed}{kept}, "
                f"{r.seconds:.1f}s; ETA {_fmt_seconds(self.eta()) if self.done < self.total else '0s'}")
         if self.live:
             self._line = f"cells {self.done}/{self.total} | ETA {_fmt_seconds(self.eta())}"

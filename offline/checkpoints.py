@@ -21,7 +21,7 @@ from plans.io import atomic_write
 from .config import BuildConfig, ConfigError
 from .evolve_cell import CellResult
 
-CHECKPOINT_FORMAT = 1
+CHECKPOINT_FORMAT = 2
 
 
 def cells_dir(out: Path) -> Path:
@@ -65,10 +65,12 @@ def _cell_file(folder: Path, index: int) -> Path:
 def write_checkpoint(folder: Path, result: CellResult, fingerprint: str) -> None:
     """One finished cell, atomically."""
     def write(f) -> None:
+        validation = np.zeros(0) if result.validation is None else result.validation
         np.savez(f, index=np.int64(result.index), genome=result.genome,
                  best_fitness=np.float64(result.best_fitness), history=result.history,
                  initial_stats=result.initial_stats, seconds=np.float64(result.seconds),
-                 fingerprint=np.array(fingerprint))
+                 seed_fitness=np.float64(result.seed_fitness), validation=validation,
+                 chosen=np.int64(result.chosen), fingerprint=np.array(fingerprint))
     _atomic_write(_cell_file(folder, result.index), write)
 
 
@@ -82,8 +84,11 @@ def read_checkpoints(folder: Path, fingerprint: str, n_cells: int, n_nodes: int,
             continue
         try:
             with np.load(p, allow_pickle=False) as z:
+                chosen = int(z["chosen"])
                 r = CellResult(int(z["index"]), z["genome"].copy(), float(z["best_fitness"]),
-                               z["history"].copy(), z["initial_stats"].copy(), float(z["seconds"]))
+                               z["history"].copy(), z["initial_stats"].copy(), float(z["seconds"]),
+                               float(z["seed_fitness"]),
+                               z["validation"].copy() if chosen >= 0 else None, chosen)
                 fp = str(z["fingerprint"])
         except Exception as exc:  # a damaged file: redo the cell
             log(f"checkpoint {p.name} is unreadable ({exc}); cell {i} will be evolved again")

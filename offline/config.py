@@ -5,12 +5,15 @@ A settings file is YAML (read with ``yaml.safe_load``): one flat mapping whose k
 - the GA parameters, the fields of `offline.ga.GAConfig` (``population_size``, ``generations``,
   ``selection``, ``parent_selection_probability``, ``crossover_probability``,
   ``crossover_weight_range``, ``mutation_coefficient``, ``initial_mutation_coefficient``,
-  ``mutation_rate``, ``grn_sigma``, ``tournament_size``, ``rank_pressure``, ``keep_seed``);
+  ``mutation_rate``, ``grn_sigma``, ``tournament_size``, ``rank_pressure``, ``keep_seed``,
+  ``seed_rotations``, ``straight_headings``: lists of degrees);
 - the fitness parameters, the fields of `offline.fitness.FitnessConfig` (``alpha_user``,
   ``beta_user``, ``rho``, ``alpha_sign``, ``w_paper``, ``w_rollout``, ``rollout``), and
   ``fitness`` (the kind: paper, rollout or mixed);
 - the build: ``grid`` ("NXxNY" or [NX, NY]), ``x_range`` and ``y_range`` ([low, high], field
-  frame, metres: the obstacle positions span them, ends included), ``seed``.
+  frame, metres: the obstacle positions span them, ends included), ``seed``, and the
+  validation of each cell's plan (`offline.evolve_cell`): ``validation_top`` (the GA's best
+  re-scored with the seed plan; 0 = off) on ``validation_duels`` other duels.
 
 Any other key is an error. Command-line flags override the file.
 """
@@ -32,7 +35,7 @@ from .ga import GAConfig, GAError
 
 GA_KEYS = tuple(f.name for f in dataclasses.fields(GAConfig))
 FITNESS_KEYS = tuple(f.name for f in dataclasses.fields(FitnessConfig))
-BUILD_KEYS = ("grid", "x_range", "y_range", "fitness", "seed")
+BUILD_KEYS = ("grid", "x_range", "y_range", "fitness", "seed", "validation_top", "validation_duels")
 CONFIG_KEYS = GA_KEYS + FITNESS_KEYS + BUILD_KEYS
 
 DEFAULT_GRID = (7, 5)
@@ -55,6 +58,8 @@ class BuildConfig:
     x_range: tuple[float, float] = DEFAULT_X_RANGE
     y_range: tuple[float, float] = DEFAULT_Y_RANGE
     seed: int = 0
+    validation_top: int = 0          # the GA's best re-scored with the seed (`offline.evolve_cell`)
+    validation_duels: int = 240      # on this many validation duels (rollout fitness kinds only)
 
     def obstacle_positions(self) -> np.ndarray:
         """The grid's obstacle field positions (NX * NY, 2), metres; cell i = ix * NY + iy."""
@@ -63,11 +68,27 @@ class BuildConfig:
         ys = _axis(self.y_range, ny)
         return np.array([(x, y) for x in xs for y in ys], dtype=float)
 
+    def cell_spread(self) -> tuple[float, float]:
+        """Half the grid's steps along x and y (metres; 0 along an axis of one cell)."""
+        (nx, ny), xr, yr = self.grid, self.x_range, self.y_range
+        return ((xr[1] - xr[0]) / (nx - 1) / 2.0 if nx > 1 else 0.0,
+                (yr[1] - yr[0]) / (ny - 1) / 2.0 if ny > 1 else 0.0)
+
+    def cell_fitness(self) -> FitnessConfig:
+        """The fitness config a cell runs: ``obstacle_spread: cell`` in the rollout options
+        becomes `cell_spread` (the duels' defenders spread over the cell's share of the grid)."""
+        rollout = dict(self.fitness.rollout)
+        if rollout.get("obstacle_spread") != "cell":
+            return self.fitness
+        rollout["obstacle_spread"] = list(self.cell_spread())
+        return dataclasses.replace(self.fitness, rollout=rollout)
+
     def to_dict(self) -> dict:
         """Plain types: the GA, fitness and build parameters (for metadata and checkpoints)."""
         return {"ga": self.ga.to_dict(), "fitness": self.fitness_kind,
                 "fitness_parameters": self.fitness.to_dict(), "grid": list(self.grid),
-                "x_range": list(self.x_range), "y_range": list(self.y_range), "seed": self.seed}
+                "x_range": list(self.x_range), "y_range": list(self.y_range), "seed": self.seed,
+                "validation_top": self.validation_top, "validation_duels": self.validation_duels}
 
 
 def _axis(rng: tuple[float, float], n: int) -> np.ndarray:
@@ -144,6 +165,13 @@ def build_config(values: Mapping[str, Any] | None = None) -> BuildConfig:
         fit = FitnessConfig(**fit_kw)
     except FitnessError as exc:
         raise ConfigError(str(exc)) from None
+    spread = fit.rollout.get("obstacle_spread")
+    if spread is not None and spread != "cell":
+        from .sim_duels import parse_spread
+        try:
+            parse_spread(spread)
+        except (TypeError, ValueError) as exc:
+            raise ConfigError(f"{exc} (or 'cell': half the grid's steps)") from None
     kind = v.get("fitness", "mixed")
     if kind not in FITNESS_KINDS:
         raise ConfigError(f"fitness must be one of {', '.join(FITNESS_KINDS)}, got {kind!r}")
@@ -153,12 +181,26 @@ def build_config(values: Mapping[str, Any] | None = None) -> BuildConfig:
     seed = v.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ConfigError(f"seed must be an integer >= 0, got {seed!r}")
+    top, duels = v.get("validation_top", 0), v.get("validation_duels", 240)
+    for name, value, low in (("validation_top", top, 0), ("validation_duels", duels, 1)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < low:
+            raise ConfigError(f"{name} must be an integer >= {low}, got {value!r}")
+    if top > 0:
+        rollout = fit.rollout
+        if kind == "paper":
+            raise ConfigError("validation_top needs a rollout fitness (fitness rollout or mixed): "
+                              "the paper fitness has no duels to validate on; set validation_top 0")
+        if rollout.get("defender") is None and rollout.get("starts", "paper") != "random":
+            raise ConfigError("validation_top needs drawn starts (rollout defender chaser or player, "
+                              "or rollout starts random): the fixed starts "
+                              f"{rollout.get('starts', 'paper')!r} would validate on the training "
+                              "starts; set validation_top 0")
     for name, (n, r) in (("x", (grid[0], xr)), ("y", (grid[1], yr))):
         if n > 1 and r[0] == r[1]:
             raise ConfigError(f"{name}_range {list(r)} is a single point but the grid has {n} "
                               f"cells along {name}: obstacle positions would repeat")
     return BuildConfig(ga=ga, fitness_kind=kind, fitness=fit, grid=grid, x_range=xr,
-                       y_range=yr, seed=seed)
+                       y_range=yr, seed=seed, validation_top=top, validation_duels=duels)
 
 
 def _range(name: str, value: Any) -> tuple[float, float]:

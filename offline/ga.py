@@ -34,6 +34,16 @@ The initial population is the seed plan and P - 1 mutants of it made by eq. (4) 
 of accel, about twice the later mutations' spread, to scatter the start around the hand-made
 plan). ``keep_seed=False`` replaces the seed itself by one more mutant.
 
+Heading variants (an extension; the paper starts from the seed and its mutants only; off by
+default, on in the library build): eq. (4)'s mutants stay within a few degrees of the seed, and
+no sequence of them turns a whole plan, while in simulated duels the side a plan sends the
+dribbler decides more than any node's detail (on 1,000 fresh duels per plan, the seed with
+every body direction at +30 deg scored 69% where the seed scored 54%, at one cell). So the
+initial population may hold, after the seed, the seed ``turned`` by each angle of
+``seed_rotations`` (every body direction plus the angle, clipped to Table I's range) and a
+``straight`` plan for each heading of ``straight_headings`` (every body direction at the
+heading, every ball direction 0, the seed's accelerations); the mutants fill the rest.
+
 Randomness comes from one ``numpy.random.Generator``: the same seed gives identical results.
 """
 from __future__ import annotations
@@ -43,12 +53,14 @@ from dataclasses import asdict, dataclass
 from typing import Callable
 
 import numpy as np
-from scipy.stats import rankdata
+
+# The operators live in offline.ga_operators; imported here, they keep the old import paths.
+from .ga_operators import (LOWER, PARAM_MAX, UPPER, crossover, mutate,  # noqa: F401
+                           rank_probabilities, roulette_weights, select_parents, select_rank,
+                           select_roulette, select_sus, select_tournament, truncated_grn,
+                           weighted_mean_crossover)
 
 SELECTIONS = ("roulette", "rank", "sus", "tournament")
-LOWER = np.array([0.0, -math.pi / 2, -math.pi / 2])     # Table I ranges: accel, body_dir, ball_dir
-UPPER = np.array([1.0, math.pi / 2, math.pi / 2])
-PARAM_MAX = np.array([1.0, math.pi, math.pi])           # "maximum value" of eq. (4)
 
 Fitness = Callable[[np.ndarray], np.ndarray]
 
@@ -70,6 +82,8 @@ class GAConfig:
     that each give one mutant (1). grn_sigma: standard deviation of the GRN before truncation
     to [-1, 1] (0.5). tournament_size (3), rank_pressure (1.5): for those selections.
     keep_seed: the seed plan itself is individual 0 of the initial population (True).
+    seed_rotations, straight_headings: heading variants of the seed in the initial population
+    (degrees; module doc), after the seed; () each by default.
     """
 
     population_size: int = 50
@@ -85,6 +99,8 @@ class GAConfig:
     tournament_size: int = 3
     rank_pressure: float = 1.5
     keep_seed: bool = True
+    seed_rotations: tuple[float, ...] = ()
+    straight_headings: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         _int("population_size", self.population_size, 2)
@@ -117,6 +133,15 @@ class GAConfig:
         object.__setattr__(self, "crossover_weight_range", (lo, hi))
         if not isinstance(self.keep_seed, bool):
             raise GAError(f"keep_seed must be true or false, got {self.keep_seed!r}")
+        for name, limit in (("seed_rotations", 180.0), ("straight_headings", 90.0)):
+            object.__setattr__(self, name, _angles(name, getattr(self, name), limit))
+        n_variants = len(self.seed_rotations) + len(self.straight_headings)
+        if n_variants + int(self.keep_seed) > self.population_size:
+            raise GAError(f"seed_rotations and straight_headings give {n_variants} heading "
+                          f"variants, more than population_size {self.population_size} "
+                          f"{'less the seed ' if self.keep_seed else ''}holds; give fewer "
+                          "(seed_rotations: [] and straight_headings: [] in a settings file) "
+                          "or a larger population")
 
     @property
     def mating_pool_size(self) -> int:
@@ -127,6 +152,8 @@ class GAConfig:
         """Plain types, for metadata and YAML."""
         d = asdict(self)
         d["crossover_weight_range"] = list(self.crossover_weight_range)
+        d["seed_rotations"] = list(self.seed_rotations)
+        d["straight_headings"] = list(self.straight_headings)
         return d
 
 
@@ -138,6 +165,7 @@ class GAResult:
     history (G, 3): best, mean and worst fitness of the population after each generation 1..G.
     initial_stats (3,): the same for the initial population. population (P, n, 3) and
     fitness (P,): the last population, best first. evaluations: fitness evaluations made.
+    seed_fitness: the seed plan's own fitness (NaN when ``keep_seed`` is off).
     """
 
     best_genome: np.ndarray
@@ -147,160 +175,34 @@ class GAResult:
     population: np.ndarray
     fitness: np.ndarray
     evaluations: int
+    seed_fitness: float = math.nan
 
 
-# ---------------------------------------------------------------- selection (Step 1)
-
-def roulette_weights(fitness: np.ndarray) -> np.ndarray:
-    """Positive selection weights: the fitness itself if all > 0, else shifted (module doc)."""
-    f = np.asarray(fitness, dtype=float)
-    lo = f.min()
-    if lo > 0:
-        return f
-    span = f.max() - lo
-    if span == 0:
-        return np.ones_like(f)
-    return f - lo + span / len(f)
-
-
-def _draw(weights: np.ndarray, u: np.ndarray) -> np.ndarray:
-    cum = np.cumsum(weights)
-    idx = np.searchsorted(cum, u * cum[-1], side="right")
-    return np.minimum(idx, len(weights) - 1)
-
-
-def select_roulette(fitness: np.ndarray, m: int, rng: np.random.Generator) -> np.ndarray:
-    """m indices drawn independently with probability proportional to the (shifted) fitness."""
-    return _draw(roulette_weights(fitness), rng.random(m))
-
-
-def select_sus(fitness: np.ndarray, m: int, rng: np.random.Generator) -> np.ndarray:
-    """Stochastic universal sampling: m equally spaced pointers, one random offset.
-
-    Each individual is chosen floor or ceil of its expected count m * p_i times.
-    """
-    return _draw(roulette_weights(fitness), (rng.random() + np.arange(m)) / m)
-
-
-def rank_probabilities(fitness: np.ndarray, pressure: float) -> np.ndarray:
-    """Linear ranking: p = (2 - s)/P + 2 (s - 1) r / (P (P - 1)), r = 0 worst .. P - 1 best."""
-    f = np.asarray(fitness, dtype=float)
-    p = len(f)
-    r = rankdata(f) - 1.0                     # average rank of ties
-    return (2.0 - pressure) / p + 2.0 * (pressure - 1.0) * r / (p * (p - 1))
-
-
-def select_rank(fitness: np.ndarray, m: int, rng: np.random.Generator,
-                pressure: float = 1.5) -> np.ndarray:
-    """m indices drawn independently with linear-ranking probabilities (pressure s in [1, 2])."""
-    return _draw(rank_probabilities(fitness, pressure), rng.random(m))
-
-
-def select_tournament(fitness: np.ndarray, m: int, rng: np.random.Generator,
-                      size: int = 3) -> np.ndarray:
-    """m winners of tournaments of ``size`` individuals drawn uniformly with replacement."""
-    f = np.asarray(fitness, dtype=float)
-    entrants = rng.integers(0, len(f), size=(m, size))
-    return entrants[np.arange(m), np.argmax(f[entrants], axis=1)]
-
-
-def select_parents(fitness: np.ndarray, m: int, rng: np.random.Generator,
-                   config: GAConfig) -> np.ndarray:
-    """The mating pool (m indices into the population) by ``config.selection``."""
-    s = config.selection
-    if s == "roulette":
-        return select_roulette(fitness, m, rng)
-    if s == "sus":
-        return select_sus(fitness, m, rng)
-    if s == "rank":
-        return select_rank(fitness, m, rng, config.rank_pressure)
-    return select_tournament(fitness, m, rng, config.tournament_size)
-
-
-# ---------------------------------------------------------------- variation (Steps 2-3)
-
-def weighted_mean_crossover(a: np.ndarray, b: np.ndarray, w_a: np.ndarray,
-                            w_b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Eqs. (2)-(3) for k pairs: parents a, b (k, n, 3), weights (k,); two children (k, n, 3)."""
-    wa = np.asarray(w_a, dtype=float)[:, None, None]
-    wb = np.asarray(w_b, dtype=float)[:, None, None]
-    s = wa + wb
-    return (wa * a + wb * b) / s, (wb * a + wa * b) / s
-
-
-def crossover(pool: np.ndarray, rng: np.random.Generator, config: GAConfig) -> np.ndarray:
-    """Shuffle and pair the mating pool (m, n, 3); cross each pair with the crossover probability."""
-    m = len(pool)
-    order = rng.permutation(m)
-    k = m // 2
-    cross = rng.random(k) < config.crossover_probability
-    lo, hi = config.crossover_weight_range
-    w = rng.uniform(lo, hi, size=(k, 2))
-    i = order[0:2 * k:2][cross]
-    j = order[1:2 * k:2][cross]
-    c1, c2 = weighted_mean_crossover(pool[i], pool[j], w[cross, 0], w[cross, 1])
-    return np.concatenate([c1, c2])
-
-
-def truncated_grn(shape, rng: np.random.Generator, sigma: float) -> np.ndarray:
-    """Gaussian random numbers of standard deviation sigma truncated to [-1, 1].
-
-    Exact truncation by rejection: the values outside [-1, 1] are drawn again until none is.
-    """
-    z = rng.standard_normal(size=shape)
-    z *= sigma
-    flat = z.reshape(-1)
-    idx = np.flatnonzero(np.abs(flat) > 1.0)
-    while len(idx):
-        w = rng.standard_normal(size=len(idx))
-        w *= sigma
-        flat[idx] = w
-        idx = idx[np.abs(w) > 1.0]
-    return z
-
-
-def _bounds(n: int, coefficient: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Eq. (4)'s step scale and Table I's bounds tiled over n nodes (rows of n * 3)."""
-    key = (n, coefficient)
-    b = _BOUNDS_CACHE.get(key)
-    if b is None:
-        b = (np.tile(PARAM_MAX * (coefficient / 100.0), n), np.tile(LOWER, n), np.tile(UPPER, n))
-        if len(_BOUNDS_CACHE) > 64:
-            _BOUNDS_CACHE.clear()
-        _BOUNDS_CACHE[key] = b
-    return b
-
-
-_BOUNDS_CACHE: dict[tuple[int, float], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-
-
-def mutate(genomes: np.ndarray, coefficient: float, rng: np.random.Generator,
-           sigma: float = 0.5) -> np.ndarray:
-    """Eq. (4) on every parameter: + max_k * GRN * coefficient / 100, then clipped to Table I.
-
-    ``genomes`` (P, n, 3); returns a new (P, n, 3) array.
-    """
-    g = np.asarray(genomes, dtype=float)
-    p, n = g.shape[0], g.shape[1]
-    scale, lower, upper = _bounds(n, float(coefficient))
-    flat = truncated_grn((p, 3 * n), rng, sigma)          # rows of n*3: fast inner loops
-    flat *= scale
-    flat += g.reshape(p, 3 * n)
-    np.maximum(flat, lower, out=flat)
-    np.minimum(flat, upper, out=flat)
-    return flat.reshape(g.shape)
+def heading_variants(seed_genome: np.ndarray, config: GAConfig) -> np.ndarray:
+    """The seed's heading variants (V, n, 3), V = len(seed_rotations) + len(straight_headings):
+    the seed turned by each rotation (body directions + angle, clipped to Table I), then a
+    straight plan per heading (body directions at the heading, ball directions 0, the seed's
+    accelerations). Degrees in the config, radians in the genomes."""
+    seed = np.asarray(seed_genome, dtype=float)
+    turned = np.repeat(seed[None], len(config.seed_rotations), axis=0)
+    turned[:, :, 1] += np.radians(np.asarray(config.seed_rotations, float))[:, None]
+    straight = np.repeat(seed[None], len(config.straight_headings), axis=0)
+    straight[:, :, 1] = np.radians(np.asarray(config.straight_headings, float))[:, None]
+    straight[:, :, 2] = 0.0
+    return np.clip(np.concatenate([turned, straight]), LOWER, UPPER)
 
 
 def initial_population(seed_genome: np.ndarray, rng: np.random.Generator,
                        config: GAConfig) -> np.ndarray:
-    """The seed (if keep_seed) and mutants of it with the initial mutation coefficient: (P, n, 3)."""
-    p = config.population_size
-    k = p - 1 if config.keep_seed else p
+    """The seed (if keep_seed), its heading variants (`heading_variants`), and mutants of the
+    seed with the initial mutation coefficient for the rest: (P, n, 3)."""
+    head = [seed_genome[None]] if config.keep_seed else []
+    head.append(heading_variants(seed_genome, config))
+    head = np.concatenate(head)
+    k = config.population_size - len(head)
     mutants = mutate(np.broadcast_to(seed_genome, (k,) + seed_genome.shape),
                      config.initial_mutation_coefficient, rng, config.grn_sigma)
-    if config.keep_seed:
-        return np.concatenate([seed_genome[None], mutants])
-    return mutants
+    return np.concatenate([head, mutants])
 
 
 # ---------------------------------------------------------------- the loop (Step 4)
@@ -385,6 +287,7 @@ def evolve(seed_genome, fitness: Fitness, config: GAConfig | None = None,
     p = config.population_size
     pop = initial_population(seed, rng, config)
     fit = _evaluate(fitness, pop)
+    seed_fitness = float(fit[0]) if config.keep_seed else math.nan
     order = truncate(fit, p)
     pop, fit = pop[order], fit[order]
     evaluations = p
@@ -399,12 +302,24 @@ def evolve(seed_genome, fitness: Fitness, config: GAConfig | None = None,
         if on_generation is not None:
             on_generation(gen + 1, history[gen])
     return GAResult(best_genome=pop[0].copy(), best_fitness=float(fit[0]), history=history,
-                    initial_stats=initial, population=pop, fitness=fit, evaluations=evaluations)
+                    initial_stats=initial, population=pop, fitness=fit, evaluations=evaluations,
+                    seed_fitness=seed_fitness)
 
 
 def _int(name: str, v, low: int) -> None:
     if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < low:
         raise GAError(f"{name} must be an integer >= {low}, got {v!r}")
+
+
+def _angles(name: str, values, limit: float) -> tuple[float, ...]:
+    """``values`` as a tuple of finite degrees within [-limit, limit], or a GAError."""
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise GAError(f"{name} must be a list of angles in degrees, got {values!r}")
+    out = tuple(_num(f"{name} entry", v) for v in values)
+    bad = [v for v in out if abs(v) > limit]
+    if bad:
+        raise GAError(f"{name} must lie within [-{limit:g}, {limit:g}] deg, got {bad[0]!r}")
+    return out
 
 
 def _num(name: str, v) -> float:
@@ -415,6 +330,6 @@ def _num(name: str, v) -> float:
 
 
 __all__ = ["GAConfig", "GAError", "GAResult", "SELECTIONS", "check_genome", "crossover", "evolve",
-           "initial_population", "mutate", "rank_probabilities", "roulette_weights",
+           "heading_variants", "initial_population", "mutate", "rank_probabilities", "roulette_weights",
            "select_parents", "select_rank", "select_roulette", "select_sus", "select_tournament",
            "step", "truncate", "truncated_grn", "weighted_mean_crossover"]

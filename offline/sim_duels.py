@@ -302,17 +302,48 @@ def duel_score(result: DuelResult, n_plans: int, n_duels: int, cycles: int) -> n
     return per.reshape(n_plans, n_duels).mean(axis=1)
 
 
+def parse_spread(value) -> tuple[float, float]:
+    """``obstacle_spread`` as (sx, sy) metres: a number for both or two numbers, >= 0."""
+    try:
+        v = np.atleast_1d(np.asarray(value, dtype=float))
+    except (TypeError, ValueError):
+        v = np.full(3, np.nan)                  # not numbers: the error below
+    if v.shape == (1,):
+        v = np.repeat(v, 2)
+    if v.shape != (2,) or not np.isfinite(v).all() or (v < 0).any():
+        raise ValueError(f"rollout obstacle_spread must be one or two numbers >= 0 (metres), "
+                         f"got {value!r}")
+    return float(v[0]), float(v[1])
+
+
+def spread_obstacles(obstacle_xy, n: int, spread, seed: int) -> np.ndarray:
+    """n defender field positions (n, 2) around a cell's ``obstacle_xy``: offsets uniform in
+    [-sx, sx] x [-sy, sy] (``spread`` (sx, sy), metres; drawn from ``seed``: the same offsets
+    for every cell), clipped to where the duel sets put the defender (`DUEL_X_RANGE`,
+    `DUEL_Y_RANGE`). A plan plays wherever the library's blend gives it weight, not only at its
+    cell: trained there, it is judged where it will play (and a cell beyond the duel sets'
+    range, x = +-45, plays at their edge, not with a dribbler starting off the field)."""
+    from .real.rules import DUEL_X_RANGE, DUEL_Y_RANGE
+    sx, sy = (float(v) for v in spread)
+    u = np.random.default_rng(seed).uniform(-1.0, 1.0, size=(n, 2))
+    pos = np.asarray(obstacle_xy, float) + u * np.array([sx, sy])
+    pos[:, 0] = np.clip(pos[:, 0], *DUEL_X_RANGE)
+    pos[:, 1] = np.clip(pos[:, 1], *DUEL_Y_RANGE)
+    return pos
+
+
 class DuelRolloutFitness:
     """A cell's rollout fitness in duel mode: genomes (P, n, 3) -> (P,) by `duel_score` over
     duels against the obstacle at ``obstacle_xy`` with the real duel set's rules and a fitted
     defender (``config``: `RolloutConfig.chaser()` or ``.player()``). ``starts``: plan-frame
     duel starts, by default 16 drawn as `offline.real.rules.duel_starts` draws them but from
     the training seed (never the held-out set's). ``seed``: the noise (the same for every plan
-    of a call)."""
+    of a call). ``obstacles`` (N, 2): the duels' defender field positions (None: all at
+    ``obstacle_xy``; see `spread_obstacles`)."""
 
     def __init__(self, nodes, obstacle_xy, starts: StartStates | None = None,
                  config: RolloutConfig | None = None, params=None, seed: int | None = None,
-                 duel: DuelConfig = DuelConfig()) -> None:
+                 duel: DuelConfig = DuelConfig(), obstacles: np.ndarray | None = None) -> None:
         from plans import PlanLibrary, TrajectoryPlan
         from agent.skills.dribble import DribbleParams
         from .real.rules import duel_starts
@@ -322,7 +353,13 @@ class DuelRolloutFitness:
         self.skill = DribbleSkill(PlanLibrary([obstacle_xy], [dummy]), params or DribbleParams())
         self.obstacle_xy = np.asarray(obstacle_xy, float)
         self.starts = starts if starts is not None else duel_starts(16, seed=TRAINING_STARTS_SEED).starts
-        self.duels = Duels(np.tile(self.obstacle_xy, (len(self.starts), 1)), self.starts)
+        if obstacles is None:
+            obstacles = np.tile(self.obstacle_xy, (len(self.starts), 1))
+        obstacles = np.asarray(obstacles, float)
+        if obstacles.shape != (len(self.starts), 2):
+            raise ValueError(f"obstacles must be ({len(self.starts)}, 2) field positions, one a "
+                             f"duel start, got shape {obstacles.shape}")
+        self.duels = Duels(obstacles, self.starts)
         self.config = RolloutConfig.chaser() if config is None else config
         self.duel = duel
         self.seed = seed

@@ -35,11 +35,12 @@ from plans import PlanLibrary, TrajectoryPlan
 from plans.frames import frame_angle, plan_to_field
 
 from agent import physics
-from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
+from agent.params import DEFAULT_SERVER_PARAMS, ServerParams
 from agent.physics import BallState, PlayerState
 from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill
 from agent.skills.intercept import go_to, intercept  # noqa: F401 (re-exported)
 
+from .rollout_config import RolloutConfig  # noqa: F401 (its home; re-exported here)
 from .sim_defender import believed_ball, move_command, view_ages
 
 SUCCESS, LOST, TIMEOUT = 1, 2, 3
@@ -83,91 +84,6 @@ def held_out_starts(n: int = 24, seed: int = 2024) -> StartStates:
     r = rng.uniform(0.3, 0.8, n)
     return StartStates(np.stack([-dist, lat], axis=1), rng.uniform(0.0, 0.5, n),
                        np.stack([r * np.cos(ang), r * np.sin(ang)], axis=1))
-
-
-@dataclass(frozen=True)
-class RolloutConfig:
-    """Rollout settings. Distances in metres, probabilities in [0, 1]."""
-
-    cycles: int = 80
-    pass_distance: float = 2.0
-    control_distance: float = 2.0
-    tackle_threshold: float = 0.8
-    reaction_delay: int = 2
-    turn_threshold: float = math.radians(20)
-    intercept_horizon: int = 30
-    defender_type: PlayerType = DEFAULT_PLAYER_TYPE
-    # the defender's rule (`offline.sim_defender`): "intercept" (the original one, our own
-    # player's) or "chaser" (agent.defenders.chaser's, on arrays); a see every view_period
-    # cycles (information 0..view_period-1 cycles older than reaction_delay); tackle only when
-    # the dribbler has the ball (our player's rule); tackle direction clipped to +-90 deg of the
-    # body (the chaser) or straight at its goal (our player)
-    defender_rule: str = "intercept"
-    view_period: int = 1
-    tackle_needs_owner: bool = False
-    tackle_clip: bool = True
-    # duel mode only (`offline.sim_duels`): the chance that the defender loses the trial's first
-    # cycle (0 in real trials since they wait for a tackle's freeze to pass: 0.14 and 0.06 were
-    # measured while ~13% of the chaser's duels started with it frozen), and how old (cycles) our
-    # dribbler's information on the ball is while it chases it (its own vision: a ball kicked
-    # or tackled away is seen late)
-    start_miss: float = 0.0
-    dribbler_delay: int = 0
-    dribbler_miss: float = 0.0       # chance per cycle without the ball that it sends nothing
-    obstacle_noise: float = 0.0      # m: error of the defender's position it dribbles against
-                                     # (velocity error a quarter of it per cycle)
-
-    def __post_init__(self) -> None:
-        if self.cycles < 1:
-            raise ValueError("RolloutConfig.cycles must be at least 1")
-        if self.reaction_delay < 0:
-            raise ValueError("RolloutConfig.reaction_delay must be >= 0")
-        if self.view_period < 1:
-            raise ValueError("RolloutConfig.view_period must be >= 1")
-        if self.defender_rule not in ("intercept", "chaser"):
-            raise ValueError("RolloutConfig.defender_rule must be 'intercept' or 'chaser'")
-
-    @classmethod
-    def chaser(cls, **kw) -> "RolloutConfig":
-        """The defender fitted to the real `agent.defenders.chaser` (perfect information),
-        recorded on rcssserver 19 (`offline.fit_defender`): its own rule on arrays
-        (`offline.sim_defender.chaser_go`; on the recorded states it picks the command the real
-        chaser executed in 100% of 12,000 free cycles at information age 0, dash direction
-        within 2.4 deg median), turn 25 deg, tackle at p >= 0.5, no delay. Duel mode only
-        (`offline.sim_duels`), our dribbler's own vision, fitted to the outcomes: its
-        information on a ball it chases fresh, the defender's position seen with 0.3 m of noise.
-        Refitted (2026-12-17, sixth session: the trials now start with no player frozen by the
-        duel before's tackle, which the earlier fits had taken for a defender released late,
-        start_miss 0.14) on 200 real duels of `duel_starts(200, seed=101)` against 3
-        controllers, two real runs each: simulated lib 57.3 / real 52.5 and 59.5, seed 56.7 /
-        56.5 and 58.5, straight 56.0 / 56.0 and 58.0 (1 cycle old and 0.15 m: 56.9 / 53.8 /
-        61.2; fresh and 0.15 m: 65.9 / 64.9 / 60.6)."""
-        base = dict(defender_rule="chaser", reaction_delay=0, view_period=1,
-                    turn_threshold=math.radians(25), tackle_threshold=0.5, intercept_horizon=50,
-                    tackle_needs_owner=False, tackle_clip=True, start_miss=0.0, dribbler_delay=0,
-                    obstacle_noise=0.3)
-        base.update(kw)
-        return cls(**base)
-
-    @classmethod
-    def player(cls, **kw) -> "RolloutConfig":
-        """The defender fitted to our own player as the defender (``defender="player"`` in
-        real trials: `agent.behaviours.Brain`, own vision), recorded on rcssserver 19
-        (`offline.fit_defender`): intercept and go_to at 20 deg (the rule picks its executed
-        command in 92% of free cycles at information age 0, 91% at age 1, 86% at 2), a see
-        every 2 cycles (age 0 or 1), tackles at p >= 0.8 only at the dribbler's ball, straight at
-        its goal. Duel mode only (`offline.sim_duels`), our dribbler's vision fitted to the
-        outcomes: fresh information on a ball it chases, the defender's position with 0.1 m of
-        noise. Refitted (sixth session, rested starts: the earlier start_miss 0.06 was the frozen
-        starts) on the chaser's 200 duels, two real runs each: simulated lib 50.8 / real 46.5
-        and 54.5, seed 50.2 / 50.5 and 51.5, straight 50.4 / 55.0 and 49.0 (no noise 50.1 /
-        53.6 / 50.8, 0.15 m 49.3 / 50.4 / 47.2, 1 cycle old 28-32)."""
-        base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
-                    turn_threshold=math.radians(20), tackle_threshold=0.8, intercept_horizon=30,
-                    tackle_needs_owner=True, tackle_clip=False, start_miss=0.0, dribbler_delay=0,
-                    obstacle_noise=0.1)
-        base.update(kw)
-        return cls(**base)
 
 
 @dataclass
@@ -364,11 +280,14 @@ class RolloutFitness:
 
 
 TRAINING_STARTS_SEED = 1009   # "random" training starts: never the held-out set's seed
+VALIDATION_STARTS_SEED = 1019  # the build's validation duels (`offline.evolve_cell`): never
+                               # the held-out sets' seeds (2024, 1913) nor the training one
 
 
 def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles: int = 80,
                          starts: str = "paper", n_starts: int = 16, noise: bool = False,
-                         defender: str | None = None, **params):
+                         defender: str | None = None, starts_seed: int = TRAINING_STARTS_SEED,
+                         obstacle_spread=None, **params):
     """The factory `offline.fitness.make_fitness` calls for ``rollout`` and ``mixed``.
 
     ``cycles``: rollout length; ``starts``: ``"paper"`` (the paper's 8 starts at x = -12),
@@ -381,20 +300,32 @@ def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles:
     the real duel set's rules, our full player's brain, the defender fitted to real trials,
     ``RolloutConfig.chaser()`` / ``.player()``), ``n_starts`` duel starts drawn as the
     held-out duel set's but from the training seed (``starts`` and ``cycles`` then unused:
-    the duel rules' 100 cycles); None (the default): the rollouts above."""
+    the duel rules' 100 cycles); None (the default): the rollouts above.
+
+    ``starts_seed``: the seed the drawn starts (``"random"``, duels) come from: the training
+    seed by default, `VALIDATION_STARTS_SEED` for the build's validation.
+
+    ``obstacle_spread`` (duels only): (sx, sy) metres, the duels' defenders spread around the
+    cell (`offline.sim_duels.spread_obstacles`, offsets from ``starts_seed``); None or 0: all at
+    the cell. The build gives half its grid's steps (``"cell"`` in its rollout options)."""
     if defender is not None:
         from .real.rules import duel_starts
         from .sim_duels import DuelRolloutFitness
         presets = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}
         if defender not in presets:
             raise ValueError(f"rollout defender must be 'chaser' or 'player', not {defender!r}")
-        return DuelRolloutFitness(nodes, obstacle_xy, duel_starts(n_starts, seed=TRAINING_STARTS_SEED).starts,
+        from .sim_duels import parse_spread, spread_obstacles
+        obstacles = None
+        if obstacle_spread is not None and np.any(np.asarray(obstacle_spread, float) != 0):
+            obstacles = spread_obstacles(obstacle_xy, n_starts, parse_spread(obstacle_spread),
+                                         seed=starts_seed + 1)
+        return DuelRolloutFitness(nodes, obstacle_xy, duel_starts(n_starts, seed=starts_seed).starts,
                                   presets[defender](), DribbleParams(**params),
-                                  seed=(seed if noise else None))
+                                  seed=(seed if noise else None), obstacles=obstacles)
     if starts == "paper":
         st = paper_starts()
     elif starts == "random":
-        st = held_out_starts(n_starts, seed=TRAINING_STARTS_SEED)
+        st = held_out_starts(n_starts, seed=starts_seed)
     elif starts == "held_out":
         st = held_out_starts()
     else:

@@ -273,6 +273,52 @@ def test_initial_population_is_the_seed_and_its_mutants():
     assert not (pop == g0).all(axis=(1, 2)).any()
 
 
+def test_heading_variants_turn_the_seed_and_straighten_it():
+    nodes, g0 = seed_genome()
+    g0[:, 1] = np.linspace(-0.5, 0.5, len(g0))
+    g0[:, 2] = 0.2
+    cfg = GAConfig(population_size=8, seed_rotations=(80.0, -80.0), straight_headings=(45.0,))
+    v = ga.heading_variants(g0, cfg)
+    assert v.shape == (3,) + g0.shape
+    np.testing.assert_allclose(v[0, :, 1], np.minimum(g0[:, 1] + math.radians(80), PI / 2))
+    np.testing.assert_allclose(v[1, :, 1], np.maximum(g0[:, 1] - math.radians(80), -PI / 2))
+    assert (v[0, :, 1] == PI / 2).any() and (v[1, :, 1] == -PI / 2).any()   # clipped to Table I
+    np.testing.assert_array_equal(v[:2, :, [0, 2]], np.broadcast_to(g0[:, [0, 2]], (2,) + g0[:, [0, 2]].shape))
+    np.testing.assert_allclose(v[2, :, 1], math.radians(45))                # straight
+    np.testing.assert_array_equal(v[2, :, 2], 0.0)
+    np.testing.assert_array_equal(v[2, :, 0], g0[:, 0])
+
+
+def test_initial_population_holds_the_seed_its_heading_variants_then_mutants():
+    nodes, g0 = seed_genome()
+    cfg = GAConfig(population_size=10, seed_rotations=(20.0, -20.0), straight_headings=(0.0,))
+    pop = ga.initial_population(g0, np.random.default_rng(0), cfg)
+    assert pop.shape == (10,) + g0.shape
+    np.testing.assert_array_equal(pop[0], g0)
+    np.testing.assert_array_equal(pop[1:4], ga.heading_variants(g0, cfg))
+    d = pop[4:] - g0                                     # mutants of the seed
+    assert (np.abs(d[..., 1:]) <= 0.1 * PI + 1e-15).all() and (d[..., 1:] != 0).all()
+    # no variants: the same population, bytes and all, as the paper's seed + mutants
+    plain = ga.initial_population(g0, np.random.default_rng(0), GAConfig(population_size=10))
+    assert plain[0].tobytes() == g0.tobytes() and not np.array_equal(plain[1], pop[1])
+    off = GAConfig(population_size=10, keep_seed=False, straight_headings=(10.0,))
+    pop = ga.initial_population(g0, np.random.default_rng(0), off)
+    np.testing.assert_allclose(pop[0, :, 1], math.radians(10.0))
+    assert not (pop == g0).all(axis=(1, 2)).any()
+
+
+def test_a_heading_variant_that_scores_best_wins_and_the_seed_fitness_is_reported():
+    nodes, g0 = seed_genome()
+    target = math.radians(40.0)
+    f = lambda g: -np.abs(g[..., 1] - target).mean(axis=-1)      # noqa: E731  best: all at 40 deg
+    cfg = GAConfig(population_size=6, generations=0, straight_headings=(40.0,))
+    res = evolve(g0, f, cfg, rng=0)
+    np.testing.assert_allclose(res.best_genome[:, 1], target)
+    assert res.seed_fitness == pytest.approx(f(g0[None])[0])
+    assert math.isnan(evolve(g0, f, GAConfig(population_size=6, generations=0, keep_seed=False),
+                             rng=0).seed_fitness)
+
+
 def test_values_stay_in_table_1_ranges():
     nodes, g0 = seed_genome()
     g0[:, 0] = 1.0
@@ -327,6 +373,14 @@ def test_zero_generations_returns_the_initial_population():
     ({"crossover_weight_range": (1.2, 0.8)}, "0 < low <= high"),
     ({"crossover_weight_range": "wide"}, "two numbers"),
     ({"keep_seed": "yes"}, "keep_seed must be true or false"),
+    ({"seed_rotations": 30}, "seed_rotations must be a list of angles in degrees"),
+    ({"seed_rotations": "30"}, "seed_rotations must be a list of angles in degrees"),
+    ({"seed_rotations": [200.0]}, r"seed_rotations must lie within \[-180, 180\] deg"),
+    ({"straight_headings": [95.0]}, r"straight_headings must lie within \[-90, 90\] deg"),
+    ({"straight_headings": [float("nan")]}, "straight_headings entry must be a finite number"),
+    ({"straight_headings": [True]}, "straight_headings entry must be a finite number"),
+    ({"population_size": 4, "seed_rotations": [10, 20], "straight_headings": [0, 5]},
+     "give 4 heading variants, more than population_size 4 less the seed holds"),
 ])
 def test_config_errors(kwargs, message):
     with pytest.raises(GAError, match=message):
@@ -339,6 +393,9 @@ def test_table_1_defaults():
     assert c.crossover_probability == 0.8 and c.mutation_coefficient == 4.0
     assert c.parent_selection_probability == 0.6
     assert c.crossover_weight_range == (0.8, 1.2)
+    assert c.seed_rotations == () and c.straight_headings == ()     # the paper: seed + mutants
+    d = GAConfig(seed_rotations=[15, -15.5]).to_dict()
+    assert d["seed_rotations"] == [15.0, -15.5] and d["straight_headings"] == []
 
 
 def test_bad_seed_and_bad_fitness_are_clear_errors():

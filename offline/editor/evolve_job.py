@@ -32,13 +32,12 @@ def settings_for(job: dict):
     """The build's settings for the job, as ``build_plans`` makes them from its flags."""
     from offline import build_plans
     from offline.config import build_config
-    values = {"grid": "1x1", "generations": job.get("generations", build_plans.BUILD_GENERATIONS),
-              "rollout": dict(build_plans.BUILD_ROLLOUT)}
-    for key, name in (("population", "population_size"), ("selection", "selection"),
-                      ("fitness", "fitness"), ("seed", "seed")):
+    values = {"grid": "1x1"}
+    for key, name in (("generations", "generations"), ("population", "population_size"),
+                      ("selection", "selection"), ("fitness", "fitness"), ("seed", "seed")):
         if job.get(key) is not None:
             values[name] = job[key]
-    return build_config(values)
+    return build_config(build_plans.with_build_defaults(values))
 
 
 def run(job: dict) -> dict:
@@ -51,7 +50,8 @@ def run(job: dict) -> dict:
     ob = (float(job["obstacle"][0]), float(job["obstacle"][1]))
     task = build_plans.CellTask(int(job.get("cell", 0)), ob, np.asarray(seed.positions, float),
                                 seed.values(), settings.ga, settings.fitness_kind,
-                                settings.fitness, settings.seed)
+                                settings.cell_fitness(), settings.seed, settings.validation_top,
+                                settings.validation_duels)
 
     def progress(cell: int, gen: int, best: float) -> None:
         _emit({"generation": gen, "total": G, "best": best})
@@ -65,7 +65,7 @@ def run(job: dict) -> dict:
     values = [[round(float(a), 6), round(math.degrees(b), 4), round(math.degrees(c), 4)]
               for a, b, c in g]
     return {"done": True, "values": values, "best_fitness": float(r.best_fitness),
-            "seed_fitness": float(r.initial_stats[0]), "history": r.history.tolist(),
+            "seed_fitness": float(r.seed_fitness), "history": r.history.tolist(),
             "seconds": r.seconds, "generation": G, "total": G}
 
 

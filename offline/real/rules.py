@@ -119,8 +119,13 @@ class Duels(NamedTuple):
         return len(self.obstacles)
 
 
-def duel_starts(n: int = 300, seed: int = 1913, x_range=(-40.0, 40.0),
-                y_range=(-28.0, 28.0)) -> Duels:
+#: where the duel sets put the defender (field frame, metres)
+DUEL_X_RANGE = (-40.0, 40.0)
+DUEL_Y_RANGE = (-28.0, 28.0)
+
+
+def duel_starts(n: int = 300, seed: int = 1913, x_range=DUEL_X_RANGE,
+                y_range=DUEL_Y_RANGE) -> Duels:
     """The held-out duel set (a fixed seed, the same set every time, never used by the GA):
     the defender anywhere on the field (x, y uniform in the ranges), the dribbler 6-10 m in front
     of it on the plan axis (the defender's position towards the opponent goal) and up to 1 m to
