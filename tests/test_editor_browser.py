@@ -308,7 +308,7 @@ def test_library_cells_are_read_in_the_background_and_a_broken_one_says_so(brows
         srv.shutdown()
         srv.server_close()
     lines = text.split("\n")
-    k = lines.index("- obstacle: [-30.0, 0.0]") + 8                 # a node line of cell 7
+    k = lines.index("  nodes:", lines.index("- obstacle: [-30.0, 0.0]")) + 1   # cell 7's first node
     lines[k] = lines[k].replace("accel: ", "accel: 1", 1)            # 1.9..., outside [0, 1]
     srv = _serve_library(tmp_path, "\n".join(lines))
     try:

@@ -162,8 +162,9 @@ def test_saving_a_lazily_read_library_writes_save_librarys_bytes(server, folder,
 def test_cells_come_from_the_text_that_was_opened(server, folder):
     doc, token = lazy_open(server)
     lines = (folder / "library.yaml").read_text().split("\n")
-    k = lines.index("- obstacle: [-30.0, 28.0]") + 8                # a node line of cell 9
+    k = _first_node_line(lines, "- obstacle: [-30.0, 28.0]")       # a node line of cell 9
     lines[k] = re.sub(r"accel: [^,]+", "accel: 0.123", lines[k])
+    assert "accel: 0.123" in lines[k]
     (folder / "library.yaml").write_text("\n".join(lines))
     want = full(SHIPPED)
     fetch(server, doc, token, [9])
@@ -259,9 +260,15 @@ def test_the_shipped_library_goes_the_lazy_way():
 
 # ---------------------------------------------------------------- a cell that does not read
 
+def _first_node_line(lines: list[str], obstacle_line: str) -> int:
+    """The index of the first node line of the cell whose obstacle line is given."""
+    start = lines.index(obstacle_line)
+    return lines.index("  nodes:", start) + 1
+
+
 def _node_line_of_cell_7(text: str, edit) -> str:
     lines = text.split("\n")
-    k = lines.index("- obstacle: [-30.0, 0.0]") + 8          # a node line of cell 7
+    k = _first_node_line(lines, "- obstacle: [-30.0, 0.0]")  # a node line of cell 7
     assert lines[k].startswith("  - {x: ")
     lines[k] = edit(lines[k])
     return "\n".join(lines)
