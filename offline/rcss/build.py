@@ -16,42 +16,35 @@ shim ``lib/libbind_loopback.so`` compiled from ``offline/rcss/bind_loopback.c``)
 ``librcsc-<sha>/`` (an install prefix); ``helios-base-<sha>-<librcsc sha>/bin/`` (HELIOS base's
 whole ``build/bin``: ``sample_player``, ``player.conf``, ``formations-dt/``, ``start.sh``, ...).
 Nothing of theirs is ever written into this repository.
+
+The work is split by job: `offline.rcss.sources` (the archives, their hashes, the cache's paths,
+the manifests), `offline.rcss.steps` (subprocesses and their logs, unpacking, cmake, the shim);
+this module has the cmake flags, the build dependencies, the builds and the lookups.
 """
 from __future__ import annotations
 
-import hashlib
-import json
 import os
 import shutil
 import subprocess
 import sys
-import tarfile
 import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
-VENDOR_DIR = REPO_ROOT.parent / "shared" / "vendor"
-DEFAULT_ARCHIVES = {
-    "rcssserver": "rcssserver-19.0.0.tar.gz",
-    "librcsc": "librcsc-078d59f.tar.gz",
-    "helios-base": "helios-base-66fd63d.tar.gz",
-}
-CACHE_ENV = "RCSS_DRIBBLE_CACHE"
-SHIM_SOURCE = Path(__file__).resolve().with_name("bind_loopback.c")
+# The sources (`offline.rcss.sources`) and the steps (`offline.rcss.steps`) live in their own
+# modules; imported here, they keep the old import paths.
+from .sources import (CACHE_ENV, DEFAULT_ARCHIVES, HASH_CHARS, MANIFEST,  # noqa: F401
+                      MANIFEST_FORMAT, REPO_ROOT, VENDOR_DIR, BuildError, Source, _write_manifest,
+                      cache_root, default_archive, read_manifest, resolve_source, source_hash)
+from .steps import (SHIM_SOURCE, Steps, _cmake_build, _file_sha, _jobs,  # noqa: F401
+                    _kill_group, _one_line, _unpack, compile_shim)
+
 SHIM_NAME = "libbind_loopback.so"
-MANIFEST = "MANIFEST.json"
-MANIFEST_FORMAT = 1
-HASH_CHARS = 12
 
 DEBIAN_BUILD_DEPS = ("g++", "make", "cmake", "flex", "bison", "libboost-dev",
                      "libboost-system-dev", "libboost-filesystem-dev", "zlib1g-dev")
 BUILD_TOOLS = ("g++", "gcc", "make", "cmake", "flex", "bison")
-
-
-class BuildError(RuntimeError):
-    """A build step failed; the message names the step and its log (one line)."""
 
 
 # ------------------------------------------------------------------ cmake flags (also docker/)
@@ -73,239 +66,6 @@ def helios_cmake_args(librcsc_prefix: str) -> list[str]:
     """HELIOS base's flags: where librcsc is installed (its start.sh puts <prefix>/lib on
     LD_LIBRARY_PATH, and the binaries carry it as their build RPATH)."""
     return ["-DCMAKE_BUILD_TYPE=Release", f"-DLIBRCSC_INSTALL_DIR={librcsc_prefix}"]
-
-
-# ------------------------------------------------------------------ archives and cache paths
-
-def cache_root(cache: str | os.PathLike | None = None) -> Path:
-    """``cache``, else ``$RCSS_DRIBBLE_CACHE``, else ``~/.cache/rcss-dribble``."""
-    if cache:
-        return Path(cache).expanduser().resolve()
-    env = os.environ.get(CACHE_ENV)
-    if env:
-        return Path(env).expanduser().resolve()
-    return Path.home() / ".cache" / "rcss-dribble"
-
-
-def default_archive(name: str) -> Path | None:
-    """``../shared/vendor/<archive>`` relative to the repository root, when it exists."""
-    p = VENDOR_DIR / DEFAULT_ARCHIVES[name]
-    return p if p.exists() else None
-
-
-def source_hash(path: Path) -> str:
-    """sha256 of an archive file, or of a source folder's files (relative paths and contents,
-    sorted; ``.git`` and ``build`` folders left out)."""
-    h = hashlib.sha256()
-    path = Path(path)
-    if path.is_file():
-        with open(path, "rb") as f:
-            for chunk in iter(lambda: f.read(1 << 20), b""):
-                h.update(chunk)
-        return h.hexdigest()
-    if not path.is_dir():
-        raise BuildError(f"source {path}: no such file or folder")
-    for root, dirs, files in os.walk(path):
-        dirs[:] = sorted(d for d in dirs if d not in (".git", "build"))
-        for name in sorted(files):
-            fp = Path(root) / name
-            h.update(str(fp.relative_to(path)).encode() + b"\0")
-            if fp.is_symlink():
-                h.update(os.readlink(fp).encode())
-            else:
-                h.update(fp.read_bytes())
-            h.update(b"\0")
-    return h.hexdigest()
-
-
-@dataclass(frozen=True)
-class Source:
-    """One source archive or folder and its cache entry name."""
-
-    name: str           # rcssserver, librcsc, helios-base
-    path: Path
-    sha256: str
-
-    @property
-    def key(self) -> str:
-        return f"{self.name}-{self.sha256[:HASH_CHARS]}"
-
-
-def resolve_source(name: str, given: str | os.PathLike | None) -> Source:
-    """The archive the user gave, else the vendored default; BuildError when there is none."""
-    if given is not None:
-        path = Path(given).expanduser().resolve()
-        if path.is_dir() and not (path / "CMakeLists.txt").exists():
-            # a folder of archives (e.g. ../shared/vendor): pick ours by its default name
-            cand = path / DEFAULT_ARCHIVES[name]
-            if cand.exists():
-                path = cand
-    else:
-        path = default_archive(name)
-        if path is None:
-            raise BuildError(f"no {name} source: {VENDOR_DIR / DEFAULT_ARCHIVES[name]} does not "
-                             f"exist; pass --{'archive' if name == 'rcssserver' else name.split('-')[0] + '-archive'} PATH")
-    if not path.exists():
-        raise BuildError(f"{name} source {path}: no such file or folder")
-    return Source(name, path, source_hash(path))
-
-
-def read_manifest(entry: Path) -> dict | None:
-    """The entry's manifest when the entry is complete (manifest present, parsed, marked
-    complete, every listed file present), else None."""
-    try:
-        data = json.loads((entry / MANIFEST).read_text())
-    except (OSError, ValueError):
-        return None
-    if not isinstance(data, dict) or data.get("format") != MANIFEST_FORMAT or not data.get("complete"):
-        return None
-    for rel in data.get("files", []):
-        if not (entry / rel).exists():
-            return None
-    return data
-
-
-def _write_manifest(entry: Path, data: dict) -> None:
-    data = {"format": MANIFEST_FORMAT, "complete": True, **data}
-    tmp = entry / (MANIFEST + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
-    os.replace(tmp, entry / MANIFEST)
-
-
-# ------------------------------------------------------------------ running steps
-
-class Steps:
-    """Runs the build steps of one entry, each with its own log file."""
-
-    def __init__(self, log_dir: Path, quiet: bool = False) -> None:
-        self.log_dir = log_dir
-        self.quiet = quiet
-        log_dir.mkdir(parents=True, exist_ok=True)
-
-    def run(self, step: str, cmd: list[str], cwd: Path | None = None,
-            env: dict | None = None) -> None:
-        log = self.log_dir / f"{step}.log"
-        t0 = time.monotonic()
-        if not self.quiet:
-            print(f"  {step}: {' '.join(cmd)}", flush=True)
-        with open(log, "w") as f:
-            f.write(f"$ {' '.join(cmd)}\n# cwd {cwd}\n")
-            f.flush()
-            try:
-                # its own process group, so that an interrupt stops make and the compilers too
-                proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
-                                        stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
-            except OSError as exc:
-                raise BuildError(f"step {step!r} failed: {_one_line(exc)} (log: {log})") from None
-            try:
-                code = proc.wait()
-            except BaseException:
-                _kill_group(proc)
-                raise
-        if code != 0:
-            raise BuildError(f"step {step!r} failed with exit code {code} (log: {log})")
-        if not self.quiet:
-            print(f"  {step}: ok ({time.monotonic() - t0:.0f} s)", flush=True)
-
-    def call(self, step: str, fn) -> None:
-        """A Python step (unpacking, copying); its exception becomes a BuildError."""
-        log = self.log_dir / f"{step}.log"
-        try:
-            with open(log, "w") as f:
-                fn(f)
-        except BuildError:
-            raise
-        except Exception as exc:
-            with open(log, "a") as f:
-                f.write(f"error: {exc!r}\n")
-            raise BuildError(f"step {step!r} failed: {_one_line(exc)} (log: {log})") from None
-
-
-def _kill_group(proc: subprocess.Popen) -> None:
-    """SIGTERM, then SIGKILL, to the step's process group (started with its own session)."""
-    import signal
-    for sig in (signal.SIGTERM, signal.SIGKILL):
-        try:
-            os.killpg(proc.pid, sig)
-        except ProcessLookupError:
-            break
-        try:
-            proc.wait(timeout=5)
-            break
-        except subprocess.TimeoutExpired:
-            continue
-    time.sleep(0.2)
-    try:
-        os.killpg(proc.pid, signal.SIGKILL)   # anything the leader left behind
-    except ProcessLookupError:
-        pass
-
-
-def _one_line(exc: BaseException, limit: int = 200) -> str:
-    text = " ".join(str(exc).split())
-    return text if len(text) <= limit else text[:limit] + "..."
-
-
-def _unpack(src: Path, dest: Path, log) -> Path:
-    """Unpack an archive (or copy a folder) into ``dest``; return the folder with CMakeLists.txt."""
-    if src.is_dir():
-        shutil.copytree(src, dest / "src", symlinks=True,
-                        ignore=shutil.ignore_patterns(".git", "build"))
-        top = dest / "src"
-    else:
-        with tarfile.open(src) as tf:
-            members = tf.getmembers()
-            for m in members:
-                p = Path(m.name)
-                if p.is_absolute() or ".." in p.parts:
-                    raise BuildError(f"archive {src}: unsafe member path {m.name!r}")
-            try:
-                tf.extractall(dest / "src", filter="data")
-            except TypeError:  # Python < 3.12 without extraction filters
-                tf.extractall(dest / "src")
-        tops = [p for p in (dest / "src").iterdir()]
-        top = tops[0] if len(tops) == 1 and tops[0].is_dir() else dest / "src"
-    if not (top / "CMakeLists.txt").exists():
-        raise BuildError(f"source {src}: no CMakeLists.txt at its top")
-    log.write(f"unpacked {src} into {top}\n")
-    return top
-
-
-def _jobs(jobs: int | None) -> str:
-    return str(jobs or os.cpu_count() or 1)
-
-
-def _cmake_build(steps: Steps, src: Path, build: Path, args: list[str], jobs: int | None,
-                 destdir: Path | None) -> None:
-    steps.run("configure", ["cmake", "-S", str(src), "-B", str(build), *args])
-    steps.run("compile", ["cmake", "--build", str(build), "--parallel", _jobs(jobs)])
-    if destdir is not None:
-        env = dict(os.environ, DESTDIR=str(destdir))
-        steps.run("install", ["cmake", "--install", str(build)], env=env)
-
-
-def compile_shim(out: Path, source: Path = SHIM_SOURCE, log_path: Path | None = None) -> Path:
-    """gcc the loopback shim into ``out`` (a .so path), atomically; BuildError on failure."""
-    gcc = shutil.which("gcc") or shutil.which("cc")
-    if gcc is None:
-        raise BuildError("no C compiler (gcc) on PATH for the loopback shim")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + f".{os.getpid()}.tmp")
-    res = subprocess.run([gcc, "-O2", "-shared", "-fPIC", "-o", str(tmp), str(source), "-ldl"],
-                         capture_output=True, text=True)
-    if log_path is not None:
-        log_path.parent.mkdir(parents=True, exist_ok=True)
-        log_path.write_text(res.stdout + res.stderr)
-    if res.returncode != 0 or not tmp.is_file():
-        tmp.unlink(missing_ok=True)
-        where = f" (log: {log_path})" if log_path else f": {res.stderr.strip()}"
-        raise BuildError(f"step 'shim' failed: gcc could not build {source}{where}")
-    os.replace(tmp, out)
-    return out
-
-
-def _file_sha(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 # ------------------------------------------------------------------ dependencies
