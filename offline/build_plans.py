@@ -189,7 +189,7 @@ def cell_metadata(r: CellResult) -> dict:
     if np.isfinite(r.seed_fitness):
         meta["seed_fitness"] = float(r.seed_fitness)
     if r.validation is not None:
-        meta["kept"] = "seed" if r.chosen == 0 else f"GA rank {r.chosen}"
+        meta["kept"] = r.kept
         meta["validation_score"] = float(r.validation[r.chosen])
         meta["seed_validation_score"] = float(r.validation[0])
     return meta

@@ -74,7 +74,7 @@ class Progress:
         seed = f" (seed {r.seed_fitness:.6g})" if math.isfinite(r.seed_fitness) else ""
         kept = ""
         if r.validation is not None:
-            kept = (f", kept {'the seed' if r.chosen == 0 else f'GA rank {r.chosen}'} "
+            kept = (f", kept {r.kept} "
                     f"(validation {r.validation[r.chosen]:.4g}, seed {r.validation[0]:.4g})")
         msg = (f"cell {r.index} done ({self.done}/{self.total}): obstacle ({obstacle[0]:g}, "
                f"{obstacle[1]:g}), best fitness {r.best_fitness:.6g}{seed}{kept}, "

@@ -23,7 +23,6 @@ import numpy as np
 
 from .fitness import Fitness, FitnessConfig, make_fitness
 from .ga import GAConfig, GAResult, evolve
-from .simulate import VALIDATION_STARTS_SEED
 
 
 @dataclass(frozen=True)
@@ -59,6 +58,13 @@ class CellResult:
     validation: np.ndarray | None = None
     chosen: int = -1
 
+    @property
+    def kept(self) -> str | None:
+        """Which plan the validation kept: "seed" or "GA rank r" (None without validation)."""
+        if self.validation is None:
+            return None
+        return "seed" if self.chosen == 0 else f"GA rank {self.chosen}"
+
 
 _PROGRESS_QUEUE: Any = None              # set in pool workers by _init_worker
 
@@ -84,6 +90,7 @@ def validation_fitness(task: CellTask) -> Fitness:
     """The rollout fitness of the cell's validation duels: the build's rollout options with
     ``validation_duels`` starts drawn from `VALIDATION_STARTS_SEED` and the cell's validation
     noise seed."""
+    from .simulate import VALIDATION_STARTS_SEED      # the simulator only where it is needed
     options = {**dict(task.fitness.rollout), "n_starts": task.validation_duels,
                "starts_seed": VALIDATION_STARTS_SEED}
     return make_fitness("rollout", task.nodes, np.asarray(task.obstacle, float),
