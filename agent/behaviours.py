@@ -9,7 +9,10 @@ coordinates are the server's own-side ones, which are the same thing.
 - play_on, ball kickable: the goalie catches a ball in its penalty area; in shooting range
   (``shoot_distance`` from the goal) shoot at the far post side; with an opponent within the
   plan's reach dribble past it with the plan skill; otherwise dribble on with the same skill
-  (its plan is read far from any obstacle: straight and fast);
+  (its plan is read far from any obstacle: straight and fast); the plan is retrieved where the
+  opponent was met (`agent.skills.dribble.Encounter`: the paper's "by encountering any
+  obstacle, desired trajectory plan will be retrieved") and kept for the duel
+  (``plan_at_encounter``; False: re-blended at the opponent's position every cycle);
 - play_on, ball not kickable: tackle when an opponent has the ball and the tackle would succeed
   with probability >= 0.8; otherwise the teammate who reaches the ball first (by the physics model's
   reach bound) intercepts it, the others hold their formation position (shifted with the ball);
@@ -31,7 +34,7 @@ import numpy as np
 from agent import physics
 from agent.commands import Catch, ChangeView, Command, Dash, Kick, Move, Tackle, Turn, TurnNeck
 from agent.physics import KIND_DASH, KIND_TURN, BallState, PlayerState
-from agent.skills.dribble import DribbleSkill, DribbleState
+from agent.skills.dribble import DribbleSkill, DribbleState, Encounter
 from agent.skills.intercept import go_to, intercept
 from agent.world import WorldModel
 from agent.world.see import HALF_VIEW
@@ -61,6 +64,7 @@ class BrainParams:
     tackle_probability: float = 0.8  # tackle an opponent's ball when at least this likely
     dribble_view: str = "narrow"     # view width while dribbling (narrow: a see every cycle)
     duel_reach: float = 6.0          # an opponent this near the ball we chase: a duel (see below)
+    plan_at_encounter: bool = True   # the plan retrieved where the obstacle was met (see below)
 
 
 def ball_owner_is_us(world: WorldModel) -> bool | None:
@@ -85,6 +89,7 @@ class Brain:
         self._dribbled: DribbleState | None = None
         self.last_action = ""
         self._chasing_in_duel = False   # intercepting with an opponent within duel_reach
+        self.encounter = Encounter()    # where this duel's plan is retrieved
 
     # ------------------------------------------------------------------ entry
 
@@ -266,16 +271,20 @@ class Brain:
         me, ball = world.me, world.ball
         ob = world.obstacle(min_conf=0.1)
         frozen = 0
+        plan_ob = None
         if ob is not None and np.hypot(*(ob.pos - ball.pos)) <= self.params.dribble_reach:
             ob_pos, ob_vel, ob_body = ob.pos, ob.vel, ob.body
             frozen = ob.frozen(world.time, world.server_params.tackle_cycles)
+            if self.params.plan_at_encounter:
+                plan_ob = self.encounter.plan_obstacle(world.time, ob.pos, me.pos, ob.unum)
         else:   # free space: a virtual obstacle far ahead, the plan reads straight and fast
+            self.encounter.reset()
             ahead = GOAL - ball.pos
             ahead = ahead / max(np.hypot(*ahead), 1e-6)
             ob_pos, ob_vel = ball.pos + ahead * self.params.free_space_ahead, np.zeros(2)
             ob_body = None
         return DribbleState(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel, ob_pos,
-                            ob_vel, world.player_type, me.neck, ob_body, frozen)
+                            ob_vel, world.player_type, me.neck, ob_body, frozen, plan_ob)
 
     # ------------------------------------------------------------------ neck
 

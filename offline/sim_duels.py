@@ -107,7 +107,7 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
                    chase_ball: BallState | None = None, de_area: float | None = None,
                    obstacle_noise: float = 0.0, rng: np.random.Generator | None = None,
                    tables: np.ndarray | None = None, table_index: np.ndarray | None = None,
-                   de_frozen: np.ndarray | None = None):
+                   de_frozen: np.ndarray | None = None, plan_obstacle: np.ndarray | None = None):
     """The dribbler's body command (kind, arg1, arg2), (B,) each, as our full player
     (`agent.behaviours.Brain._attack`, play_on) gives it on the exact state: with the ball
     kickable, a full-power shot at (52.5, 5) within ``shoot_distance`` of the goal centre, else
@@ -118,7 +118,10 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
     goal when the defender has the ball (within ``de_area`` + 0.2 m) and the tackle's success
     probability is at least ``brain.tackle_probability``. ``de_frozen`` (B,): the cycles the
     defender cannot act yet after its tackle, as our player tells from its tackle marker
-    (`agent.world.ObjectState.frozen`). Returns kind, arg1, arg2, the tackle mask and its
+    (`agent.world.ObjectState.frozen`). ``plan_obstacle`` (B, 2): where each duel's plan is
+    retrieved (the defender's start, as `agent.skills.dribble.Encounter` keeps it for our
+    player, whose duel begins there) when ``brain.plan_at_encounter``; the virtual obstacle's
+    plan is read where it is. Returns kind, arg1, arg2, the tackle mask and its
     direction (B,) each (a tackle's kind is KIND_NONE)."""
     pt = skill.player_type
     B = len(me.body)
@@ -143,9 +146,12 @@ def brain_commands(skill: DribbleSkill, me: PlayerState, ball: BallState, de: Pl
             ahead = to_goal[i][far] / np.maximum(np.hypot(*to_goal[i][far].T), 1e-6)[:, None]
             ob[far] = ball.pos[i][far] + ahead * brain.free_space_ahead
             ov[far], obody[far] = 0.0, np.nan
+        plan_ob = None
+        if plan_obstacle is not None and brain.plan_at_encounter:
+            plan_ob = np.where(far[:, None], ob, plan_obstacle[i])
         dec = skill.decide_batch(DribbleBatch(me.pos[i], me.vel[i], me.body[i], me.stamina[i],
                                               ball.pos[i], ball.vel[i], ob, ov, obody,
-                                              frozen),
+                                              frozen, plan_ob),
                                  tables, None if tables is None else table_index[i],
                                  effort=me.effort[i])
         kind[i], a1[i], a2[i] = dec.kind, dec.arg1, dec.arg2
@@ -225,7 +231,7 @@ def simulate_duels(skill: DribbleSkill, duels: Duels, config: RolloutConfig | No
         mk, m1, m2, m_tackle, m_tdir = brain_commands(skill, me, ball, de, sp, brain, chase, area,
                                                       cfg.obstacle_noise, rng, tables,
                                                       table_index[active],
-                                                      np.maximum(frozen - 1, 0))
+                                                      np.maximum(frozen - 1, 0), ob[active])
         m_frozen = np.maximum(m_frozen - 1, 0)
         if cfg.dribbler_miss > 0.0 and rng is not None:   # a cycle lost while chasing
             free = np.hypot(*(ball.pos - me.pos).T) > pt.player_size + pt.kickable_margin + sp.ball_size

@@ -212,8 +212,9 @@ class Simulator:
                 if phase is not None:
                     phase = phase[keep]
             # --- dribbler: the online skill
+            # the plan retrieved at the encounter: the obstacle's start (`Encounter`)
             batch = DribbleBatch(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel,
-                                 de.pos, de.vel)
+                                 de.pos, de.vel, plan_obstacle=np.broadcast_to(ob, de.pos.shape))
             dec = self.skill.decide_batch(batch, tables, table_index[active] if tables is not None
                                           else None, effort=me.effort)
             me, m_acc, b_acc = physics.command_effects(me, ball, dec.kind, dec.arg1, dec.arg2, sp, pt,

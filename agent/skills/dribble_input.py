@@ -8,7 +8,8 @@ as an ``IndexError``. What is refused (the bounds are generous: no state of a re
 reaches them; they catch garbage and unit mistakes, e.g. m/s for m/cycle at full speed, or the
 stamina capacity passed as stamina):
 
-* a position (``self_pos``, ``ball_pos``, ``obstacle_pos``) or velocity (``*_vel``) that is not
+* a position (``self_pos``, ``ball_pos``, ``obstacle_pos``, ``plan_obstacle`` where given) or
+  velocity (``*_vel``) that is not
   exactly 2 finite numbers; in a batch, arrays not of shape (B, 2), or (B,) for ``body_dir`` and
   ``stamina``, with one B (that of ``self_pos``);
 * anything that is not numbers (None, strings, complex numbers, nested sequences) where numbers
@@ -242,6 +243,11 @@ def check_state(state: "DribbleState", server: ServerParams = DEFAULT_SERVER_PAR
         if a is None or math.isinf(a):
             raise ValueError("DribbleState.obstacle_body must be None or NaN (unseen) or a "
                              f"finite number (radians), got {_show(ob_body)}")
+    plan_ob = getattr(state, "plan_obstacle", None)      # optional; None: obstacle_pos
+    if plan_ob is not None:
+        xy = _xy(plan_ob)
+        if xy is None or not (abs(xy[0]) <= xm and abs(xy[1]) <= ym):
+            raise _pos_error("DribbleState.plan_obstacle", plan_ob, xy, lim)
     frozen = _real(getattr(state, "obstacle_frozen", 0))
     if frozen is None or not (0.0 <= frozen <= server.tackle_cycles):
         raise ValueError("DribbleState.obstacle_frozen must be a number of cycles in "
@@ -292,6 +298,9 @@ def check_batch(batch: "DribbleBatch", server: ServerParams = DEFAULT_SERVER_PAR
         ob_body = _array(batch, "obstacle_body", n)
     if n == 0:
         return
+    plan_ob = getattr(batch, "plan_obstacle", None)      # optional; None: obstacle_pos
+    if plan_ob is not None:
+        arrays.append(_array(batch, "plan_obstacle", n))
     frozen = getattr(batch, "obstacle_frozen", None)     # optional; None: 0
     if frozen is not None:
         frozen = _array(batch, "obstacle_frozen", n)
@@ -308,9 +317,9 @@ def check_batch(batch: "DribbleBatch", server: ServerParams = DEFAULT_SERVER_PAR
     # Each field: the flat max and min (one fast pass each; NaN propagates, so the comparisons
     # are False) against the smaller bound of its two components, or |component| <= bound / sqrt
     # 2 for a speed; only a field that fails this goes on to the exact test and the index.
-    for name, a in zip(_BATCH_FIELDS, arrays):
+    for name, a in zip(_BATCH_FIELDS + ("plan_obstacle",), arrays):
         hi, lo = a.max(), a.min()
-        if name.endswith("_pos"):
+        if name.endswith("_pos") or name == "plan_obstacle":
             if hi <= lim.y_max and lo >= -lim.y_max:    # y_max < x_max
                 continue
             ok = (np.abs(a) <= (lim.x_max, lim.y_max)).all(axis=1)

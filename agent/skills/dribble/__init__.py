@@ -2,7 +2,8 @@
 
 Importable by a team code base; it opens no socket. Each cycle (Section IV of the paper):
 
-1. blend the library for the obstacle position and read the plan at the dribbler's plan-frame
+1. blend the library for the obstacle position (``plan_obstacle``: where the obstacle was met,
+   `Encounter`) and read the plan, placed at the obstacle, at the dribbler's plan-frame
    position (Delaunay twice, eq. 1): ``accel`` (fraction of the maximum dash acceleration),
    ``body_dir`` (plan frame) and ``ball_dir`` (relative to the body);
 2. build a small set of candidate body commands: dashes (powers x directions), turns (to the
@@ -29,6 +30,7 @@ metres, metres per cycle, radians.
 The modules, by job (each imports only those above it):
 
 - `state`: the input, `DribbleState` and `DribbleBatch`; `params`: `DribbleParams`;
+  `encounter`: `Encounter`, where the plan is retrieved (per player, kept by the team code);
   `decision`: the output, `Decision` and the wire command;
 - `constants`: what is precomputed per player type (`_TypeConstants`);
 - the shared logic, floats or arrays: `situation` (what a decision knows of a state),
@@ -40,6 +42,7 @@ The modules, by job (each imports only those above it):
 The input checks are `agent.skills.dribble_input`'s.
 """
 from agent.skills.dribble.decision import Decision
+from agent.skills.dribble.encounter import Encounter
 from agent.skills.dribble.params import DribbleParams
 from agent.skills.dribble.skill import DribbleSkill
 from agent.skills.dribble.state import DribbleBatch, DribbleState
@@ -53,4 +56,5 @@ from agent.skills.dribble.cost import _control_floor, _kick_bound, _plan_cost  #
 from agent.skills.dribble.predict import (_inc_ball, _inc_player, _kick_effect,  # noqa: F401
                                           _move, _turn_effect)
 
-__all__ = ["DribbleSkill", "DribbleParams", "DribbleState", "DribbleBatch", "Decision"]
+__all__ = ["DribbleSkill", "DribbleParams", "DribbleState", "DribbleBatch", "Decision",
+           "Encounter"]

@@ -147,7 +147,8 @@ class _OneStatePath:
         frame = math.atan2(GOAL_CENTRE[1] - oy, GOAL_CENTRE[0] - ox)      # frame_angle
         c, sn = math.cos(frame), math.sin(frame)
         dx, dy = x - ox, y - oy
-        pv = self.library.query_one(ox, oy, c * dx + sn * dy, -sn * dx + c * dy, prm.method)
+        px, py = (ox, oy) if state.plan_obstacle is None else _pair(state.plan_obstacle)
+        pv = self.library.query_one(px, py, c * dx + sn * dy, -sn * dx + c * dy, prm.method)
         if pv is None:
             return None
         effort = float(pt.effort_max)

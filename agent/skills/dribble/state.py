@@ -19,7 +19,12 @@ _Vec = Sequence[float] | np.ndarray
 class DribbleState:
     """What the skill needs to know, in the field frame (attacking +x), metres, m/cycle, radians.
 
-    ``neck_angle`` (head relative to body) is used by `DribbleSkill.turn_neck` only."""
+    ``neck_angle`` (head relative to body) is used by `DribbleSkill.turn_neck` only.
+    ``plan_obstacle``: the obstacle field position at which the library's plan is retrieved
+    (blended, eq. (1)); the plan is still placed at ``obstacle_pos`` (its frame). The paper
+    retrieves the plan "by encountering any obstacle": pass the obstacle's position at the
+    encounter (`agent.skills.dribble.Encounter` tracks it); None: ``obstacle_pos`` (the plan
+    re-blended every cycle)."""
 
     self_pos: _Vec
     self_vel: _Vec
@@ -33,6 +38,7 @@ class DribbleState:
     neck_angle: float = 0.0
     obstacle_body: float | None = None    # the obstacle's body direction; None: unseen
     obstacle_frozen: int = 0              # cycles the obstacle cannot act yet (its tackle)
+    plan_obstacle: _Vec | None = None     # where the plan is retrieved; None: obstacle_pos
 
 
 @dataclass(frozen=True)
@@ -49,6 +55,8 @@ class DribbleBatch:
     obstacle_vel: np.ndarray
     obstacle_body: np.ndarray | None = None   # (B,); None or NaN: unseen
     obstacle_frozen: np.ndarray | None = None  # (B,) cycles it cannot act yet; None: 0
+    plan_obstacle: np.ndarray | None = None    # (B, 2) where each plan is retrieved; None:
+                                               # obstacle_pos (see `DribbleState`)
 
     @classmethod
     def of(cls, states: Sequence[DribbleState]) -> "DribbleBatch":
@@ -60,9 +68,13 @@ class DribbleBatch:
             return np.array([getattr(s, name) for s in states], dtype=float).reshape(len(states))
         body = np.array([math.nan if s.obstacle_body is None else float(s.obstacle_body)
                          for s in states], dtype=float).reshape(len(states))
+        plan_ob = None
+        if any(s.plan_obstacle is not None for s in states):
+            plan_ob = np.array([s.obstacle_pos if s.plan_obstacle is None else s.plan_obstacle
+                                for s in states], dtype=float).reshape(len(states), 2)
         return cls(vec("self_pos"), vec("self_vel"), scal("body_dir"), scal("stamina"),
                    vec("ball_pos"), vec("ball_vel"), vec("obstacle_pos"), vec("obstacle_vel"),
-                   body, scal("obstacle_frozen"))
+                   body, scal("obstacle_frozen"), plan_ob)
 
     def __len__(self) -> int:
         return len(self.body_dir)
@@ -103,4 +115,9 @@ def _batch_of_one(state: DribbleState) -> DribbleBatch:
     return DribbleBatch(vec(state.self_pos), vec(state.self_vel),
                         np.array([state.body_dir], dtype=float),
                         np.array([state.stamina], dtype=float), vec(state.ball_pos),
-                        vec(state.ball_vel), vec(state.obstacle_pos), vec(state.obstacle_vel))
+                        vec(state.ball_vel), vec(state.obstacle_pos), vec(state.obstacle_vel),
+                        np.array([math.nan if state.obstacle_body is None
+                                  else float(state.obstacle_body)]),
+                        np.array([float(state.obstacle_frozen)]),
+                        None if state.plan_obstacle is None
+                        else vec(state.plan_obstacle))

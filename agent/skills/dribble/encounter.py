@@ -1,0 +1,81 @@
+"""`Encounter`: where the plan is retrieved, once per obstacle met (Section IV of the paper:
+"by encountering any obstacle, desired trajectory plan will be retrieved by applying Linear
+Interpolation on Delaunay mesh of soccer field").
+
+The library blends three cells' plans at an obstacle field position (eq. (1)). Blended at the
+obstacle's current position every cycle, the plan changes under the dribbler while the
+defender runs at it (the defender's run crosses cells, and the blend's weights follow it). An
+`Encounter` keeps the obstacle's position at the first cycle of a duel and hands it to the skill
+as `DribbleState.plan_obstacle` for as long as the duel lasts: the plan is retrieved there and
+kept, placed (its frame) at the obstacle's current position every cycle.
+
+A new encounter starts (the plan retrieved again) when:
+
+- there was none, or `reset` was called (no obstacle near: the dribble is in free space);
+- the last call was more than ``gap`` cycles ago (the duel was interrupted: a set play, the
+  ball lost);
+- the obstacle is another player: its uniform number differs (both known), or it, or the
+  dribbler, moved farther since the last call than a player can
+  (``max_speed`` m/cycle x the cycles between plus ``slack`` m of vision noise; a trainer's move,
+  or the nearest opponent is another one now).
+
+Field frame, metres, server cycles. Team code keeps one per player and calls `plan_obstacle`
+each cycle it dribbles near an opponent.
+"""
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+import numpy as np
+
+_Vec = Sequence[float] | np.ndarray
+
+
+class Encounter:
+    """The obstacle position of the current duel's encounter (field frame, metres)."""
+
+    def __init__(self, gap: int = 10, max_speed: float = 1.2, slack: float = 2.0) -> None:
+        self.gap = gap
+        self.max_speed = max_speed
+        self.slack = slack
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the encounter: the next `plan_obstacle` starts a new one."""
+        self.position: tuple[float, float] | None = None   # the obstacle at the encounter
+        self._time: int | None = None
+        self._unum: int | None = None
+        self._obstacle: tuple[float, float] = (math.nan, math.nan)
+        self._self: tuple[float, float] = (math.nan, math.nan)
+
+    def plan_obstacle(self, time: int, obstacle_pos: _Vec, self_pos: _Vec,
+                      unum: int | None = None) -> tuple[float, float]:
+        """The position to retrieve the plan at this cycle (``time``, server cycles): the
+        obstacle's position when this duel began; ``obstacle_pos`` itself when a new one
+        begins now (see the module docstring for when). ``unum``: the obstacle's uniform
+        number when known."""
+        ob = (float(obstacle_pos[0]), float(obstacle_pos[1]))
+        me = (float(self_pos[0]), float(self_pos[1]))
+        if self._new(time, ob, me, unum):
+            self.position = ob
+            self._unum = unum
+        elif unum is not None:
+            self._unum = unum
+        self._time, self._obstacle, self._self = time, ob, me
+        return self.position
+
+    def _new(self, time: int, ob: tuple[float, float], me: tuple[float, float],
+             unum: int | None) -> bool:
+        if self.position is None or self._time is None:
+            return True
+        dt = time - self._time
+        if dt < 0 or dt > self.gap:
+            return True
+        if unum is not None and self._unum is not None and unum != self._unum:
+            return True
+        reach = self.max_speed * max(dt, 1) + self.slack
+        return not (math.dist(ob, self._obstacle) <= reach and math.dist(me, self._self) <= reach)
+
+
+__all__ = ["Encounter"]
