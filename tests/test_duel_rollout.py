@@ -164,11 +164,68 @@ def test_a_frozen_chaser_neither_tackles_nor_moves_until_it_thaws(planner):
         assert frozen[j] == pytest.approx(want, abs=1e-6)
 
 
-def test_the_fallback_takes_the_course_the_chaser_least_likely_wins(planner):
-    """States with no safe course: with the rollout the chosen course survives the chaser's
-    rule at least as well as the one the slack alone chose, better in some; with a safe course
-    the choice does not change."""
-    off = DuelPlanner(DuelParams(rollout=False), SP, PT)
+def _unsafe_args(rng, n):
+    """choose()'s arguments for n duel states (the plan: straight ahead, full accel)."""
+    for state in _duel_states(rng, n):
+        me, body, ball, ob, ob_vel, ob_body = state
+        one = lambda v: np.array([v], float)                          # noqa: E731
+        ball_state = BallState.create(np.array([ball]))
+        rate = physics.kick_power_rate(PlayerState.create(np.array([me]), body=body), ball_state, SP, PT)
+        yield [one(v) for v in (me[0], me[1], 0.0, 0.0, body, 1.0, ball[0], ball[1], 0.0, 0.0,
+                                ob[0], ob[1], ob_vel[0], ob_vel[1], ob_body)] + \
+            [rate, one(0.0), one(0.0), one(1.0)]
+
+
+def _picked_course(planner, args, choice):
+    """(survival, slack, plan cost) of the valid course whose first command is ``choice``'s
+    (the best scored of those that share it), or None for a hold kick."""
+    c = planner.courses(*args)
+    d = planner._defender(*args[10:15])
+    D, N = c.valid.shape[1], c.valid.shape[2]
+    surv = planner._fallback_survival(c.paths, np.array([True]), *args[6:10], d, 1, D * N)[0]
+    w = planner.params.fallback_plan_w
+    best = None
+    for k in range(D * N):
+        if not c.valid.reshape(-1)[k]:
+            continue
+        cmd = planner.first_command(c, args[4], np.array([0]), np.array([k // N]), np.array([k % N]))
+        if all(float(cmd[i][0]) == pytest.approx(float(choice[i][0])) for i in range(3)):
+            slack, cost = float(c.slack.reshape(-1)[k]), float(min(c.cost.reshape(-1)[k], 100.0))
+            score = 100.0 * surv[k] + slack - w * cost
+            if best is None or score > best[0]:
+                best = (score, float(surv[k]), slack, cost)
+    return None if best is None else best[1:]
+
+
+def test_the_fallback_trades_survival_for_the_plan_by_its_weight():
+    """No safe course: the fallback maximises 100 x survival + slack - fallback_plan_w x plan
+    cost, so a larger weight never picks a course the plan likes less, nor one that survives
+    better; the default 2 picks another course than 1e-3 in some states."""
+    low = DuelPlanner(DuelParams(fallback_plan_w=1e-3), SP, PT)
+    high = DuelPlanner(DuelParams(), SP, PT)
+    assert high.params.fallback_plan_w == 2.0
+    compared = differ = 0
+    for args in _unsafe_args(np.random.default_rng(21), 60):
+        a, b = low.choose(*args), high.choose(*args)
+        if a[4][0]:                          # a safe course: the fallback is not asked
+            continue
+        pa, pb = _picked_course(low, args, a), _picked_course(high, args, b)
+        if pa is None or pb is None:         # a hold kick
+            continue
+        compared += 1
+        (sa, la, ca), (sb, lb, cb) = pa, pb
+        assert cb <= ca + 1e-9
+        assert 100.0 * sb + lb <= 100.0 * sa + la + 1e-6
+        differ += (sa, la, ca) != (sb, lb, cb)
+    assert compared >= 10 and differ >= 1, (compared, differ)
+
+
+def test_the_fallback_takes_the_course_the_chaser_least_likely_wins():
+    """States with no safe course: with the rollout (and the plan only breaking ties,
+    fallback_plan_w 1e-3) the chosen course survives the chaser's rule at least as well as the
+    one the slack alone chose, better in some; with a safe course the choice does not change."""
+    planner = DuelPlanner(DuelParams(fallback_plan_w=1e-3), SP, PT)
+    off = DuelPlanner(DuelParams(rollout=False, fallback_plan_w=1e-3), SP, PT)
     rng = np.random.default_rng(21)
     better = unsafe = 0
     for state in _duel_states(rng, 40):

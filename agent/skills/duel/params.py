@@ -44,6 +44,9 @@ class DuelParams:
     counter_w_touched: float = 0.5  # the touched outcome's value, relative to the missed one
     rollout: bool = True           # no safe course: the chaser's rule played against each
                                    # (`agent.skills.duel.rollout`), the likeliest kept first
+    fallback_plan_w: float = 2.0   # no safe course: per unit of a course's plan cost off its
+                                   # score (100 x survival + slack cycles): the plan decides
+                                   # between courses a few points of survival apart
 
     def __post_init__(self) -> None:
         if min(self.directions, self.hold_directions, self.counter_directions) < 1:

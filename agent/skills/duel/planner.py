@@ -117,10 +117,12 @@ class DuelPlanner(_DefenderReach, _CourseGeneration, _Holds, _TackleCounter, _Ch
                 defender.take(h))
             h = h[ok]
             held[h] = True
-        # else the valid course the chaser's rule least likely tackles or kicks (`rollout`,
-        # to 0.01), then of most slack (among equal slack the plan's choice: 1e-3 keeps the
-        # slack first)
-        fb = np.where(valid, slack - 1e-3 * np.minimum(cost, 100.0), -np.inf)
+        # else the valid course of the best score: 100 x the chance that the chaser's rule
+        # neither tackles nor kicks it (`rollout`, to 0.01), plus its slack (cycles), less
+        # fallback_plan_w x the plan's cost of it (2: a course the plan wants can cost a few
+        # points of survival; at 1e-3, the plan only broke ties of slack)
+        fb = np.where(valid, slack - self.params.fallback_plan_w * np.minimum(cost, 100.0),
+                      -np.inf)
         fallback = ~has_safe & ~held
         if self.params.rollout and c.paths is not None and fallback.any():
             fb = fb + 100.0 * self._fallback_survival(c.paths, fallback, bx, by, bvx, bvy,
