@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import concurrent.futures as cf
+import copy
 import multiprocessing
 import os
 import queue as queue_mod
@@ -215,7 +216,9 @@ BUILD_POPULATION = 20
 #: brain), 24 duel starts drawn as the held-out duel set's but from the training seed, the
 #: server's noise on (the same noise for every plan of a generation), the duels' defenders
 #: spread over the cell's share of the grid (``obstacle_spread: cell``: up to half a grid step
-#: from the cell, within the duel sets' range). A config file's ``rollout`` replaces it.
+#: from the cell, within the duel sets' range). A config file's ``rollout`` replaces it; with
+#: ``defender: [chaser, player]`` the duels are split between both fitted defenders (measured:
+#: no gain against either, simulated or real, and a 9 min 15 s build; `docs/duel-executor.md`).
 BUILD_ROLLOUT = {"defender": "chaser", "n_starts": 24, "noise": True, "obstacle_spread": "cell"}
 
 #: The build's initial population (`offline.ga`'s heading variants): the seed turned by these
@@ -286,7 +289,7 @@ def with_build_defaults(values: dict) -> dict:
     variants and the validation (the constants above). Changes and returns ``values``."""
     values.setdefault("generations", BUILD_GENERATIONS)
     values.setdefault("population_size", BUILD_POPULATION)
-    values.setdefault("rollout", dict(BUILD_ROLLOUT))
+    values.setdefault("rollout", copy.deepcopy(BUILD_ROLLOUT))
     if values.get("fitness", "mixed") == "paper":
         return values
     values.setdefault("seed_rotations", list(BUILD_SEED_ROTATIONS))

@@ -285,6 +285,27 @@ VALIDATION_STARTS_SEED = 1019  # the build's validation duels (`offline.evolve_c
                                # the held-out sets' seeds (2024, 1913) nor the training one
 
 
+def _mixed_defender_fitness(nodes, obstacle_xy, seed, defenders: list, *, n_starts: int,
+                            starts_seed: int, **options):
+    """Duels against several fitted defenders: ``n_starts`` split evenly between them (at
+    least one each), the k-th defender's starts drawn from ``starts_seed + k`` (its spread
+    too), the fitness the mean of theirs, each weighted by its share of the duels."""
+    if not defenders or len(set(defenders)) != len(defenders):
+        raise ValueError(f"rollout defender list must name distinct defenders, got {defenders!r}")
+    k = len(defenders)
+    shares = [n_starts // k + (1 if i < n_starts % k else 0) for i in range(k)]
+    if min(shares) < 1:
+        raise ValueError(f"n_starts {n_starts} is fewer than the {k} defenders")
+    parts = [make_rollout_fitness(nodes, obstacle_xy, seed, defender=d, n_starts=n,
+                                  starts_seed=starts_seed + i, **options)
+             for i, (d, n) in enumerate(zip(defenders, shares))]
+    weights = np.array(shares, float) / float(sum(shares))
+
+    def fitness(genomes: np.ndarray) -> np.ndarray:
+        return sum(w * np.asarray(f(genomes), float) for w, f in zip(weights, parts))
+    return fitness
+
+
 def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles: int = 80,
                          starts: str = "paper", n_starts: int = 16, noise: bool = False,
                          defender: str | None = None, starts_seed: int = TRAINING_STARTS_SEED,
@@ -297,7 +318,8 @@ def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles:
     ``noise``: the server's noise on, with ``seed`` (the same noise for every plan of a call:
     comparable; off by default); other keywords are `DribbleParams` fields.
 
-    ``defender``: ``"chaser"`` or ``"player"`` plays duels instead (`offline.sim_duels`:
+    ``defender``: ``"chaser"`` or ``"player"`` (or a list of both: ``n_starts`` split between
+    them, the mean of their fitnesses) plays duels instead (`offline.sim_duels`:
     the real duel set's rules, our full player's brain, the defender fitted to real trials,
     ``RolloutConfig.chaser()`` / ``.player()``), ``n_starts`` duel starts drawn as the
     held-out duel set's but from the training seed (``starts`` and ``cycles`` then unused:
@@ -309,6 +331,10 @@ def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles:
     ``obstacle_spread`` (duels only): (sx, sy) metres, the duels' defenders spread around the
     cell (`offline.sim_duels.spread_obstacles`, offsets from ``starts_seed``); None or 0: all at
     the cell. The build gives half its grid's steps (``"cell"`` in its rollout options)."""
+    if isinstance(defender, (list, tuple)):
+        return _mixed_defender_fitness(nodes, obstacle_xy, seed, list(defender), n_starts=n_starts,
+                                       noise=noise, starts_seed=starts_seed,
+                                       obstacle_spread=obstacle_spread, **params)
     if defender is not None:
         from .real.rules import duel_starts
         from .sim_duels import DuelRolloutFitness

@@ -203,3 +203,37 @@ def test_the_build_spreads_each_cells_duels_over_half_a_grid_step():
     assert plain.cell_fitness() is plain.fitness
     with pytest.raises(ConfigError, match="obstacle_spread must be one or two numbers.*'cell'"):
         build_config({"rollout": {"defender": "chaser", "obstacle_spread": "wide"}})
+
+
+def test_a_defender_list_splits_the_duels_and_averages_the_fitnesses():
+    """rollout defender [chaser, player]: n_starts split between them (the k-th from
+    starts_seed + k), the fitness their duel-weighted mean, exactly."""
+    from offline.simulate import make_rollout_fitness
+    seed = plans.seed_plan()
+    g = np.stack([seed.values(), seed.values() * [0.5, 1.0, 1.0]])
+    common = dict(noise=True, obstacle_spread=(7.5, 7.0))
+    both = make_rollout_fitness(seed.positions, (15.0, 0.0), 3, defender=["chaser", "player"],
+                                n_starts=5, starts_seed=40, **common)(g)
+    chaser = make_rollout_fitness(seed.positions, (15.0, 0.0), 3, defender="chaser",
+                                  n_starts=3, starts_seed=40, **common)(g)
+    player = make_rollout_fitness(seed.positions, (15.0, 0.0), 3, defender="player",
+                                  n_starts=2, starts_seed=41, **common)(g)
+    np.testing.assert_allclose(both, 0.6 * chaser + 0.4 * player, rtol=1e-12)
+    for bad in ([], ["chaser", "chaser"], ["chaser", "goalie"]):
+        with pytest.raises(ValueError, match="defender"):
+            make_rollout_fitness(seed.positions, (15.0, 0.0), 3, defender=bad, n_starts=4)
+    with pytest.raises(ValueError, match="fewer than the 2 defenders"):
+        make_rollout_fitness(seed.positions, (15.0, 0.0), 3, defender=["chaser", "player"],
+                             n_starts=1)
+
+
+def test_a_build_can_evolve_against_both_fitted_defenders():
+    s = build_config(bp.with_build_defaults({"rollout": {"defender": ["chaser", "player"],
+                                                          "n_starts": 4, "noise": True,
+                                                          "obstacle_spread": "cell"}}))
+    assert s.cell_fitness().rollout["defender"] == ["chaser", "player"]
+    assert s.validation_top == bp.BUILD_VALIDATION_TOP      # drawn starts: validated
+    # the defaults are copied, not shared with the build that took them
+    d = bp.with_build_defaults({})
+    d["rollout"]["n_starts"] = 1
+    assert bp.BUILD_ROLLOUT["n_starts"] == 24
