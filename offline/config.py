@@ -172,6 +172,7 @@ def build_config(values: Mapping[str, Any] | None = None) -> BuildConfig:
             parse_spread(spread)
         except (TypeError, ValueError) as exc:
             raise ConfigError(f"{exc} (or 'cell': half the grid's steps)") from None
+    _check_defender(fit.rollout.get("defender"))
     kind = v.get("fitness", "mixed")
     if kind not in FITNESS_KINDS:
         raise ConfigError(f"fitness must be one of {', '.join(FITNESS_KINDS)}, got {kind!r}")
@@ -201,6 +202,20 @@ def build_config(values: Mapping[str, Any] | None = None) -> BuildConfig:
                               f"cells along {name}: obstacle positions would repeat")
     return BuildConfig(ga=ga, fitness_kind=kind, fitness=fit, grid=grid, x_range=xr,
                        y_range=yr, seed=seed, validation_top=top, validation_duels=duels)
+
+
+ROLLOUT_DEFENDERS = ("chaser", "player")     # `offline.rollout_config.RolloutConfig` presets
+
+
+def _check_defender(value: Any) -> None:
+    """rollout ``defender``: None, a preset name, or a list of distinct preset names."""
+    if value is None:
+        return
+    names = list(value) if isinstance(value, (list, tuple)) else [value]
+    bad = [n for n in names if n not in ROLLOUT_DEFENDERS]
+    if not names or bad or len(set(names)) != len(names):
+        raise ConfigError(f"rollout defender must be one of {', '.join(ROLLOUT_DEFENDERS)} or a "
+                          f"list of distinct ones, got {value!r}")
 
 
 def _range(name: str, value: Any) -> tuple[float, float]:

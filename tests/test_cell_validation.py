@@ -237,3 +237,9 @@ def test_a_build_can_evolve_against_both_fitted_defenders():
     d = bp.with_build_defaults({})
     d["rollout"]["n_starts"] = 1
     assert bp.BUILD_ROLLOUT["n_starts"] == 24
+
+
+@pytest.mark.parametrize("defender", ["goalie", [], ["chaser", "chaser"], ["chaser", "goalie"]])
+def test_an_unknown_rollout_defender_is_refused_before_any_cell_runs(defender):
+    with pytest.raises(ConfigError, match="rollout defender must be one of chaser, player"):
+        build_config({"rollout": {"defender": defender}})

@@ -108,8 +108,7 @@ class _BatchPath:
         me, me_vel, body, stamina, ball_pos, ball_vel, ob, ob_vel = _checked(batch)
         B = len(body)
         frame = frame_angle(ob)
-        plan_ob = ob if batch.plan_obstacle is None else np.asarray(batch.plan_obstacle, float)
-        pv = self._plan_values(me, ob, frame, tables, table_index, plan_ob)
+        pv = self._plan_values(me, ob, frame, tables, table_index, batch.plan_obstacle)
         eff = pt.effort_max if effort is None else effort
         effort_b = np.empty(B)                          # as PlayerState.create broadcasts it
         try:

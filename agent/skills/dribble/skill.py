@@ -78,13 +78,12 @@ class DribbleSkill(_OneStatePath, _BatchPath, _DuelOverride):
         ``tables`` (T, n, 5) with ``table_index`` (B,) give each state its own plan (node tables
         as `TrajectoryPlan.node_table`, same node set as the library), bypassing the blend."""
         ob = np.asarray(batch.obstacle_pos, dtype=float)
-        plan_ob = None if batch.plan_obstacle is None else np.asarray(batch.plan_obstacle, float)
         return self._plan_values(np.asarray(batch.self_pos, dtype=float), ob, frame_angle(ob),
-                                 tables, table_index, plan_ob)
+                                 tables, table_index, batch.plan_obstacle)
 
     def _plan_values(self, me: np.ndarray, ob: np.ndarray, frame: np.ndarray,
                      tables: np.ndarray | None, table_index: np.ndarray | None,
-                     plan_ob: np.ndarray | None = None) -> plans.PlanValues:
+                     plan_ob=None) -> plans.PlanValues:
         """`plan_values` for self positions ``me`` and obstacles ``ob`` (B, 2) whose plan-frame
         angles ``frame`` (B,) are known (``field_to_plan`` with the rotation done here); the
         library blended at ``plan_ob`` (B, 2; None: ``ob``), the plan placed at ``ob``."""
@@ -95,7 +94,8 @@ class DribbleSkill(_OneStatePath, _BatchPath, _DuelOverride):
         pp[:, 0] = c * d[:, 0] + s * d[:, 1]
         pp[:, 1] = -s * d[:, 0] + c * d[:, 1]
         if tables is None:
-            return self.library.query(ob if plan_ob is None else plan_ob, pp, method)
+            return self.library.query(ob if plan_ob is None else np.asarray(plan_ob, float),
+                                      pp, method)
         ni, nw = self.library.node_triangulation.weights(pp, method)
         idx = np.zeros(len(me), dtype=np.intp) if table_index is None else np.asarray(table_index)
         v = tables[idx[:, None], ni]                                            # (B, 3, 5)
