@@ -45,6 +45,8 @@ from .checkpoints import (build_identity, cells_dir, history_path, prepare_check
 from .config import CONFIG_KEYS, BuildConfig, ConfigError, build_config, load_config_file
 from .evolve_cell import CellTask, _init_worker, run_cell
 from .fitness import rollout_available
+from .real_rescore import (REAL_DEFENDERS, RealPhaseError, RealRescore, check_server_spec,
+                           run_real_phase, server_play)
 from .ga import SELECTIONS
 # Re-exported: they keep the old import paths (``from offline.build_plans import X``) working.
 from .checkpoints import CHECKPOINT_FORMAT, package_version  # noqa: F401
@@ -66,12 +68,16 @@ def load_seed_plan():
 
 def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
           executor: cf.Executor | None = None, resume: bool = False,
-          stream: TextIO | None = None, live: bool | None = None, seed_plan=None):
+          stream: TextIO | None = None, live: bool | None = None, seed_plan=None,
+          real: RealRescore | None = None, real_play=None):
     """Evolve every cell and write the library, its history CSV; returns the PlanLibrary.
 
     ``executor``: any concurrent.futures Executor (e.g. a Dask client's); when None, an
     in-process one for ``workers == 1`` or a process pool of ``workers``. Finished cells are
-    checkpointed; ``resume`` keeps those of an earlier run with the same parameters.
+    checkpointed; ``resume`` keeps those of an earlier run with the same parameters. With
+    ``real`` (and ``real_play``, `offline.real_rescore.server_play`), every cell's validation
+    candidates are then re-scored on a real server and the best by real trials kept
+    (`offline.real_rescore`).
     """
     import plans
 
@@ -160,6 +166,9 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
     if own:
         executor.shutdown(wait=True)
     progress.close()
+    if real is not None:
+        results = run_real_phase(results, obstacles, settings.cell_spread(), real, real_play,
+                                 folder, identity["fingerprint"], seed, log)
 
     lib_plans = []
     for i in range(len(tasks)):
@@ -170,6 +179,8 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
             **settings.to_dict(), "seed_plan_sha256": identity["seed_plan_sha256"],
             "cell_order": "cell i = ix * NY + iy (x-major)",
             "history": history_path(out).name}
+    if real is not None:
+        meta["real_server"] = real.to_dict()
     lib = plans.PlanLibrary(obstacles, lib_plans, meta)
     header = (f"Plan library: {len(tasks)} cells evolved from the seed plan by "
               f"python -m offline.build_plans\n(parameters in metadata; fitness history in "
@@ -185,7 +196,9 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
 def cell_metadata(r: CellResult) -> dict:
     """A library cell's metadata: its index, the GA's best and the seed's fitness (training
     duels), and with validation the kept plan (``kept``: "seed" or "GA rank r") with its and
-    the seed's validation scores."""
+    the seed's validation scores. Re-scored on a real server, ``kept`` is the real trials'
+    choice, ``validation_kept`` the simulated validation's, and ``real_trials`` /
+    ``real_successes`` list each candidate's real duels and successes (the seed first)."""
     meta = {"cell": r.index, "best_fitness": float(r.best_fitness)}
     if np.isfinite(r.seed_fitness):
         meta["seed_fitness"] = float(r.seed_fitness)
@@ -193,6 +206,10 @@ def cell_metadata(r: CellResult) -> dict:
         meta["kept"] = r.kept
         meta["validation_score"] = float(r.validation[r.chosen])
         meta["seed_validation_score"] = float(r.validation[0])
+    if r.real is not None:
+        meta["validation_kept"], meta["kept"] = r.kept, r.real.kept
+        meta["real_trials"] = [int(v) for v in r.real.trials]
+        meta["real_successes"] = [int(v) for v in r.real.successes]
     return meta
 
 
@@ -270,6 +287,17 @@ def _parser() -> argparse.ArgumentParser:
                          "FILE.cells/, the fitness history to <FILE stem>.history.csv")
     ap.add_argument("--resume", action="store_true",
                     help="keep the finished cells of an interrupted build with the same parameters")
+    ap.add_argument("--real-server", nargs="?", const="here", metavar="HOST:PORT:COACH_PORT",
+                    help="then re-score each cell's validation candidates (the seed and the GA's "
+                         "best) in real duels and keep the best by real trials: on an rcssserver "
+                         "started here (alone), or on a running one (synch mode, coach on, "
+                         "server::fullstate_r=true for the chaser); about 25 min for the 7x5 grid "
+                         "with the defaults")
+    ap.add_argument("--real-duels", type=int, metavar="N", default=RealRescore.duels,
+                    help=f"real duels for every candidate (default {RealRescore.duels}); the best "
+                         f"{RealRescore.finalists} play twice as many more")
+    ap.add_argument("--real-defender", choices=REAL_DEFENDERS, default=RealRescore.defender,
+                    help=f"the real-server defender (default {RealRescore.defender})")
     return ap
 
 
@@ -301,6 +329,24 @@ def with_build_defaults(values: dict) -> dict:
     return values
 
 
+def real_settings(args: argparse.Namespace, settings: BuildConfig):
+    """(RealRescore, open_play) for ``--real-server``, else (None, None); ConfigError for a
+    build with no validation candidates, a bad server or duel count, before any cell runs."""
+    if args.real_server is None:
+        return None, None
+    if settings.validation_top < 1:
+        raise ConfigError("--real-server re-scores the validation's candidates: the build needs "
+                          "validation_top >= 1 (a rollout or mixed fitness with duels)")
+    spec = None if args.real_server == "here" else args.real_server
+    try:
+        real = RealRescore(duels=args.real_duels, final_duels=2 * args.real_duels,
+                           defender=args.real_defender)
+        check_server_spec(spec)
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
+    return real, server_play(spec, real.defender)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Command line; returns the exit status (2 for bad options, before any work)."""
     ap = _parser()
@@ -317,6 +363,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if out.is_dir():
             raise ConfigError(f"--out {args.out!r} is a directory; give a file name")
         seed = load_seed_plan()
+        real, real_play = real_settings(args, settings)
         client = _dask_executor(args.dask) if args.dask else None
     except ConfigError as exc:
         ap.error(str(exc))
@@ -324,10 +371,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         try:
             build(settings, out, workers=workers, resume=args.resume, seed_plan=seed,
-                  executor=client.get_executor() if client is not None else None)
+                  executor=client.get_executor() if client is not None else None,
+                  real=real, real_play=real_play)
         except ConfigError as exc:          # a --resume mismatch, found before any cell runs
             ap.error(str(exc))
-        except BuildError as exc:
+        except (BuildError, RealPhaseError) as exc:
             print(f"{ap.prog}: error: {exc}; finished cells are kept, rerun with --resume",
                   file=sys.stderr)
             return 1

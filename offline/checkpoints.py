@@ -3,8 +3,9 @@
 A build writing ``<out>`` keeps each finished cell in ``<out>.cells/cell_NNNN.npz`` (atomically)
 beside a ``build.yaml`` naming its parameters (`build_identity`, fingerprinted), so that
 ``--resume`` keeps the cells of a build with the same parameters (`prepare_checkpoints`,
-`read_checkpoints`); the finished build's history goes to ``<out stem>.history.csv``
-(`write_history`).
+`read_checkpoints`); a cell's real-server scores (``--real-server``) in ``real_NNNN.npz``
+under their own fingerprint (`write_real_checkpoint`, `read_real_checkpoints`); the finished
+build's history goes to ``<out stem>.history.csv`` (`write_history`).
 """
 from __future__ import annotations
 
@@ -21,7 +22,7 @@ from plans.io import atomic_write
 from .config import BuildConfig, ConfigError
 from .evolve_cell import CellResult
 
-CHECKPOINT_FORMAT = 2
+CHECKPOINT_FORMAT = 3
 
 
 def cells_dir(out: Path) -> Path:
@@ -66,11 +67,13 @@ def write_checkpoint(folder: Path, result: CellResult, fingerprint: str) -> None
     """One finished cell, atomically."""
     def write(f) -> None:
         validation = np.zeros(0) if result.validation is None else result.validation
+        candidates = np.zeros((0, 0, 3)) if result.candidates is None else result.candidates
         np.savez(f, index=np.int64(result.index), genome=result.genome,
                  best_fitness=np.float64(result.best_fitness), history=result.history,
                  initial_stats=result.initial_stats, seconds=np.float64(result.seconds),
                  seed_fitness=np.float64(result.seed_fitness), validation=validation,
-                 chosen=np.int64(result.chosen), fingerprint=np.array(fingerprint))
+                 chosen=np.int64(result.chosen), candidates=candidates,
+                 fingerprint=np.array(fingerprint))
     _atomic_write(_cell_file(folder, result.index), write)
 
 
@@ -85,10 +88,12 @@ def read_checkpoints(folder: Path, fingerprint: str, n_cells: int, n_nodes: int,
         try:
             with np.load(p, allow_pickle=False) as z:
                 chosen = int(z["chosen"])
+                candidates = z["candidates"].copy()
                 r = CellResult(int(z["index"]), z["genome"].copy(), float(z["best_fitness"]),
                                z["history"].copy(), z["initial_stats"].copy(), float(z["seconds"]),
                                float(z["seed_fitness"]),
-                               z["validation"].copy() if chosen >= 0 else None, chosen)
+                               z["validation"].copy() if chosen >= 0 else None, chosen,
+                               candidates if len(candidates) else None)
                 fp = str(z["fingerprint"])
         except Exception as exc:  # a damaged file: redo the cell
             log(f"checkpoint {p.name} is unreadable ({exc}); cell {i} will be evolved again")
@@ -98,6 +103,46 @@ def read_checkpoints(folder: Path, fingerprint: str, n_cells: int, n_nodes: int,
             log(f"checkpoint {p.name} belongs to another build; cell {i} will be evolved again")
             continue
         found[i] = r
+    return found
+
+
+def _real_file(folder: Path, index: int) -> Path:
+    return folder / f"real_{index:04d}.npz"
+
+
+def write_real_checkpoint(folder: Path, index: int, scores, fingerprint: str) -> None:
+    """One cell's real-server scores (`offline.real_rescore.RealScores`), atomically."""
+    def write(f) -> None:
+        np.savez(f, index=np.int64(index), trials=np.asarray(scores.trials, np.int64),
+                 successes=np.asarray(scores.successes, np.int64),
+                 chosen=np.int64(scores.chosen), fingerprint=np.array(fingerprint))
+    _atomic_write(_real_file(folder, index), write)
+
+
+def read_real_checkpoints(folder: Path, fingerprint: str, candidates: dict[int, int],
+                          log: Callable[[str], None]) -> dict:
+    """The real scores of the cells ``candidates`` (index -> candidate count) re-scored with
+    this fingerprint; others (damaged, another build or settings) are played again."""
+    from .real_rescore import RealScores
+    found = {}
+    for i, k in candidates.items():
+        p = _real_file(folder, i)
+        if not p.exists():
+            continue
+        try:
+            with np.load(p, allow_pickle=False) as z:
+                s = RealScores(z["trials"].copy(), z["successes"].copy(), int(z["chosen"]))
+                ok = (str(z["fingerprint"]) == fingerprint and int(z["index"]) == i
+                      and s.trials.shape == (k,) and s.successes.shape == (k,)
+                      and 0 <= s.chosen < k)
+        except Exception as exc:
+            log(f"checkpoint {p.name} is unreadable ({exc}); cell {i} is played again")
+            continue
+        if not ok:
+            log(f"checkpoint {p.name} belongs to other real-server settings; cell {i} is "
+                "played again")
+            continue
+        found[i] = s
     return found
 
 
@@ -119,7 +164,7 @@ def prepare_checkpoints(folder: Path, identity: dict, resume: bool,
                 f"or without --resume to start afresh")
         return
     if not resume and folder.exists():
-        old_cells = sorted(folder.glob("cell_*.npz"))
+        old_cells = sorted(folder.glob("cell_*.npz")) + sorted(folder.glob("real_*.npz"))
         if old_cells:
             log(f"starting afresh: discarding {len(old_cells)} checkpoint(s) in {folder} "
                 f"(use --resume to keep them)")

@@ -46,7 +46,9 @@ class CellResult:
     """An evolved cell: the kept genome (n, 3), the GA's best fitness, history (G, 3), initial
     stats (3,), seconds; the seed's GA fitness; with validation, the validation scores (K + 1,)
     of the seed and the GA's K best and which was kept (``chosen``: 0 the seed, r the GA's
-    rank r; -1 without validation: the GA's best)."""
+    rank r; -1 without validation: the GA's best) and those candidates' genomes (K + 1, n, 3);
+    after ``build_plans --real-server``, their real trials (`offline.real_rescore.RealScores`),
+    ``genome`` then being the candidate they kept."""
 
     index: int
     genome: np.ndarray
@@ -57,6 +59,8 @@ class CellResult:
     seed_fitness: float = math.nan
     validation: np.ndarray | None = None
     chosen: int = -1
+    candidates: np.ndarray | None = None
+    real: Any = None
 
     @property
     def kept(self) -> str | None:
@@ -139,8 +143,9 @@ def run_cell(task: CellTask, progress: Callable[[int, int, float], None] | None 
                 last[0] = now
                 report(task.index, g, float(stats[0]))
     res = evolve(task.seed_genome, fitness, task.ga, np.random.default_rng(ga_ss), on_generation=on_gen)
-    genome, scores, chosen = res.best_genome, None, -1
+    genome, scores, chosen, candidates = res.best_genome, None, -1, None
     if task.validation_top > 0:
         genome, scores, chosen = validate(task, res)
+        candidates = validation_candidates(task, res)
     return CellResult(task.index, genome, res.best_fitness, res.history, res.initial_stats,
-                      time.perf_counter() - t0, res.seed_fitness, scores, chosen)
+                      time.perf_counter() - t0, res.seed_fitness, scores, chosen, candidates)

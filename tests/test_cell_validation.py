@@ -93,6 +93,10 @@ def test_a_validated_cell_runs_and_checkpoints_its_choice(tmp_path):
     np.testing.assert_array_equal(back.validation, r.validation)
     assert back.chosen == r.chosen and back.seed_fitness == r.seed_fitness
     np.testing.assert_array_equal(back.genome, r.genome)
+    assert r.candidates.shape == (3, len(t.nodes), 3)            # the seed and the GA's 2 best
+    np.testing.assert_array_equal(r.candidates[0], t.seed_genome)
+    np.testing.assert_array_equal(r.candidates[r.chosen], r.genome)
+    np.testing.assert_array_equal(back.candidates, r.candidates)  # for --real-server on resume
     meta = bp.cell_metadata(r)
     assert meta["validation_score"] == pytest.approx(r.validation[r.chosen])
     assert meta["seed_validation_score"] == pytest.approx(r.validation[0])
@@ -101,7 +105,8 @@ def test_a_validated_cell_runs_and_checkpoints_its_choice(tmp_path):
     assert plain.validation is None and plain.chosen == -1
     assert "kept" not in bp.cell_metadata(plain)
     bp.write_checkpoint(folder, plain, "fp")
-    assert bp.read_checkpoints(folder, "fp", 4, len(t.nodes), 1, lambda m: None)[3].validation is None
+    back = bp.read_checkpoints(folder, "fp", 4, len(t.nodes), 1, lambda m: None)[3]
+    assert back.validation is None and back.candidates is None
 
 
 def args(**kw) -> argparse.Namespace:
