@@ -123,14 +123,16 @@ def _wins(results: dict) -> dict[str, int]:
 
 
 def rescore_cell(result: CellResult, obstacle_xy, spread, settings: RealRescore, play: Play,
-                 seed_plan) -> CellResult:
+                 seed_plan, skills: dict | None = None) -> CellResult:
     """``result`` with its genome chosen by real trials (see the module); ``result.candidates``
-    are those of the validation. Returns a copy with ``genome`` and ``real`` set."""
+    are those of the validation (``skills``: their `candidate_skills`, made here if None).
+    Returns a copy with ``genome`` and ``real`` set."""
     if result.candidates is None or len(result.candidates) == 0:
         raise ValueError(f"cell {result.index}: no validation candidates to re-score on the "
                          "server (the build needs validation_top > 0)")
     K1 = len(result.candidates)
-    skills = candidate_skills(result.candidates, obstacle_xy, seed_plan)
+    if skills is None:
+        skills = candidate_skills(result.candidates, obstacle_xy, seed_plan)
     trials, wins = np.zeros(K1, dtype=int), np.zeros(K1, dtype=int)
     first = _wins(play(skills, cell_duels(obstacle_xy, settings.duels, spread,
                                           settings.starts_seed)))
@@ -152,10 +154,11 @@ def rescore_cell(result: CellResult, obstacle_xy, spread, settings: RealRescore,
 
 def rescore_cells(results: dict[int, CellResult], obstacles, spread, settings: RealRescore,
                   play: Play, seed_plan, done: dict[int, RealScores] | None = None,
-                  on_cell: Callable[[CellResult, float], None] | None = None
-                  ) -> dict[int, CellResult]:
+                  on_cell: Callable[[CellResult, float], None] | None = None,
+                  skills: dict[int, dict] | None = None) -> dict[int, CellResult]:
     """`rescore_cell` for every cell in index order; a cell in ``done`` (its real scores from a
-    checkpoint) is not played again. ``on_cell(result, seconds)`` after each played cell."""
+    checkpoint) is not played again. ``on_cell(result, seconds)`` after each played cell;
+    ``skills``: cell -> its `candidate_skills` (made per cell if None)."""
     out = {}
     for i in sorted(results):
         r = results[i]
@@ -164,7 +167,8 @@ def rescore_cells(results: dict[int, CellResult], obstacles, spread, settings: R
             out[i] = replace(r, genome=np.asarray(r.candidates[s.chosen], float).copy(), real=s)
             continue
         t0 = time.perf_counter()
-        out[i] = rescore_cell(r, tuple(obstacles[i]), spread, settings, play, seed_plan)
+        out[i] = rescore_cell(r, tuple(obstacles[i]), spread, settings, play, seed_plan,
+                              None if skills is None else skills[i])
         if on_cell is not None:
             on_cell(out[i], time.perf_counter() - t0)
     return out
@@ -179,12 +183,13 @@ def real_summary(r: CellResult) -> str:
 
 
 def run_real_phase(results: dict[int, CellResult], obstacles, spread, settings: RealRescore,
-                   open_play: Callable[[], ContextManager[Play]], folder: Path,
+                   open_play: Callable[[list], ContextManager[Play]], folder: Path,
                    build_fingerprint: str, seed_plan, log: Callable[[str], None]
                    ) -> dict[int, CellResult]:
     """The build's real-server phase: every cell re-scored (`rescore_cells`) on the server
-    ``open_play()`` opens (only when a cell is left to play), each cell's scores checkpointed
-    in ``folder`` as they come, so that ``--resume`` plays only the cells left."""
+    ``open_play(skills)`` opens for all the candidates' skills (only when a cell is left to
+    play), each cell's scores checkpointed in ``folder`` as they come, so that ``--resume``
+    plays only the cells left."""
     from .checkpoints import read_real_checkpoints, write_real_checkpoint
     missing = [i for i, r in results.items() if r.candidates is None]
     if missing:
@@ -208,10 +213,12 @@ def run_real_phase(results: dict[int, CellResult], obstacles, spread, settings: 
 
     if not left:
         return rescore_cells(results, obstacles, spread, settings, None, seed_plan, done)
+    skills = {i: candidate_skills(results[i].candidates, tuple(obstacles[i]), seed_plan)
+              for i in left}
     try:
-        with open_play() as play:
+        with open_play([k for i in left for k in skills[i].values()]) as play:
             out = rescore_cells(results, obstacles, spread, settings, play, seed_plan, done,
-                                on_cell)
+                                on_cell, skills)
     except (KeyboardInterrupt, RealPhaseError):
         raise
     except Exception as exc:         # the server or a duel player failed
@@ -222,28 +229,29 @@ def run_real_phase(results: dict[int, CellResult], obstacles, spread, settings: 
 
 
 @contextmanager
-def _running_play(spec: str | None, defender: str) -> Iterator[Play]:
+def _running_play(spec: str | None, defender: str, skills: list) -> Iterator[Play]:
     from .real.sides import SERVER_ARGS
-    from .real_trials import run_duel_set
+    from .real_trials import DuelSession
     if spec is not None:
         from .evaluate import parse_server
         host, port, coach = parse_server(spec)
-        yield lambda controllers, duels: run_duel_set(controllers, duels, port, coach, host,
-                                                      defender)
+        with DuelSession(skills, port, coach, host, defender) as session:
+            yield session.play
         return
     from .rcss.server import running_real_server
     with tempfile.TemporaryDirectory(prefix="rcss-build-plans-") as tmp, \
-            running_real_server(Path(tmp), extra_args=SERVER_ARGS) as srv:
-        yield lambda controllers, duels: run_duel_set(controllers, duels, srv.port,
-                                                      srv.coach_port, srv.host, defender)
+            running_real_server(Path(tmp), extra_args=SERVER_ARGS) as srv, \
+            DuelSession(skills, srv.port, srv.coach_port, srv.host, defender) as session:
+        yield session.play
 
 
-def server_play(spec: str | None, defender: str) -> Callable[[], ContextManager[Play]]:
-    """``open_play`` for `run_real_phase`: duels on the running server ``spec``
+def server_play(spec: str | None, defender: str) -> Callable[[list], ContextManager[Play]]:
+    """``open_play`` for `run_real_phase`: one duel session (`offline.real_trials.DuelSession`,
+    every candidate's skill known from its start) on the running server ``spec``
     (``HOST:PORT:COACH_PORT``, synch mode, coach on, ``server::fullstate_r=true`` for the
-    chaser), or with None on an rcssserver started here (`offline.rcss`, loopback only) and
+    chaser), or with None on an rcssserver started here (`offline.rcss`, loopback only); all
     stopped when the phase ends."""
-    return lambda: _running_play(spec, defender)
+    return lambda skills: _running_play(spec, defender, skills)
 
 
 def check_server_spec(spec: str | None) -> None:

@@ -175,25 +175,68 @@ def run_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: int, 
                  brain_params: BrainParams | None = None, log_dir=None) -> dict[str, DuelResult]:
     """`run_duels` for several controllers in one session (one trainer, dribbler and defender:
     the dribbler's skill is swapped between controllers), in the order given."""
-    sp = DEFAULT_SERVER_PARAMS
-    area = DEFAULT_PLAYER_TYPE.player_size + DEFAULT_PLAYER_TYPE.kickable_margin + sp.ball_size
-    N = len(duels)
-    out: dict[str, DuelResult] = {}
-    first = next(iter(controllers.values()))
-    if brain_params is None:     # a duel measures the dribble: near the goal no shot
-        brain_params = DUEL_BRAIN
-    sides = _Sides(first, port, coach_port, host, defender, brain_params, log_dir,
-                   skills=list(controllers.values()))
-    try:
-        sides.trainer.step(3)
-        sides.trainer.change_mode("play_on")
+    with DuelSession(list(controllers.values()), port, coach_port, host, defender, config,
+                     settle_cycles, brain_params, log_dir) as session:
+        return session.play(controllers, duels)
+
+
+class DuelSession:
+    """One trainer, dribbler and defender connected to a running server for any number of duel
+    sets (`play`): a server takes 11 players a team in its life (it keeps a departed player's
+    number), so a caller playing many sets keeps one session. ``skills``: every skill `play`
+    will be given (a dribbler in a process of its own inherits them at the start). `close`
+    (or leaving the ``with``) stops the players and checks that none failed."""
+
+    def __init__(self, skills: list[DribbleSkill], port: int, coach_port: int,
+                 host: str = "127.0.0.1", defender: str = "chaser",
+                 config: DuelConfig = DuelConfig(), settle_cycles: int = 2,
+                 brain_params: BrainParams | None = None, log_dir=None) -> None:
+        if not skills:
+            raise ValueError("a duel session needs at least one skill")
+        self.config, self.settle_cycles = config, settle_cycles
+        self.known = list(skills)
+        # a duel measures the dribble: near the goal no shot
+        self.sides = _Sides(self.known[0], port, coach_port, host, defender,
+                            DUEL_BRAIN if brain_params is None else brain_params, log_dir,
+                            skills=self.known)
+        try:
+            self.sides.trainer.step(3)
+            self.sides.trainer.change_mode("play_on")
+        except BaseException:
+            self.sides.close()
+            raise
+        self.closed = False
+
+    def __enter__(self) -> "DuelSession":
+        return self
+
+    def __exit__(self, kind, exc, tb) -> None:
+        self.close(check=kind is None)
+
+    def close(self, check: bool = True) -> None:
+        """Stop the players (once); then, with ``check``, raise if one of them failed."""
+        if not self.closed:
+            self.closed = True
+            self.sides.close()
+            if check:
+                self.sides.check()
+
+    def play(self, controllers: dict[str, DribbleSkill], duels: Duels) -> dict[str, DuelResult]:
+        """Every controller (each one of the session's skills) on all of ``duels``, in the
+        order given: name -> DuelResult."""
+        if any(not any(k is skill for skill in self.known) for k in controllers.values()):
+            raise ValueError("play: a controller that is not one of the session's skills")
+        sides, config, sp = self.sides, self.config, DEFAULT_SERVER_PARAMS
+        area = DEFAULT_PLAYER_TYPE.player_size + DEFAULT_PLAYER_TYPE.kickable_margin + sp.ball_size
+        N = len(duels)
+        out: dict[str, DuelResult] = {}
         for name, skill in controllers.items():
             sides.holds[0].brain.skill = skill
             outcome, cause = np.full(N, TIMEOUT), np.zeros(N, dtype=int)
             cycles, progress = np.full(N, config.cycles), np.zeros(N)
             touched = np.zeros(N, dtype=bool)
             for i in range(N):
-                axis, seen = _start_duel(sides, duels, i, settle_cycles, sp)
+                axis, seen = _start_duel(sides, duels, i, self.settle_cycles, sp)
                 before = _frame(seen, sides.mu, sides.du)
                 d0, x0 = before.defender.copy(), before.ball @ axis
                 for t in range(1, config.cycles + 1):
@@ -207,7 +250,4 @@ def run_duel_set(controllers: dict[str, DribbleSkill], duels: Duels, port: int, 
                         outcome[i], cause[i], cycles[i] = verdict[0], verdict[1], t
                         break
             out[name] = DuelResult(outcome, cause, cycles, progress, touched)
-    finally:
-        sides.close()
-    sides.check()
-    return out
+        return out

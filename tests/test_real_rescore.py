@@ -146,8 +146,8 @@ def test_a_cell_without_candidates_is_refused():
 
 def opener(server, opened: list):
     @contextmanager
-    def open_play():
-        opened.append(True)
+    def open_play(skills):
+        opened.append(len(skills))
         yield server
     return open_play
 
@@ -159,7 +159,7 @@ def test_the_real_phase_checkpoints_each_cell_and_a_resume_plays_only_what_is_le
     server = FakeServer([0.5, 0.3, 0.8, 0.6])
     out = rr.run_real_phase(results, obstacles, (7.5, 7.0), SETTINGS, opener(server, opened),
                             tmp_path, "fp", SEED, log.append)
-    assert opened == [True] and len(server.calls) == 4
+    assert opened == [8] and len(server.calls) == 4       # both cells' 4 candidates known
     assert sorted(p.name for p in tmp_path.glob("real_*.npz")) == ["real_0000.npz", "real_0001.npz"]
     assert all(o.real.chosen == 2 for o in out.values())
     assert any("real cell 1 (15, 0): seed 5/10 GA1 3/10 GA2 24/30 GA3 18/30; kept GA rank 2" in m
@@ -167,7 +167,7 @@ def test_the_real_phase_checkpoints_each_cell_and_a_resume_plays_only_what_is_le
     # resumed: nothing to play, the server is not even opened, the same choice
     again = rr.run_real_phase(results, obstacles, (7.5, 7.0), SETTINGS, opener(None, opened),
                               tmp_path, "fp", SEED, log.append)
-    assert opened == [True]
+    assert opened == [8]
     for i in (0, 1):
         np.testing.assert_array_equal(again[i].real.successes, out[i].real.successes)
         np.testing.assert_array_equal(again[i].genome, out[i].genome)
@@ -266,3 +266,21 @@ def test_a_small_build_re_scored_on_the_real_server(real_server_factory, tmp_pat
         assert all(0 <= w <= 9 for w in wins)
         best = 0 if wins[0] >= wins[1] else 1
         assert m["kept"] == ("seed" if best == 0 else "GA rank 1")
+
+
+@pytest.mark.realserver
+def test_one_duel_session_plays_more_sets_than_a_server_takes_players(real_server_factory):
+    """A server takes 11 players a team in its life: the phase's ~70 duel sets share one
+    session (a session per set failed at the 11th, seen in a build)."""
+    from agent.skills.dribble import DribbleSkill
+    from offline.real.sides import SERVER_ARGS
+    from offline.real_trials import DuelSession
+    srv = real_server_factory(synch_mode=True, extra_args=list(SERVER_ARGS))
+    skills = [DribbleSkill(plans.seed_plan()), DribbleSkill(plans.seed_plan())]
+    duels = duel_starts(1, seed=5)
+    with DuelSession(skills, srv.port, srv.coach_port, srv.host, "chaser") as session:
+        for k in range(12):
+            res = session.play({"a": skills[k % 2]}, duels)
+            assert len(res["a"].outcome) == 1
+        with pytest.raises(ValueError, match="not one of the session's skills"):
+            session.play({"b": DribbleSkill(plans.seed_plan())}, duels)
