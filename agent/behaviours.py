@@ -112,6 +112,8 @@ class Brain:
     def _body(self, world: WorldModel) -> Command:
         mode = world.play_mode
         unum = world.unum or 1
+        if mode != "play_on":           # a stop or a set play ends the duel
+            self.encounter.reset()
         if mode in STOP_MODES or mode.startswith("goal_l") or mode.startswith("goal_r"):
             key = (mode, world.score_ours + world.score_theirs)
             home = FORMATION[1] if self.goalie else FORMATION.get(unum, FORMATION[11])
@@ -276,9 +278,11 @@ class Brain:
             ob_pos, ob_vel, ob_body = ob.pos, ob.vel, ob.body
             frozen = ob.frozen(world.time, world.server_params.tackle_cycles)
             if self.params.plan_at_encounter:
-                plan_ob = self.encounter.plan_obstacle(world.time, ob.pos, me.pos, ob.unum)
+                plan_ob = self.encounter.plan_obstacle(world.time, ob.pos, me.pos, ob.unum,
+                                                       ob.seen_time)
         else:   # free space: a virtual obstacle far ahead, the plan reads straight and fast
-            self.encounter.reset()
+            # (the encounter is kept: the same opponent met again within its gap is the same
+            # duel; one lost from view for a few cycles comes back as the obstacle)
             ahead = GOAL - ball.pos
             ahead = ahead / max(np.hypot(*ahead), 1e-6)
             ob_pos, ob_vel = ball.pos + ahead * self.params.free_space_ahead, np.zeros(2)

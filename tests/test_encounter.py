@@ -48,7 +48,7 @@ def test_encounter_keeps_the_first_position_while_the_duel_goes_on():
 
 
 @pytest.mark.parametrize("time, ob, me, unum", [
-    (30, (5.0, 2.0), (0.0, 0.0), 4),       # more than `gap` cycles since the last call
+    (111, (5.0, 2.0), (0.0, 0.0), 4),      # more than `gap` cycles since the last call
     (11, (5.0, 2.0), (0.0, 0.0), 9),       # another opponent (uniform numbers differ)
     (11, (15.0, 2.0), (0.0, 0.0), 4),      # the obstacle moved more than a player can
     (11, (5.0, 2.0), (10.0, 0.0), None),   # the dribbler did (a trainer's move)
@@ -58,6 +58,32 @@ def test_encounter_starts_anew(time, ob, me, unum):
     e = Encounter()
     e.plan_obstacle(10, (6.0, 1.0), (0.0, 0.0), unum=4)
     assert e.plan_obstacle(time, ob, me, unum) == ob
+
+
+def test_an_unseen_obstacle_is_measured_from_its_last_observation():
+    """The real server's case: the defender out of the view cone for six cycles (the world model
+    keeps it where it was seen), then seen 4.4 m on: the same duel, not a new encounter."""
+    e = Encounter()
+    assert e.plan_obstacle(79, (39.7, 14.8), (31.0, 14.0), unum=1) == (39.7, 14.8)
+    assert e.plan_obstacle(81, (39.3, 15.3), (31.5, 14.0), unum=1) == (39.7, 14.8)
+    for t in range(82, 88):                          # not seen: the last sighting kept
+        assert e.plan_obstacle(t, (39.3, 15.3), (31.5 + 0.2 * (t - 81), 14.0), unum=1,
+                               seen_time=81) == (39.7, 14.8)
+    assert e.plan_obstacle(88, (34.7, 15.9), (33.0, 14.0), unum=1, seen_time=88) == (39.7, 14.8)
+    # measured from the last call (the old rule) this was a jump: 4.6 m > 1.2 x 1 + 2
+    assert math.dist((34.7, 15.9), (39.3, 15.3)) > 1.2 + 2.0
+    # a fresh sighting farther than a player runs in the cycles since the last one: new
+    assert e.plan_obstacle(89, (20.0, 15.9), (33.2, 14.0), unum=None) == (20.0, 15.9)
+
+
+def test_a_stale_obstacle_does_not_hide_a_trainers_move_of_the_dribbler():
+    e = Encounter()
+    e.plan_obstacle(10, (6.0, 1.0), (0.0, 0.0), unum=4)
+    # the dribbler moved across the field; the defender not seen yet: its old place for now
+    assert e.plan_obstacle(12, (6.0, 1.0), (30.0, -20.0), unum=4, seen_time=10) == (6.0, 1.0)
+    assert e.position == (6.0, 1.0)
+    # the next cycle it is seen at its new place: a jump from its last sighting, a new encounter
+    assert e.plan_obstacle(13, (38.0, -20.0), (30.2, -20.0), unum=4, seen_time=13) == (38.0, -20.0)
 
 
 def test_encounter_reset_and_an_unknown_number_keep_continuity_by_distance():
@@ -128,15 +154,32 @@ def test_brain_retrieves_the_plan_where_the_opponent_was_met():
     b.decide(w)
     assert b._dribbled.plan_obstacle == (6.0, 1.0)           # kept
     np.testing.assert_allclose(b._dribbled.obstacle_pos, (5.2, 1.0))   # the plan placed here
-    # no opponent near: free space, and the next opponent is a new encounter
-    opp.x = 40.0
-    w.time = 2
+    # not seen for two cycles (kept where it was seen), then seen 3 m on: the same duel
+    w.time = 3
+    w.me.x, w.ball.x = 0.6, 1.1
+    b.decide(w)
+    opp.x, opp.seen_time, w.time = 2.2, 4, 4
+    w.me.x, w.ball.x = 0.8, 1.3
+    b.decide(w)
+    assert b._dribbled.plan_obstacle == (6.0, 1.0)
+    # no opponent near: free space, the encounter kept for the same opponent within its gap
+    opp.x, opp.seen_time, w.time = 40.0, 5, 5
     b.decide(w)
     assert b._dribbled.plan_obstacle is None
-    opp.x = 5.0
-    w.time = 3
+    opp.x, opp.seen_time, w.time = 3.0, 6, 6
+    b.decide(w)
+    assert b._dribbled.plan_obstacle == (6.0, 1.0)
+    # met again after more than the gap: a new encounter
+    opp.x, opp.seen_time, w.time = 5.0, 120, 120
     b.decide(w)
     assert b._dribbled.plan_obstacle == (5.0, 1.0)
+    # a set play ends the duel: the next one is a new encounter however soon
+    w.play_mode, w.time = "free_kick_l", 121
+    b.decide(w)
+    assert b.encounter.position is None
+    w.play_mode, w.time, opp.x, opp.seen_time = "play_on", 122, 4.5, 122
+    b.decide(w)
+    assert b._dribbled.plan_obstacle == (4.5, 1.0)
     off = Brain(DribbleSkill(two_plan_library()), BrainParams(plan_at_encounter=False))
     off.decide(w)
     assert off._dribbled.plan_obstacle is None
