@@ -291,8 +291,8 @@ def _parser() -> argparse.ArgumentParser:
                     help="then re-score each cell's validation candidates (the seed and the GA's "
                          "best) in real duels and keep the best by real trials: on an rcssserver "
                          "started here (alone), or on a running one (synch mode, coach on, "
-                         "server::fullstate_r=true for the chaser); about 25 min for the 7x5 grid "
-                         "with the defaults")
+                         "server::fullstate_r=true for the chaser); 600 duels a cell, about 17 min "
+                         "for the 7x5 grid here")
     ap.add_argument("--real-duels", type=int, metavar="N", default=RealRescore.duels,
                     help=f"real duels for every candidate (default {RealRescore.duels}); the best "
                          f"{RealRescore.finalists} play twice as many more")
