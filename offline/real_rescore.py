@@ -235,7 +235,13 @@ def _running_play(spec: str | None, defender: str, skills: list) -> Iterator[Pla
     if spec is not None:
         from .evaluate import parse_server
         host, port, coach = parse_server(spec)
-        with DuelSession(skills, port, coach, host, defender) as session:
+        try:
+            session = DuelSession(skills, port, coach, host, defender)
+        except (TimeoutError, ConnectionError) as exc:
+            raise RealPhaseError(f"real-server re-scoring: no rcssserver answered at {spec} "
+                                 f"({type(exc).__name__}: {exc}); is it running there in synch "
+                                 "mode with server::coach=true?") from exc
+        with session:
             yield session.play
         return
     from .rcss.server import running_real_server

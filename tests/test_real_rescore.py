@@ -284,3 +284,13 @@ def test_one_duel_session_plays_more_sets_than_a_server_takes_players(real_serve
             assert len(res["a"].outcome) == 1
         with pytest.raises(ValueError, match="not one of the session's skills"):
             session.play({"b": DribbleSkill(plans.seed_plan())}, duels)
+
+
+def test_a_running_server_that_does_not_answer_is_a_clear_error():
+    from agent.skills.dribble import DribbleSkill
+    from offline.rcss.server import free_udp_ports
+    port, coach = free_udp_ports(2)
+    spec = f"127.0.0.1:{port}:{coach}"
+    with pytest.raises(rr.RealPhaseError, match=f"no rcssserver answered at {spec}.*coach=true"):
+        with rr.server_play(spec, "chaser")([DribbleSkill(SEED)]):
+            pass
