@@ -75,9 +75,9 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
     ``executor``: any concurrent.futures Executor (e.g. a Dask client's); when None, an
     in-process one for ``workers == 1`` or a process pool of ``workers``. Finished cells are
     checkpointed; ``resume`` keeps those of an earlier run with the same parameters. With
-    ``real`` (and ``real_play``, `offline.real_rescore.server_play`), every cell's validation
-    candidates are then re-scored on a real server and the best by real trials kept
-    (`offline.real_rescore`).
+    ``real``, every cell's validation candidates are then re-scored on a real server and the
+    best by real trials kept (`offline.real_rescore`): the one ``real_play`` opens
+    (`offline.real_rescore.server_play`; None: an rcssserver started here).
     """
     import plans
 
@@ -167,8 +167,9 @@ def build(settings: BuildConfig, out: str | os.PathLike, *, workers: int = 1,
         executor.shutdown(wait=True)
     progress.close()
     if real is not None:
-        results = run_real_phase(results, obstacles, settings.cell_spread(), real, real_play,
-                                 folder, identity["fingerprint"], seed, log)
+        results = run_real_phase(results, obstacles, settings.cell_spread(), real,
+                                 real_play or server_play(None, real.defender), folder,
+                                 identity["fingerprint"], seed, log)
 
     lib_plans = []
     for i in range(len(tasks)):

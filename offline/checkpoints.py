@@ -21,6 +21,7 @@ from plans.io import atomic_write
 
 from .config import BuildConfig, ConfigError
 from .evolve_cell import CellResult
+from .real_rescore import RealScores
 
 CHECKPOINT_FORMAT = 3
 
@@ -110,8 +111,8 @@ def _real_file(folder: Path, index: int) -> Path:
     return folder / f"real_{index:04d}.npz"
 
 
-def write_real_checkpoint(folder: Path, index: int, scores, fingerprint: str) -> None:
-    """One cell's real-server scores (`offline.real_rescore.RealScores`), atomically."""
+def write_real_checkpoint(folder: Path, index: int, scores: RealScores, fingerprint: str) -> None:
+    """One cell's real-server scores, atomically."""
     def write(f) -> None:
         np.savez(f, index=np.int64(index), trials=np.asarray(scores.trials, np.int64),
                  successes=np.asarray(scores.successes, np.int64),
@@ -120,10 +121,9 @@ def write_real_checkpoint(folder: Path, index: int, scores, fingerprint: str) ->
 
 
 def read_real_checkpoints(folder: Path, fingerprint: str, candidates: dict[int, int],
-                          log: Callable[[str], None]) -> dict:
+                          log: Callable[[str], None]) -> dict[int, RealScores]:
     """The real scores of the cells ``candidates`` (index -> candidate count) re-scored with
     this fingerprint; others (damaged, another build or settings) are played again."""
-    from .real_rescore import RealScores
     found = {}
     for i, k in candidates.items():
         p = _real_file(folder, i)

@@ -17,12 +17,15 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, replace
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
 from .fitness import Fitness, FitnessConfig, make_fitness
 from .ga import GAConfig, GAResult, evolve
+
+if TYPE_CHECKING:
+    from .real_rescore import RealScores
 
 
 @dataclass(frozen=True)
@@ -60,14 +63,19 @@ class CellResult:
     validation: np.ndarray | None = None
     chosen: int = -1
     candidates: np.ndarray | None = None
-    real: Any = None
+    real: "RealScores | None" = None
 
     @property
     def kept(self) -> str | None:
         """Which plan the validation kept: "seed" or "GA rank r" (None without validation)."""
         if self.validation is None:
             return None
-        return "seed" if self.chosen == 0 else f"GA rank {self.chosen}"
+        return candidate_name(self.chosen)
+
+
+def candidate_name(k: int) -> str:
+    """Validation candidate ``k``'s name: "seed" (0) or "GA rank k"."""
+    return "seed" if k == 0 else f"GA rank {k}"
 
 
 _PROGRESS_QUEUE: Any = None              # set in pool workers by _init_worker
@@ -108,12 +116,13 @@ def validation_candidates(task: CellTask, result: GAResult) -> np.ndarray:
                            result.population[:task.validation_top]])
 
 
-def validate(task: CellTask, result: GAResult,
-             fitness: Fitness | None = None) -> tuple[np.ndarray, np.ndarray, int]:
-    """`validation_candidates` scored by ``fitness`` (default `validation_fitness`): (the kept
-    genome (n, 3), the scores (K + 1,), its index: 0 the seed, r the GA's rank r). The first
-    of the best is kept, so the seed stays unless beaten."""
-    candidates = validation_candidates(task, result)
+def validate(task: CellTask, result: GAResult, fitness: Fitness | None = None,
+             candidates: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, int]:
+    """``candidates`` (default `validation_candidates`) scored by ``fitness`` (default
+    `validation_fitness`): (the kept genome (n, 3), the scores (K + 1,), its index: 0 the seed,
+    r the GA's rank r). The first of the best is kept, so the seed stays unless beaten."""
+    if candidates is None:
+        candidates = validation_candidates(task, result)
     scores = np.asarray((fitness or validation_fitness(task))(candidates), float)
     if scores.shape != (len(candidates),) or not np.isfinite(scores).all():
         raise ValueError(f"cell {task.index}: the validation fitness returned {scores!r} for "
@@ -145,7 +154,7 @@ def run_cell(task: CellTask, progress: Callable[[int, int, float], None] | None 
     res = evolve(task.seed_genome, fitness, task.ga, np.random.default_rng(ga_ss), on_generation=on_gen)
     genome, scores, chosen, candidates = res.best_genome, None, -1, None
     if task.validation_top > 0:
-        genome, scores, chosen = validate(task, res)
         candidates = validation_candidates(task, res)
+        genome, scores, chosen = validate(task, res, candidates=candidates)
     return CellResult(task.index, genome, res.best_fitness, res.history, res.initial_stats,
                       time.perf_counter() - t0, res.seed_fitness, scores, chosen, candidates)

@@ -31,7 +31,7 @@ from typing import Callable, ContextManager, Iterator
 
 import numpy as np
 
-from .evolve_cell import CellResult
+from .evolve_cell import CellResult, candidate_name
 
 #: the real duels' start seed (round 1; round 2 uses + 1): not the held-out set's (1913), the
 #: GA's training or validation seeds, nor the tuning sets of the docs (101, 223, 406, 407)
@@ -92,7 +92,7 @@ class RealScores:
 
     @property
     def kept(self) -> str:
-        return "seed" if self.chosen == 0 else f"GA rank {self.chosen}"
+        return candidate_name(self.chosen)
 
 
 def cell_duels(obstacle_xy, n: int, spread, seed: int):
@@ -148,8 +148,13 @@ def rescore_cell(result: CellResult, obstacle_xy, spread, settings: RealRescore,
             trials[k] += settings.final_duels
             wins[k] += second[str(k)]
     chosen = max(finalists, key=lambda k: (wins[k], -k))
-    return replace(result, genome=np.asarray(result.candidates[chosen], float).copy(),
-                   real=RealScores(trials, wins, chosen))
+    return _with_real(result, RealScores(trials, wins, chosen))
+
+
+def _with_real(result: CellResult, scores: RealScores) -> CellResult:
+    """``result`` keeping the candidate its real ``scores`` chose."""
+    return replace(result, genome=np.asarray(result.candidates[scores.chosen], float).copy(),
+                   real=scores)
 
 
 def rescore_cells(results: dict[int, CellResult], obstacles, spread, settings: RealRescore,
@@ -163,8 +168,7 @@ def rescore_cells(results: dict[int, CellResult], obstacles, spread, settings: R
     for i in sorted(results):
         r = results[i]
         if done and i in done:
-            s = done[i]
-            out[i] = replace(r, genome=np.asarray(r.candidates[s.chosen], float).copy(), real=s)
+            out[i] = _with_real(r, done[i])
             continue
         t0 = time.perf_counter()
         out[i] = rescore_cell(r, tuple(obstacles[i]), spread, settings, play, seed_plan,
@@ -211,8 +215,8 @@ def run_real_phase(results: dict[int, CellResult], obstacles, spread, settings: 
         o = obstacles[r.index]
         log(f"real cell {r.index} ({o[0]:g}, {o[1]:g}): {real_summary(r)} ({seconds:.0f} s)")
 
-    if not left:
-        return rescore_cells(results, obstacles, spread, settings, None, seed_plan, done)
+    if not left:                     # all from checkpoints: no server needed
+        return {i: _with_real(r, done[i]) for i, r in results.items()}
     skills = {i: candidate_skills(results[i].candidates, tuple(obstacles[i]), seed_plan)
               for i in left}
     try:

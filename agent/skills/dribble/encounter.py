@@ -82,7 +82,7 @@ class Encounter:
 
     def _new(self, time: int, ob: tuple[float, float], me: tuple[float, float],
              unum: int | None, seen: int) -> bool:
-        if self.position is None or self._time is None or self._seen_time is None:
+        if self.position is None:     # (set with _time and _seen_time)
             return True
         dt = time - self._time
         if dt < 0 or dt > self.gap:
