@@ -36,7 +36,7 @@ FROM debian:bookworm-slim AS rcssserver-build
 ARG RCSSSERVER_ARCHIVE=rcssserver-19.0.0.tar.gz
 ARG RCSSSERVER_URL=
 RUN apt-get update \
- && apt-get install -y --no-install-recommends g++ make cmake flex bison libboost-dev libboost-system-dev libboost-filesystem-dev zlib1g-dev ca-certificates curl \
+ && apt-get install -y --no-install-recommends g++ make cmake flex libfl-dev bison libboost-dev libboost-system-dev libboost-filesystem-dev zlib1g-dev ca-certificates curl \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=vendor . /vendor/
 RUN set -eu; \

@@ -42,7 +42,7 @@ from .steps import (SHIM_SOURCE, Steps, _cmake_build, _file_sha, _jobs,  # noqa:
 
 SHIM_NAME = "libbind_loopback.so"
 
-DEBIAN_BUILD_DEPS = ("g++", "make", "cmake", "flex", "bison", "libboost-dev",
+DEBIAN_BUILD_DEPS = ("g++", "make", "cmake", "flex", "libfl-dev", "bison", "libboost-dev",
                      "libboost-system-dev", "libboost-filesystem-dev", "zlib1g-dev")
 BUILD_TOOLS = ("g++", "gcc", "make", "cmake", "flex", "bison")
 
