@@ -35,6 +35,8 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--goalie", action="store_true", help="connect as the goalie")
     ap.add_argument("--plans", metavar="FILE", help="plan library or plan YAML (default: shipped)")
     ap.add_argument("--log-level", default="info", choices=("debug", "info", "warning", "error"))
+    ap.add_argument("--no-fullstate", action="store_true",
+                    help="play from vision even when the server sends fullstate (server::fullstate_l/_r)")
     ap.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle to FILE")
     ap.add_argument("--cycles", type=int, default=None,
                     help="leave when the server's clock reaches cycle N (default: play on)")
@@ -73,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
             return exc.exit_code
         except KeyboardInterrupt:
             return 0
-        world = WorldModel(args.team)
+        world = WorldModel(args.team, use_fullstate=not args.no_fullstate)
         player = Player(conn, world, Brain(skill, goalie=args.goalie), trace)
         try:
             stats = player.run(args.cycles)

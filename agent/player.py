@@ -5,7 +5,8 @@ Each cycle the server sends ``sense_body`` (and ``see`` when due). In synch mode
 and from then on acts on ``think``; otherwise it acts on each ``sense_body``. It sends exactly
 one body command (plus turn_neck / change_view) per cycle and never blocks on the network for
 longer than a cycle. Missed cycles (a jump in the server time, or a cycle with no decision)
-are counted and logged. It plays from its own vision (no fullstate).
+are counted and logged. It plays from its own vision, or from the server's fullstate when it is sent
+(`agent.world.fullstate`).
 """
 from __future__ import annotations
 

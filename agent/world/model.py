@@ -6,6 +6,8 @@ from agent.commands import Command
 from agent.localize import Fix
 from agent.params import DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.protocol import messages as m
+from agent.protocol.fullstate import FullState
+from agent.world.fullstate import FullstateMixin
 from agent.world.messages import MessagesMixin
 from agent.world.objects import ObjectState, SelfState
 from agent.world.queries import QueriesMixin
@@ -13,12 +15,16 @@ from agent.world.see import SeeMixin
 from agent.world.update import TimeUpdateMixin
 
 
-class WorldModel(MessagesMixin, TimeUpdateMixin, SeeMixin, QueriesMixin):
+class WorldModel(MessagesMixin, TimeUpdateMixin, SeeMixin, FullstateMixin, QueriesMixin):
     """Everything the player knows. ``team``: our team name (to tell teammates from opponents
-    in see). Feed ``update(msg)`` with every parsed message, in arrival order."""
+    in see). Feed ``update(msg)`` with every parsed message, in arrival order.
+    ``use_fullstate``: take a ``fullstate`` the server sends (``server::fullstate_l``/``_r``)
+    as the exact state of everything (``agent.world.fullstate``); False: vision only."""
 
-    def __init__(self, team: str | None = None):
+    def __init__(self, team: str | None = None, use_fullstate: bool = True):
         self.team = team
+        self.use_fullstate = use_fullstate
+        self.fullstate_time: int | None = None   # the cycle of the last fullstate taken
         self.side: str | None = None
         self.unum: int | None = None
         self.play_mode: str = "before_kick_off"
@@ -65,4 +71,5 @@ _HANDLERS = {
     m.Hear: WorldModel._on_hear,
     m.SenseBody: WorldModel._on_sense_body,
     m.See: WorldModel._on_see,
+    FullState: WorldModel._on_fullstate,
 }

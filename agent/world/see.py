@@ -34,6 +34,9 @@ class SeeMixin:
     def _on_see(self, see: m.See) -> None:
         if see.time > self.time:
             self._advance(see.time, None)
+        if self.fullstate_time == see.time:
+            self.see_time = see.time
+            return          # this cycle's fullstate is exact (agent.world.fullstate)
         me = self.me
         mirror = self.side == "r"
         hint = me.face + (math.pi if mirror else 0.0)
