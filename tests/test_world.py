@@ -463,3 +463,38 @@ def test_the_own_kick_on_floats_equals_physics_kick_accel():
         if s > SP.ball_accel_max:
             ax, ay = ax * SP.ball_accel_max / s, ay * SP.ball_accel_max / s
         assert got == (ax, ay)
+
+
+@pytest.mark.parametrize("me_vel, ball_pos, ball_vel", [
+    ((0.3, 0.0), (0.55, 0.0), (0.0, 0.0)),        # we run into the ball at rest
+    ((0.0, 0.0), (0.7, 0.05), (-0.5, 0.0)),       # the ball rolls into us
+    ((0.25, 0.1), (0.45, 0.25), (0.0, -0.2))])
+def test_a_collision_with_the_ball_is_applied_as_the_server_does(me_vel, ball_pos, ball_vel):
+    """sense_body's ``(collision (ball))``: the predicted ball is pushed out to ball_size +
+    player_size and its velocity scaled by -0.1, as `agent.physics.step` (the server's
+    ``Stadium::collisions``) does; our own move before the push comes from the sense_body
+    velocity (after the push it is -0.1 of the move)."""
+    from agent import physics
+    from agent.params import DEFAULT_PLAYER_TYPE as PT, DEFAULT_SERVER_PARAMS as SP
+    from agent.world.objects import ObjectState
+    w = WorldModel("TeamA")
+    w.update(P.Init("l", 1, "play_on"))
+    sb = P.parse(_SENSE_BODY_1)
+    w.update(sb)
+    w.me.x, w.me.y, w.me.body, w.me.vx, w.me.vy = 0.0, 0.0, 0.0, *me_vel
+    w.ball = ObjectState(*ball_pos, *ball_vel, seen_time=1, vel_time=1)
+    player = physics.PlayerState.create((0.0, 0.0), me_vel, 0.0, sp=SP, ptype=PT)
+    ball = physics.BallState.create(ball_pos, ball_vel)
+    p2, b2 = physics.step(player, ball, (0.0, 0.0), (0.0, 0.0), SP, PT)
+    pv = np.asarray(p2.vel, float)
+    assert np.hypot(*(np.asarray(b2.pos) - np.asarray(p2.pos))) == pytest.approx(
+        SP.ball_size + PT.player_size)           # the server's push happened
+    speed, direction = float(np.hypot(*pv)), math.degrees(math.atan2(pv[1], pv[0]))
+    w.update(P.SenseBody(**{**{f: getattr(sb, f) for f in sb.__slots__}, "time": 2,
+                            "speed_amount": speed, "speed_dir": math.radians(direction),
+                            "collisions": ("ball",)}))
+    assert np.allclose([w.me.x, w.me.y], np.asarray(p2.pos, float), atol=1e-9)
+    assert np.allclose([w.ball.x, w.ball.y], np.asarray(b2.pos, float), atol=1e-9)
+    assert np.allclose([w.ball.vx, w.ball.vy], np.asarray(b2.vel, float), atol=1e-9)
+    # without the collision flag the ball would have been taken to roll on
+    assert np.hypot(w.ball.vx, w.ball.vy) <= 0.1 * np.hypot(*ball_vel) * SP.ball_decay + 1e-9

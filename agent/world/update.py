@@ -11,6 +11,7 @@ from agent import physics
 from agent.commands import Command, Dash, Kick, Move, Turn, TurnNeck
 from agent.localize import wrap
 from agent.params import PlayerType, ServerParams
+from agent.physics.collisions import COLLISION_VEL, _collision_pos
 from agent.physics.kick import _kick_args, _kick_xy
 from agent.protocol import messages as m
 from agent.world.objects import CONF_DECAY, FORGET_CONFIDENCE
@@ -84,13 +85,32 @@ class TimeUpdateMixin:
             me.vx = sb.speed_amount * math.cos(a)
             me.vy = sb.speed_amount * math.sin(a)
             step = 1.0 / max(self.player_decay, 1e-6)
+            if dt == 1 and sb.collisions:
+                # the server scaled our velocity by COLLISION_VEL after the move: the move
+                # itself was the velocity before that, undecayed
+                step /= COLLISION_VEL
             me.x += me.vx * step * dt
             me.y += me.vy * step * dt
+            if dt == 1 and "ball" in sb.collisions and ball is not None:
+                self._ball_collided(sp, pt)
         else:
             me.x += me.vx * dt
             me.y += me.vy * dt
         me.pos_err = math.hypot(me.pos_err, 0.02 * dt) if me.pos_err < math.inf else math.inf
         self.time = t
+
+    def _ball_collided(self, sp: ServerParams, pt: PlayerType) -> None:
+        """sense_body says we collided with the ball this cycle (``Stadium::collisions``):
+        both were pushed apart from their midpoint to ball_size + player_size and the ball's
+        velocity scaled by COLLISION_VEL, as `agent.physics` does it; applied to the predicted
+        positions (our own move before the push from the sense_body velocity)."""
+        me, ball = self.me, self.ball
+        limit = sp.ball_size + pt.player_size
+        bx, by, px, py = _collision_pos(ball.x, ball.y, me.x, me.y, 0.5 * limit, None, FLOATS)
+        ball.x, ball.y, me.x, me.y = float(bx), float(by), float(px), float(py)
+        ball.vx *= COLLISION_VEL
+        ball.vy *= COLLISION_VEL
+        ball.conf = max(ball.conf, CONF_DECAY)      # we know where it is: at our feet
 
     def _kick_accel(self, kick: Kick, sp: ServerParams, pt: PlayerType) -> tuple[float, float]:
         me, ball = self.me, self.ball
