@@ -135,16 +135,17 @@ class Player:
 class PlayerThread:
     """A full player (connection, world model, brain) playing in a background thread: for
     trials and tests that drive the server from the same process. ``stop()`` says bye.
+    ``use_fullstate``: as `WorldModel`'s (False: vision only, whatever the server sends).
     (`PlayerProcess` plays in a process of its own, beside this one's threads.)"""
 
     def __init__(self, team: str, port: int, host: str = "127.0.0.1", brain: Brain | None = None,
                  goalie: bool = False, trace: IO[str] | None = None,
-                 server_timeout: float = 3.0) -> None:
+                 server_timeout: float = 3.0, use_fullstate: bool = True) -> None:
         import threading
         from agent.skills.dribble import DribbleSkill
         self.conn = PlayerConnection(team, host, port, goalie=goalie)
         self.conn.connect()
-        self.world = WorldModel(team)
+        self.world = WorldModel(team, use_fullstate)
         self.player = Player(self.conn, self.world, brain or Brain(DribbleSkill(), goalie=goalie),
                              trace, server_timeout=server_timeout)
         self.error: BaseException | None = None
@@ -212,11 +213,12 @@ def _die_with_parent() -> None:
 
 
 def _make_player(team: str, port: int, host: str, brain: Brain, goalie: bool,
-                 server_timeout: float) -> Player:
+                 server_timeout: float, use_fullstate: bool = True) -> Player:
     """A connected `Player` (in a `PlayerProcess`)."""
     conn = PlayerConnection(team, host, port, goalie=goalie)
     conn.connect()
-    return Player(conn, WorldModel(team), brain, None, server_timeout=server_timeout)
+    return Player(conn, WorldModel(team, use_fullstate), brain, None,
+                  server_timeout=server_timeout)
 
 
 def _process_main(ctl, make, parent: int) -> None:
@@ -382,14 +384,14 @@ class ClientProcess:
 
 class PlayerProcess(ClientProcess):
     """A full player (connection, world model, ``brain``) in a process of its own (see
-    `ClientProcess`; ``apply`` works on its brain)."""
+    `ClientProcess`; ``apply`` works on its brain; ``use_fullstate`` as `PlayerThread`'s)."""
 
     def __init__(self, team: str, port: int, host: str = "127.0.0.1", brain: Brain | None = None,
                  goalie: bool = False, server_timeout: float = 3.0, start_timeout: float = 10.0,
-                 stop_timeout: float = 5.0) -> None:
+                 stop_timeout: float = 5.0, use_fullstate: bool = True) -> None:
         import functools
         from agent.skills.dribble import DribbleSkill
         make = functools.partial(_make_player, team, port, host,
                                  brain or Brain(DribbleSkill(), goalie=goalie), goalie,
-                                 server_timeout)
+                                 server_timeout, use_fullstate)
         super().__init__(make, f"player-{team}", PlayerStats(), start_timeout, stop_timeout)

@@ -24,6 +24,12 @@ held-out duels), against each ``--defender`` (``chaser``, ``player``, ``helios``
 once): one table per defender,
 ``real_results_<defender>.md`` / ``.csv``, with the success and the strict success rate (a
 defender tackle that touched the ball also loses) and their 95% Wilson intervals.
+
+``--exact-state``: our dribbler plays on the server's exact state instead of its own vision
+(the server started here runs with ``server::fullstate_l=true``; `agent.world.fullstate`), and
+the simulated tables give it the exact defender (``obstacle_noise`` 0): the simulator against
+the server with perception out of the comparison, and the perception's cost against a run
+without the flag.
 """
 from __future__ import annotations
 
@@ -165,14 +171,17 @@ SIM_REPEATS = 4
 
 
 def simulate_duel_rows(controllers: dict[str, DribbleSkill], n_duels: int, defender: str,
-                       seed: int, repeats: int = SIM_REPEATS) -> list[DuelRow]:
+                       seed: int, repeats: int = SIM_REPEATS,
+                       exact_state: bool = False) -> list[DuelRow]:
     """The same held-out duels in simulation (`offline.sim_duels`) against the defender
     fitted to the real ``defender`` (``RolloutConfig.chaser()`` / ``.player()``), each played
     ``repeats`` times with other noise seeds (trials = repeats x n_duels): the simulator's
-    expected rate, to hold against one real run."""
+    expected rate, to hold against one real run. ``exact_state``: our dribbler knows the
+    defender exactly (``obstacle_noise`` 0), as on a server sending it fullstate."""
     from .real.rules import DuelResult, duel_starts
     from .sim_duels import simulate_duels
-    config = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}[defender]()
+    config = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}[defender](
+        **({"obstacle_noise": 0.0} if exact_state else {}))
     duels = duel_starts(n_duels)
     return [summarise_duels(name, f"{defender} (simulated)", DuelResult.concat(
                 [simulate_duels(skill, duels, config, seed=seed + k).result
@@ -284,12 +293,18 @@ def main(argv: list[str] | None = None) -> int:
                     "on an rcssserver started here when one is built or on PATH)")
     ap.add_argument("--real-starts", type=int, default=40,
                     help="held-out duels for the real-server trials (default 40)")
+    ap.add_argument("--exact-state", action="store_true",
+                    help="our dribbler on the server's fullstate (server::fullstate_l=true on the "
+                    "server started here), the simulated one on the exact defender")
     ap.add_argument("--defender", nargs="+", choices=("chaser", "player", "helios"),
                     default=["chaser"], help="the real-server defenders, one table each "
                     "(default chaser; the chaser needs server::fullstate_r=true)")
     args = ap.parse_args(argv)
     if args.starts < 1 or args.real_starts < 1:
         ap.error("--starts and --real-starts must be at least 1")
+    if args.exact_state and (args.real_server or args.no_real):
+        ap.error("--exact-state needs the server this command starts (not --real-server or "
+                 "--no-real)")
     real = None
     if args.real_server:
         try:
@@ -307,8 +322,8 @@ def main(argv: list[str] | None = None) -> int:
     tables = {"results": evaluate(controllers, obstacles, args.starts, args.seed)}
     for defender in dict.fromkeys(args.defender):
         if defender in ("chaser", "player"):      # HELIOS has no simulated counterpart
-            tables[f"sim_duels_{defender}"] = simulate_duel_rows(controllers, args.real_starts,
-                                                                 defender, args.seed)
+            tables[f"sim_duels_{defender}"] = simulate_duel_rows(
+                controllers, args.real_starts, defender, args.seed, exact_state=args.exact_state)
     if real is not None:
         if _real_tables(tables, controllers, args, real, args.real_server):
             return 1
@@ -328,7 +343,8 @@ def main(argv: list[str] | None = None) -> int:
                 # fullstate for the chaser (the dribblers see as players do), the (done)s
                 # polled every 200 us
                 with tempfile.TemporaryDirectory(prefix="rcss-evaluate-") as tmp, \
-                        running_real_server(Path(tmp), extra_args=SERVER_ARGS) as srv:
+                        running_real_server(Path(tmp), extra_args=SERVER_ARGS + (
+                            ("server::fullstate_l=true",) if args.exact_state else ())) as srv:
                     where = f"the rcssserver started here ({srv.host}:{srv.port})"
                     if _real_tables(tables, controllers, args,
                                     (srv.host, srv.port, srv.coach_port), where):
@@ -336,6 +352,7 @@ def main(argv: list[str] | None = None) -> int:
             except (RealServerError, RealServerUnavailable) as exc:
                 print(f"error: could not start rcssserver: {exc}", file=sys.stderr)
                 return 1
+    state = "our dribbler on the exact state" if args.exact_state else "our dribbler's own vision"
     for name, rows in tables.items():
         duel = name.startswith(("real_results_", "sim_duels_"))
         md, text = (duel_markdown(rows), duel_csv(rows)) if duel else (markdown(rows), to_csv(rows))
@@ -347,10 +364,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"wrote {out / (name + '.md')} and {out / (name + '.csv')}")
         if name.startswith("sim_duels_"):
             print(f"\nsimulated duels against the defender fitted to the real {name[10:]} "
-                  f"(the same held-out duel set, {args.real_starts} per controller):")
+                  f"(the same held-out duel set, {args.real_starts} per controller; {state}):")
         elif duel:
             print(f"\nreal rcssserver duels against the {rows[0].defender if rows else name[13:]} "
-                  f"(held-out duel set, {args.real_starts} trials per controller):")
+                  f"(held-out duel set, {args.real_starts} trials per controller; {state}):")
         print(md, end="")
     return 0
 

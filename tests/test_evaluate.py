@@ -84,3 +84,27 @@ def test_simulated_duel_tables_pool_several_noise_seeds():
     assert rows[0].successes == sum(int((r.outcome == 1).sum()) for r in singles)
     both = DuelResult.concat(singles[:2])
     assert len(both.outcome) == 24 and both.strict.sum() == sum(r.strict.sum() for r in singles[:2])
+
+
+def test_exact_state_needs_the_server_started_here(capsys):
+    for extra in (["--no-real"], ["--real-server", "127.0.0.1:6000:6001"]):
+        with pytest.raises(SystemExit) as exc:
+            main(["--exact-state", *extra])
+        assert exc.value.code == 2
+        assert "--exact-state needs the server this command starts" in capsys.readouterr().err
+
+
+def test_simulated_exact_state_gives_the_dribbler_the_exact_defender():
+    """``exact_state``: the fitted preset with obstacle_noise 0 (the rest unchanged)."""
+    from agent.skills.dribble import DribbleSkill
+    from offline.evaluate import simulate_duel_rows
+    from offline.real.rules import duel_starts
+    from offline.sim_duels import simulate_duels
+    from offline.simulate import RolloutConfig
+    skill = DribbleSkill()
+    for defender, preset in (("chaser", RolloutConfig.chaser), ("player", RolloutConfig.player)):
+        assert preset().obstacle_noise > 0
+        rows = simulate_duel_rows({"lib": skill}, 30, defender, seed=3, repeats=1,
+                                  exact_state=True)
+        exact = simulate_duels(skill, duel_starts(30), preset(obstacle_noise=0.0), seed=3).result
+        assert rows[0].successes == int((exact.outcome == 1).sum())

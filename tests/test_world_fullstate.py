@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from agent.skills.dribble import DribbleSkill
+
 from agent.protocol.parser import parse
 from agent.world import WorldModel
 
@@ -93,3 +95,50 @@ def test_use_fullstate_false_ignores_it():
     w.update(parse(_captured("Dribblers 1 (l)")[0]))
     assert w.fullstate_time is None and w.ball is None and w.players == []
     assert w.me.pos_time is None
+
+
+pytest_plugins = ["realserver"]
+
+
+@pytest.mark.realserver
+def test_a_player_on_a_server_sending_fullstate_plays_on_it(real_server_factory):
+    """End to end on rcssserver 19 with server::fullstate_l=true: the left player's world
+    model takes the fullstate (exact position: its move before kick-off, error 0)."""
+    import time
+    from agent.behaviours import FORMATION
+    from agent.player import PlayerThread
+    srv = real_server_factory(synch_mode=False, coach=False,
+                              extra_args=["server::fullstate_l=true"])
+    p = PlayerThread("Dribblers", srv.port, srv.host)
+    try:
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and (
+                p.world.fullstate_time is None or
+                math.hypot(p.world.me.x - FORMATION[1][0], p.world.me.y - FORMATION[1][1]) > 1e-6):
+            time.sleep(0.05)
+        w = p.world
+        assert p.error is None
+        assert w.fullstate_time is not None and w.me.pos_err == 0.0
+        assert (w.me.x, w.me.y) == pytest.approx(FORMATION[1], abs=1e-6)   # exact, not seen
+    finally:
+        p.stop()
+
+
+@pytest.mark.realserver
+def test_the_trial_player_defender_keeps_its_own_vision(real_server_factory):
+    """In real trials the server sends the defenders' side fullstate (for the chaser); our
+    own player as the defender ignores it, our dribbler takes its side's when it is on."""
+    from agent.behaviours import BrainParams
+    from offline.real.sides import SERVER_ARGS, _Sides
+    srv = real_server_factory(synch_mode=True, coach=True,
+                              extra_args=[*SERVER_ARGS, "server::fullstate_l=true"])
+    sides = _Sides(DribbleSkill(), srv.port, srv.coach_port, srv.host, "player", BrainParams(),
+                   processes=False)
+    try:
+        sides.trainer.step(5)
+        dribbler, defender = sides.others
+        assert dribbler.world.fullstate_time is not None and dribbler.world.me.pos_err == 0.0
+        assert defender.world.fullstate_time is None and not defender.world.use_fullstate
+    finally:
+        sides.close()
+    sides.check()

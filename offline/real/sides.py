@@ -150,7 +150,10 @@ class _Sides:
             self.me = self._player(DRIBBLERS, port, host, _HoldBrain(Brain(skill, brain_params), known))
             self.mu = self.me.unum            # a server keeps a departed player's number
             if defender == "player":
-                de = self._player(DEFENDERS, port, host, _HoldBrain(Brain(DribbleSkill())))
+                # our own player as the defender plays from its own vision, although the
+                # server sends its side fullstate (server::fullstate_r, for the chaser)
+                de = self._player(DEFENDERS, port, host, _HoldBrain(Brain(DribbleSkill())),
+                                  use_fullstate=False)
                 self.du = de.unum
             elif defender == "chaser":
                 from agent.defenders.chaser import ChaserProcess, ChaserThread
@@ -183,14 +186,17 @@ class _Sides:
             self.close()
             raise
 
-    def _player(self, team: str, port: int, host: str, brain: _HoldBrain):
-        """One of our players, in a process of its own or a thread (``self.processes``)."""
+    def _player(self, team: str, port: int, host: str, brain: _HoldBrain,
+                use_fullstate: bool = True):
+        """One of our players, in a process of its own or a thread (``self.processes``);
+        ``use_fullstate``: it takes a fullstate the server sends (our dribbler: only with
+        ``server::fullstate_l``, as ``offline.evaluate --exact-state``)."""
         if self.processes:
-            p = PlayerProcess(team, port, host, brain)
+            p = PlayerProcess(team, port, host, brain, use_fullstate=use_fullstate)
             self.others.append(p)
             self.holds.append(_RemoteHold(brain, p))
         else:
-            p = PlayerThread(team, port, host, brain)
+            p = PlayerThread(team, port, host, brain, use_fullstate=use_fullstate)
             self.others.append(p)
             self.holds.append(brain)
         return p
