@@ -79,17 +79,23 @@ class RolloutConfig:
         """The defender fitted to our own player as the defender (``defender="player"`` in
         real trials: `agent.behaviours.Brain`, own vision), recorded on rcssserver 19
         (`offline.fit_defender`): intercept and go_to at 20 deg (the rule picks its executed
-        command in 92% of free cycles at information age 0, 91% at age 1, 86% at 2), a see
-        every 2 cycles (age 0 or 1), tackles at p >= 0.8 only at the dribbler's ball, straight at
-        its goal. Duel mode only (`offline.sim_duels`), our dribbler's vision fitted to the
-        outcomes: fresh information on a ball it chases, the defender's position with 0.1 m of
-        noise. Refitted (sixth session, rested starts: the earlier start_miss 0.06 was the frozen
-        starts) on the chaser's 200 duels, two real runs each: simulated lib 50.8 / real 46.5
-        and 54.5, seed 50.2 / 50.5 and 51.5, straight 50.4 / 55.0 and 49.0 (no noise 50.1 /
-        53.6 / 50.8, 0.15 m 49.3 / 50.4 / 47.2, 1 cycle old 28-32)."""
-        base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
-                    turn_threshold=math.radians(20), tackle_threshold=0.8, intercept_horizon=30,
+        command in 92% of free cycles at information age 0, 91% at age 1, 86% at 2), tackles
+        only at the dribbler's ball, straight at its goal. Refitted (2026-12-18, tenth session)
+        with perception out of the comparison: our dribbler on the exact state
+        (``offline.evaluate --exact-state``) on 500 real tuning duels (`duel_starts(500,
+        seed=433)`, library / seed / no plan 66.0 / 60.4 / 56.6%) against a grid of reaction
+        delay 0-1, view period 2-3, tackle threshold 0.8-0.9 and turn threshold 20-30 deg, with
+        the dribbler's ``obstacle_noise`` 0: information 0-2 cycles old (``view_period`` 3: the
+        effective age of our player's own picture, its world model's errors folded in) and
+        tackles at p >= 0.9 fit best (66.2 / 61.6 / 56.1%; the preset before, view period 2
+        and p >= 0.8, 55.2 / 54.5 / 48.8%: too strong once the dribbler's noise was gone).
+        Then the dribbler's vision as against the chaser, 0.3 m of noise on the defender's
+        position (the same dribbler against either defender; before 0.1 m here, which had
+        made up for the defender's strength): 60.6 / 58.8 / 51.1% against the real 56.0 /
+        57.6 / 54.0% on the same duels."""
+        base = dict(defender_rule="intercept", reaction_delay=0, view_period=3,
+                    turn_threshold=math.radians(20), tackle_threshold=0.9, intercept_horizon=30,
                     tackle_needs_owner=True, tackle_clip=False, start_miss=0.0, dribbler_delay=0,
-                    obstacle_noise=0.1)
+                    obstacle_noise=0.3)
         base.update(kw)
         return cls(**base)
