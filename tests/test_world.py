@@ -498,3 +498,38 @@ def test_a_collision_with_the_ball_is_applied_as_the_server_does(me_vel, ball_po
     assert np.allclose([w.ball.vx, w.ball.vy], np.asarray(b2.vel, float), atol=1e-9)
     # without the collision flag the ball would have been taken to roll on
     assert np.hypot(w.ball.vx, w.ball.vy) <= 0.1 * np.hypot(*ball_vel) * SP.ball_decay + 1e-9
+
+
+def test_a_player_felt_behind_us_takes_the_velocity_of_its_steps():
+    """A player within visible_distance outside the view cone (``(P)``: a position, no
+    velocity) seen again 1 or 2 cycles later gets the velocity of a steady run over those
+    sightings (step / cycles x player_decay), not its decayed prediction; a step no player can
+    run leaves the prediction alone."""
+    decay = WorldModel().server_params.player_decay
+
+    def world():
+        w = WorldModel("TeamA")
+        w.update(P.Init("l", 1, "play_on"))
+        return w
+
+    def cycle(w, t, players):
+        sb = P.parse(_SENSE_BODY_1)
+        w.update(P.SenseBody(**{**{f: getattr(sb, f) for f in sb.__slots__}, "time": t}))
+        w.update(P.parse(f"(see {t} {_FLAGS}{players})"))
+        return w.players
+
+    w = world()
+    cycle(w, 1, " ((P) 2.0 180)")
+    p, = cycle(w, 2, " ((P) 1.4 180)")                  # 0.6 m nearer, from behind (-x)
+    assert p.seen_at == (pytest.approx(p.x), pytest.approx(p.y))
+    assert p.vx == pytest.approx(0.6 * decay, abs=0.02) and p.vy == pytest.approx(0.0, abs=0.02)
+    assert p.vel_time == 2
+    w = world()
+    cycle(w, 1, " ((P) 2.6 180)")
+    cycle(w, 2, "")                                     # not seen in cycle 2
+    p, = cycle(w, 3, " ((P) 1.4 180)")                  # 1.2 m in two cycles
+    assert p.vx == pytest.approx(0.6 * decay, abs=0.02)
+    w = world()
+    cycle(w, 1, " ((P) 2.9 180)")
+    p, = cycle(w, 2, " ((P) 0.5 180)")                  # 2.4 m in a cycle: not a run
+    assert p.vx == pytest.approx(0.0) and p.vel_time is None

@@ -69,7 +69,8 @@ class ObjectState(_Kinematic):
     x CONF_DECAY per cycle unseen, 0 when it should have been seen and was not). Players also: ``side`` ("our",
     "their" or None), ``unum``/``goalie`` when known, ``body`` rad (None unless seen),
     ``tackling``, ``kicked``; ``tackle_since``: the cycle of the tackle a player is seen
-    frozen by (one before its first sighting with the tackle marker), None when not tackling."""
+    frozen by (one before its first sighting with the tackle marker), None when not tackling;
+    ``seen_at``: (x, y) of the last sighting (None: never seen, or not kept)."""
 
     x: float
     y: float
@@ -86,6 +87,7 @@ class ObjectState(_Kinematic):
     tackling: bool = False
     kicked: bool = False
     tackle_since: int | None = None
+    seen_at: tuple[float, float] | None = None
 
     def age(self, now: int) -> int:
         """Cycles since the last sighting."""

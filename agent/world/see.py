@@ -27,6 +27,11 @@ MAX_FIX_CHI2 = 400.0
 HALF_VIEW = {"narrow": math.radians(30), "normal": math.radians(60), "wide": math.radians(90)}
 
 
+#: m a cycle: a longer step between two sightings is not one player's run (player_speed_max
+#: 1.05 plus the sightings' noise)
+PLAYER_STEP_MAX = 1.5
+
+
 class SeeMixin:
     """``WorldModel``'s localization and seeing (its state: ``agent.world.model``)."""
 
@@ -158,6 +163,8 @@ class SeeMixin:
                                   goalie)
                 self.players.append(est)
             else:
+                if vx is None:      # no change values (the close circle, behind): its steps
+                    vx, vy = self._stepped_velocity(est, x, y, t)
                 if vx is not None:  # else keep the predicted velocity
                     est.vx, est.vy, est.vel_time = vx, vy, t
                 est.x, est.y, est.seen_time, est.conf, est.dist = x, y, t, 1.0, dist
@@ -173,11 +180,28 @@ class SeeMixin:
                   t - est.tackle_since >= self.server_params.tackle_cycles):
                 est.tackle_since = t - 1        # a new tackle, commanded a cycle before
             est.tackling, est.kicked = tackling, kicked
+            est.seen_at = (x, y)
             used.add(id(est))
         for p in self.players:
             if id(p) not in used and p.seen_time < t and self._should_see(p, face):
                 p.conf = 0.0  # it is not where we thought: forget it
         self.players = [p for p in self.players if p.conf >= FORGET_CONFIDENCE]
+
+    def _stepped_velocity(self, est: ObjectState, x: float, y: float,
+                          t: int) -> tuple[float | None, float | None]:
+        """A player seen without velocity (within visible_distance outside the view cone: a
+        defender chasing us from behind) whose last sighting was 1 or 2 cycles ago: the
+        velocity of a steady run over those sightings, step / cycles x player_decay (what a
+        player dashing each cycle carries after the decay); (None, None) otherwise, or when the
+        step is longer than a player runs (another player, or a move)."""
+        k = t - est.seen_time
+        if est.seen_at is None or k not in (1, 2):
+            return None, None
+        sx, sy = (x - est.seen_at[0]) / k, (y - est.seen_at[1]) / k
+        if math.hypot(sx, sy) > PLAYER_STEP_MAX:
+            return None, None
+        decay = float(self.server_params.player_decay)
+        return sx * decay, sy * decay
 
     def _match(self, side: str | None, unum: int | None, x: float, y: float, t: int,
                used: set[int]) -> ObjectState | None:
