@@ -35,7 +35,7 @@ class FullstateMixin:
         mine = fs.player(self.side, self.unum)
         if mine is not None:
             me.x, me.y, me.vx, me.vy = _our_frame(mine.x, mine.y, mine.vx, mine.vy, mirror)
-            me.body = wrap(mine.body + (math.pi if mirror else 0.0))
+            me.body = _our_dir(mine.body, mirror)
             me.neck = mine.neck
             me.stamina, me.effort, me.capacity = mine.stamina, mine.effort, mine.capacity
             me.pos_time, me.pos_err, me.face_err = t, 0.0, 0.0
@@ -54,14 +54,16 @@ class FullstateMixin:
         x, y, vx, vy = _our_frame(p.x, p.y, p.vx, p.vy, mirror)
         me = self.me
         est = ObjectState(x, y, vx, vy, t, t, 1.0, math.hypot(x - me.x, y - me.y), side, p.unum,
-                          p.goalie, wrap(p.body + (math.pi if mirror else 0.0)), p.tackling,
-                          p.state == "k")
+                          p.goalie, _our_dir(p.body, mirror), kicked=p.state == "k")
         old = known.get((side, p.unum))
-        if p.tackling:                   # the tackle was commanded a cycle before its first 't'
-            kept = old is not None and old.tackling and old.tackle_since is not None and \
-                t - old.tackle_since < self.server_params.tackle_cycles
-            est.tackle_since = old.tackle_since if kept else t - 1
+        if old is not None:             # its tackle goes on from the fullstate before
+            est.tackling, est.tackle_since = old.tackling, old.tackle_since
+        est.observe_tackle(p.tackling, t, self.server_params.tackle_cycles)
         return est
+
+
+def _our_dir(direction: float, mirror: bool) -> float:
+    return wrap(direction + (math.pi if mirror else 0.0))
 
 
 def _our_frame(x: float, y: float, vx: float, vy: float,

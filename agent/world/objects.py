@@ -93,6 +93,16 @@ class ObjectState(_Kinematic):
         """Cycles since the last sighting."""
         return now - self.seen_time
 
+    def observe_tackle(self, tackling: bool, now: int, tackle_cycles: int) -> None:
+        """A sighting at ``now`` with (or without) the tackle marker: a new tackle (not
+        tackling before, or its tackle_cycles over) was commanded the cycle before."""
+        if not tackling:
+            self.tackle_since = None
+        elif (self.tackle_since is None or not self.tackling or
+              now - self.tackle_since >= tackle_cycles):
+            self.tackle_since = now - 1
+        self.tackling = tackling
+
     def frozen(self, now: int, tackle_cycles: int) -> int:
         """Cycles from ``now`` on (now included) in which the player cannot act yet after its
         tackle: the server refuses its commands for tackle_cycles - 1 cycles after the tackle's

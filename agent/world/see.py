@@ -174,12 +174,8 @@ class SeeMixin:
                     est.unum, est.goalie = unum, goalie
             if body is not None:
                 est.body = body
-            if not tackling:
-                est.tackle_since = None
-            elif (est.tackle_since is None or not est.tackling or
-                  t - est.tackle_since >= self.server_params.tackle_cycles):
-                est.tackle_since = t - 1        # a new tackle, commanded a cycle before
-            est.tackling, est.kicked = tackling, kicked
+            est.observe_tackle(tackling, t, self.server_params.tackle_cycles)
+            est.kicked = kicked
             est.seen_at = (x, y)
             used.add(id(est))
         for p in self.players:
