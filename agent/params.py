@@ -166,6 +166,7 @@ class ServerParams:
     control_radius: float = 2.0
     visible_angle: float = math.pi / 2
     visible_distance: float = 3.0
+    quantize_step: float = 0.1
     ball_stuck_area: float = 3.0
     wind_rand: float = 0.0
     wind_force: float = 0.0

@@ -421,12 +421,14 @@ def test_a_ball_pushed_off_its_path_unseen_takes_its_seen_step_as_velocity():
     there = np.array([b.x, b.y]) + np.array([b.vx, b.vy])
     b = cycle(4, "")                                     # out of sight: predicted on
     assert np.allclose([b.x, b.y], there)
-    # a small disagreement (sight noise) does not reset the velocity
+    # a ball at rest felt in sightings that jitter by the distance's rounding (0.1 m): its
+    # velocity stays within the sight noise, far from the 0.1 m steps
     w2 = WorldModel("TeamA")
     w2.update(P.Init("l", 1, "play_on"))
     w = w2
-    cycle(1, " ((B) 1.0 180)")
-    assert (cycle(2, " ((B) 1.2 180)").vx, w.ball.vy) == (0.0, 0.0)
+    for t, d in enumerate((1.0, 1.0, 1.1, 1.0, 1.1, 1.0, 1.0), 1):
+        b = cycle(t, f" ((B) {d} 180)")
+    assert math.hypot(b.vx, b.vy) < 0.01 and b.vel_time == 7
     # a step no kick can make (the ball placed elsewhere): at rest there
     w3 = WorldModel("TeamA")
     w3.update(P.Init("l", 1, "play_on"))
@@ -462,7 +464,30 @@ def test_the_own_kick_on_floats_equals_physics_kick_accel():
         s = math.hypot(ax, ay)
         if s > SP.ball_accel_max:
             ax, ay = ax * SP.ball_accel_max / s, ay * SP.ball_accel_max / s
-        assert got == (ax, ay)
+        assert got[:2] == (ax, ay)
+
+
+def test_the_own_kick_noise_bound_is_the_servers():
+    """The world model's bound of its kick's noise (the ball filter's process noise) is the
+    largest noise `agent.physics.kick_accel` draws (``Player::kick``): 4,000 noisy kicks
+    reach it to 1% and never pass it."""
+    from agent import physics
+    from agent.commands import Kick
+    from agent.params import DEFAULT_PLAYER_TYPE as PT, DEFAULT_SERVER_PARAMS as SP
+    from agent.world.objects import ObjectState
+    w = WorldModel()
+    rng = np.random.default_rng(6)
+    for off, bvel, power in (((0.5, 0.1), (0.0, 0.0), 100.0), ((-0.3, 0.6), (0.8, -0.4), 60.0),
+                             ((0.9, -0.2), (-1.5, 0.2), 30.0)):
+        w.me.x, w.me.y, w.me.body = 1.0, 2.0, 0.4
+        w.ball = ObjectState(1.0 + off[0], 2.0 + off[1], *bvel)
+        ax, ay, max_rand = w._kick_accel(Kick(power, 0.3), SP, PT)
+        player = physics.PlayerState.create((1.0, 2.0), (0.0, 0.0), 0.4, sp=SP, ptype=PT)
+        ball = physics.BallState.create(np.tile((w.ball.x, w.ball.y), (4000, 1)),
+                                        np.tile(bvel, (4000, 1)))
+        noisy = physics.kick_accel(player, ball, power, 0.3, SP, PT, rng=rng)
+        r = np.hypot(noisy[:, 0] - ax, noisy[:, 1] - ay)
+        assert 0.02 < max_rand and r.max() <= max_rand + 1e-12 and r.max() > 0.99 * max_rand
 
 
 @pytest.mark.parametrize("me_vel, ball_pos, ball_vel", [

@@ -88,6 +88,19 @@ def _kick_push(power, direction, body, ok, factor, kick_power_rate, xp=ARRAYS):
     return eff * xp.cos(ang), eff * xp.sin(ang)
 
 
+def _kick_max_rand(dir_diff, dist_ball, bvx, bvy, power, kick_rand, kickable_margin, sp,
+                   xp=ARRAYS):
+    """``Player::kick``'s noise bound (m/cycle): the noise's length is U(0, max_rand) with
+    max_rand = kick_rand * power / maxpower * (pos_rate + speed_rate), pos_rate = 0.5 + 0.25 *
+    (dir_diff / pi + dist_ball / kickable_margin), speed_rate = 0.5 + 0.5 * ball speed /
+    (ball_speed_max * ball_decay); ``power`` clipped, the ball's velocity (bvx, bvy) before
+    the kick."""
+    pos_rate = 0.5 + 0.25 * (dir_diff / math.pi + dist_ball / kickable_margin)
+    speed_rate = 0.5 + 0.5 * xp.sqrt(bvx * bvx + bvy * bvy) / (sp.ball_speed_max
+                                                                * sp.ball_decay)
+    return kick_rand * (power / sp.maxpower) * (pos_rate + speed_rate)
+
+
 def _kick_xy(px, py, body, bx, by, bvx, bvy, power, direction, player_size, kickable_margin,
              kick_power_rate, kick_rand, sp, rng, xp=ARRAYS):
     """Core of ``kick_accel`` on clipped arguments: (accel x, accel y) (``xp``: `agent.xp`
@@ -97,10 +110,8 @@ def _kick_xy(px, py, body, bx, by, bvx, bvy, power, direction, player_size, kick
     ax, ay = _kick_push(power, direction, body, ok,
                         _kick_factor(dir_diff, dist_ball, kickable_margin), kick_power_rate, xp)
     if rng is not None:
-        pos_rate = 0.5 + 0.25 * (dir_diff / math.pi + dist_ball / kickable_margin)
-        speed_rate = 0.5 + 0.5 * np.sqrt(bvx * bvx + bvy * bvy) / (sp.ball_speed_max
-                                                                  * sp.ball_decay)
-        max_rand = kick_rand * (power / sp.maxpower) * (pos_rate + speed_rate) * ok
+        max_rand = _kick_max_rand(dir_diff, dist_ball, bvx, bvy, power, kick_rand,
+                                  kickable_margin, sp, xp) * ok
         shape = np.broadcast_shapes(np.shape(ax), np.shape(max_rand))
         r = max_rand * _uniform(rng, shape)
         t = math.pi * (2.0 * _uniform(rng, shape) - 1.0)

@@ -17,7 +17,11 @@ import math
 
 from agent.localize import wrap
 from agent.protocol.fullstate import FullState, FullStatePlayer
+from agent.world.ball_filter import BallCovariance
 from agent.world.objects import ObjectState
+
+#: the variance (per axis, m^2 and (m/cycle)^2) of a fullstate's ball: its rounding
+EXACT_VAR = 1e-8
 
 
 class FullstateMixin:
@@ -44,6 +48,7 @@ class FullstateMixin:
             x, y, vx, vy = _our_frame(b.x, b.y, b.vx, b.vy, mirror)
             self.ball = ObjectState(x, y, vx, vy, t, t, 1.0, math.hypot(x - me.x, y - me.y))
             self._ball_seen_at = (t, x, y)
+            self.ball_cov = BallCovariance.seen(EXACT_VAR, EXACT_VAR)
         known = {(p.side, p.unum): p for p in self.players}
         self.players = [self._fullstate_player(p, t, mirror, known)
                         for p in fs.players if not (p.side == self.side and p.unum == self.unum)]

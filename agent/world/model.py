@@ -7,6 +7,7 @@ from agent.localize import Fix
 from agent.params import DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.protocol import messages as m
 from agent.protocol.fullstate import FullState
+from agent.world.ball_filter import BallCovariance
 from agent.world.fullstate import FullstateMixin
 from agent.world.messages import MessagesMixin
 from agent.world.objects import ObjectState, SelfState
@@ -44,6 +45,7 @@ class WorldModel(MessagesMixin, TimeUpdateMixin, SeeMixin, FullstateMixin, Queri
         self.sense: m.SenseBody | None = None
         self.me = SelfState()
         self.ball: ObjectState | None = None
+        self.ball_cov = BallCovariance.seen(1.0)    # the ball estimate's (agent.world.ball_filter)
         self._ball_seen_at: tuple[int, float, float] | None = None   # (time, x, y) last seen
         self.players: list[ObjectState] = []
         self.last_fix: Fix | None = None

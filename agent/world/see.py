@@ -8,6 +8,8 @@ import math
 
 from agent.localize import localize, wrap
 from agent.protocol import messages as m
+from agent.world.ball_filter import (GATE_CHI2, GATE_FLOOR_VAR, UNKNOWN_VEL_VAR, BallCovariance,
+                                     seen_pos_var, seen_vel_var)
 from agent.world.objects import FORGET_CONFIDENCE, ObjectState
 
 log = logging.getLogger("agent.world")
@@ -15,11 +17,11 @@ log = logging.getLogger("agent.world")
 #: A seen player without a uniform number joins an estimate of its team within this gate (m),
 #: widened by 1.2 m per cycle of age.
 MATCH_GATE = 3.0
-#: A ball seen without its velocity (outside the view cone, or far) farther than this (m, plus
-#: 5% of its distance) from its predicted position has been pushed off its path (a tackle, a
-#: collision, another's kick): its velocity is then its last step, seen in consecutive cycles
-#: (at rest after a step no kick can make: a placement by the referee or a trainer).
+#: m: a ball's step between sightings in consecutive cycles longer than ball_speed_max plus
+#: this is no kick's: a placement by the referee or a trainer (the ball at rest)
 BALL_OFF_PATH = 0.3
+#: (m/cycle)^2 per axis added to a step's velocity variance (two sightings' own localization)
+STEP_VEL_VAR = 0.05 ** 2
 #: A fix whose chi^2 per landmark is larger is not trusted (prediction kept instead).
 MAX_FIX_CHI2 = 400.0
 
@@ -43,6 +45,8 @@ class SeeMixin:
             self.see_time = see.time
             return          # this cycle's fullstate is exact (agent.world.fullstate)
         me = self.me
+        ball = self.ball
+        pred_rel = None if ball is None else (ball.x - me.x, ball.y - me.y)
         mirror = self.side == "r"
         hint = me.face + (math.pi if mirror else 0.0)
         fix = localize(see.landmarks, see.lines, face_hint=hint if me.pos_time is not None
@@ -67,7 +71,7 @@ class SeeMixin:
                         fix.chi2)
         self.see_time = see.time
         face = me.face
-        self._see_ball(see, face)
+        self._see_ball(see, face, pred_rel)
         self._see_players(see, face)
 
     def _observe(self, dist: float, direction: float, face: float, dist_chg: float | None,
@@ -83,46 +87,81 @@ class SeeMixin:
         tang = dir_chg * dist
         return x, y, me.vx + dist_chg * ca - tang * sa, me.vy + dist_chg * sa + tang * ca
 
-    def _see_ball(self, see: m.See, face: float) -> None:
-        t = see.time
-        b = see.ball
-        obs = None
-        if b is not None and b.dist is not None:
-            obs = self._observe(b.dist, b.direction, face, b.dist_chg, b.dir_chg)
-            dist = b.dist
-        else:
-            for c in see.close:
-                if c.kind == "B" and c.dist is not None:
-                    obs = self._observe(c.dist, c.direction, face, None, None)
-                    dist = c.dist
-                    break
-        if obs is None:
+    def _see_ball(self, see: m.See, face: float, pred_rel: tuple[float, float] | None) -> None:
+        """The ball of this see into the ball filter (`agent.world.ball_filter`): blended with
+        the prediction when it falls inside its gate (``pred_rel``: the predicted position
+        relative to us, taken before this see's localization moved us), else the filter
+        restarts from it."""
+        sighting = _ball_sighting(see)
+        if sighting is None:
             self._ball_not_seen(face)
             return
-        x, y, vx, vy = obs
-        old = self.ball
+        direction, dist, dist_chg, dir_chg = sighting
+        t = see.time
+        x, y, vx, vy = self._observe(dist, direction, face, dist_chg, dir_chg)
+        qstep = float(self.server_params.quantize_step)
+        pos_var = seen_pos_var(dist, qstep, min(self.me.face_err, 0.1))
+        vel = None if vx is None else (vx, vy, seen_vel_var(dist, dist_chg, qstep))
         last, self._ball_seen_at = self._ball_seen_at, (t, x, y)
-        if vx is None:  # no change values (far or behind): keep the predicted velocity ...
-            if old is not None:
-                vx, vy, vel_time = old.vx, old.vy, old.vel_time
-                # ... unless the ball is off its predicted path (a tackle, a collision,
-                # another player's kick): then its last step, seen in consecutive cycles
-                # (a step longer than ball_speed_max is a placement: the ball at rest)
-                if last is not None and last[0] == t - 1 and \
-                        math.hypot(x - old.x, y - old.y) > BALL_OFF_PATH + 0.05 * dist:
-                    sx, sy = x - last[1], y - last[2]
-                    fast = math.hypot(sx, sy) > self.server_params.ball_speed_max + BALL_OFF_PATH
-                    vx, vy = (0.0, 0.0) if fast else (sx * self.ball_decay, sy * self.ball_decay)
-                    vel_time = t
+        if self.ball is None or pred_rel is None or \
+                not self._filter_ball(x, y, pos_var, vel, pred_rel, last, t):
+            self._restart_ball(x, y, pos_var, vel, last, t)
+        self.ball.seen_time, self.ball.conf, self.ball.dist = t, 1.0, dist
+
+    def _filter_ball(self, x: float, y: float, pos_var: float,
+                     vel: tuple[float, float, float] | None, pred_rel: tuple[float, float],
+                     last: tuple[int, float, float] | None, t: int) -> bool:
+        """The Kalman update of the ball by a sighting at (x, y) (variance ``pos_var``) and,
+        if seen, its velocity ``vel`` (vx, vy, variance); False (nothing changed) when the
+        position is outside the gate. A seen velocity outside its gate (the ball pushed this
+        cycle) is taken as it is."""
+        me, ball, cov = self.me, self.ball, self.ball_cov
+        ix, iy = x - me.x - pred_rel[0], y - me.y - pred_rel[1]
+        if ix * ix + iy * iy > GATE_CHI2 * (cov.innovation_var(pos_var) + GATE_FLOOR_VAR):
+            return False
+        kp, kv = cov.observe_position(pos_var)
+        bx, by = me.x + pred_rel[0] + kp * ix, me.y + pred_rel[1] + kp * iy
+        bvx, bvy = ball.vx + kv * ix, ball.vy + kv * iy
+        if last is not None and last[0] == t - 1:   # a step between consecutive sightings
+            ball.vel_time = t
+        if vel is not None:
+            jx, jy = vel[0] - bvx, vel[1] - bvy
+            if jx * jx + jy * jy <= GATE_CHI2 * (cov.vv + vel[2] + GATE_FLOOR_VAR):
+                kp, kv = cov.observe_velocity(vel[2])
+                bx, by = bx + kp * jx, by + kp * jy
+                bvx, bvy = bvx + kv * jx, bvy + kv * jy
             else:
-                vx, vy, vel_time = 0.0, 0.0, None
+                bvx, bvy = vel[0], vel[1]
+                cov.restart_velocity(vel[2])
+            ball.vel_time = t
+        ball.x, ball.y, ball.vx, ball.vy = bx, by, bvx, bvy
+        return True
+
+    def _restart_ball(self, x: float, y: float, pos_var: float,
+                      vel: tuple[float, float, float] | None,
+                      last: tuple[int, float, float] | None, t: int) -> None:
+        """A new ball, or not the predicted one (a tackle, a collision, another player's kick,
+        a placement): at the sighting, with its seen velocity, else its step from the last
+        cycle's sighting (a step longer than ball_speed_max is a placement: the ball at rest),
+        else the prediction's velocity, of unknown error."""
+        old = self.ball
+        vel_time = t
+        if vel is not None:
+            vx, vy, vel_var = vel
+        elif last is not None and last[0] == t - 1:
+            sx, sy = x - last[1], y - last[2]
+            fast = math.hypot(sx, sy) > self.server_params.ball_speed_max + BALL_OFF_PATH
+            vx, vy = (0.0, 0.0) if fast else (sx * self.ball_decay, sy * self.ball_decay)
+            vel_var = 2.0 * pos_var + STEP_VEL_VAR
+        elif old is not None:
+            vx, vy, vel_time, vel_var = old.vx, old.vy, old.vel_time, UNKNOWN_VEL_VAR
         else:
-            vel_time = t
+            vx, vy, vel_time, vel_var = 0.0, 0.0, None, UNKNOWN_VEL_VAR
+        self.ball_cov = BallCovariance.seen(pos_var, vel_var)
         if old is None:
-            self.ball = ObjectState(x, y, vx, vy, t, vel_time, 1.0, dist)
+            self.ball = ObjectState(x, y, vx, vy, t, vel_time)
         else:
-            old.x, old.y, old.vx, old.vy = x, y, vx, vy
-            old.seen_time, old.vel_time, old.conf, old.dist = t, vel_time, 1.0, dist
+            old.x, old.y, old.vx, old.vy, old.vel_time = x, y, vx, vy, vel_time
 
     def _ball_not_seen(self, face: float) -> None:
         self._ball_seen_at = None
@@ -219,3 +258,15 @@ class SeeMixin:
             if d < gate and d < best_d:
                 best, best_d = p, d
         return best
+
+
+def _ball_sighting(see: m.See) -> tuple[float, float, float | None, float | None] | None:
+    """The ball of a see: (direction rad relative to the face, distance m, dist_chg,
+    dir_chg; the changes None outside the view cone: the close circle's ``(B)``), or None."""
+    b = see.ball
+    if b is not None and b.dist is not None:
+        return b.direction, b.dist, b.dist_chg, b.dir_chg
+    for c in see.close:
+        if c.kind == "B" and c.dist is not None:
+            return c.direction, c.dist, None, None
+    return None

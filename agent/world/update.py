@@ -12,12 +12,17 @@ from agent.commands import Command, Dash, Kick, Move, Turn, TurnNeck
 from agent.localize import wrap
 from agent.params import PlayerType, ServerParams
 from agent.physics.collisions import COLLISION_VEL, _collision_pos
-from agent.physics.kick import _kick_args, _kick_xy
+from agent.physics.kick import _kick_args, _kick_max_rand, _kick_terms, _kick_xy
 from agent.protocol import messages as m
+from agent.world.ball_filter import UNMODELLED_VEL_VAR, ball_rand_var, kick_noise_var
 from agent.world.objects import CONF_DECAY, FORGET_CONFIDENCE
 from agent.xp import FLOATS
 
 log = logging.getLogger("agent.world")
+
+#: (m^2 per axis) added to the ball's position variance by a collision with us: the push
+#: from the midpoint is applied to estimates, not to the exact positions
+COLLISION_POS_VAR = 0.05 ** 2
 
 
 class TimeUpdateMixin:
@@ -48,13 +53,20 @@ class TimeUpdateMixin:
             bdec = self.ball_decay
             kick = executed.get("kick")
             vx, vy = ball.vx, ball.vy
+            cov = self.ball_cov
             if kick is not None:
-                ax, ay = self._kick_accel(kick, sp, pt)
+                ax, ay, max_rand = self._kick_accel(kick, sp, pt)
                 vx, vy = vx + ax, vy + ay
                 s = math.hypot(vx, vy)
                 if s > sp.ball_speed_max:
                     vx, vy = vx * sp.ball_speed_max / s, vy * sp.ball_speed_max / s
                 ball.vel_time = t
+                cov.add_velocity_noise(kick_noise_var(max_rand))
+            speed = math.hypot(vx, vy)
+            for _ in range(dt):
+                cov.add_velocity_noise(ball_rand_var(speed, float(sp.ball_rand)) + UNMODELLED_VEL_VAR)
+                cov.step(bdec)
+                speed *= bdec
             g, dn = _decay_sum(bdec, dt)
             ball.x += vx * g
             ball.y += vy * g
@@ -110,9 +122,14 @@ class TimeUpdateMixin:
         ball.x, ball.y, me.x, me.y = float(bx), float(by), float(px), float(py)
         ball.vx *= COLLISION_VEL
         ball.vy *= COLLISION_VEL
+        self.ball_cov.scale_velocity(COLLISION_VEL)
+        self.ball_cov.pp += COLLISION_POS_VAR
         ball.conf = max(ball.conf, CONF_DECAY)      # we know where it is: at our feet
 
-    def _kick_accel(self, kick: Kick, sp: ServerParams, pt: PlayerType) -> tuple[float, float]:
+    def _kick_accel(self, kick: Kick, sp: ServerParams,
+                    pt: PlayerType) -> tuple[float, float, float]:
+        """Our executed kick's noiseless ball acceleration (x, y, m/cycle^2, clipped to
+        ball_accel_max) and its noise bound (``max_rand``, m/cycle), on the estimates."""
         me, ball = self.me, self.ball
         assert ball is not None
         # `physics.kick_accel` of one kick, its core on floats (the same values)
@@ -124,7 +141,11 @@ class TimeUpdateMixin:
         s = math.hypot(ax, ay)
         if s > sp.ball_accel_max:
             ax, ay = ax * sp.ball_accel_max / s, ay * sp.ball_accel_max / s
-        return ax, ay
+        _, dir_diff, dist_ball = _kick_terms(ball.x - me.x, ball.y - me.y, me.body,
+                                             pt.player_size, pt.kickable_margin, sp, FLOATS)
+        max_rand = _kick_max_rand(dir_diff, max(dist_ball, 0.0), ball.vx, ball.vy, power,
+                                  pt.kick_rand, pt.kickable_margin, sp, FLOATS)
+        return ax, ay, float(max_rand)
 
     def _on_sense_body(self, sb: m.SenseBody) -> None:
         if self.sense_time is not None and sb.time > self.sense_time + 1:
