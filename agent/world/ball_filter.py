@@ -107,21 +107,18 @@ class BallCovariance:
     def observe_position(self, pos_var: float) -> tuple[float, float]:
         """A position sighting of variance ``pos_var`` taken in: the gains (position,
         velocity) to apply to its innovation."""
-        s = self.pp + pos_var
-        kp, kv = self.pp / s, self.pv / s
-        pp, pv, vv = self.pp, self.pv, self.vv
-        self.pp = pp - kp * pp
-        self.pv = pv - kp * pv
-        self.vv = vv - kv * pv
-        return kp, kv
+        return self._observe(self.pp, self.pv, self.pp + pos_var)
 
     def observe_velocity(self, vel_var: float) -> tuple[float, float]:
         """A velocity sighting of variance ``vel_var`` taken in: the gains (position,
         velocity) to apply to its innovation."""
-        s = self.vv + vel_var
-        kp, kv = self.pv / s, self.vv / s
-        pp, pv, vv = self.pp, self.pv, self.vv
-        self.pp = pp - kp * pv
-        self.pv = pv - kv * pv
-        self.vv = vv - kv * vv
+        return self._observe(self.pv, self.vv, self.vv + vel_var)
+
+    def _observe(self, c0: float, c1: float, s: float) -> tuple[float, float]:
+        """The update by a sighting of one component: ``(c0, c1)`` = P h (the covariance's
+        column of the observed component), ``s`` = h' P h + R; K = P h / s, P -= K (P h)'."""
+        kp, kv = c0 / s, c1 / s
+        self.pp -= kp * c0
+        self.pv -= kp * c1
+        self.vv -= kv * c1
         return kp, kv
