@@ -37,7 +37,8 @@ from .simulate import TIMEOUT, RolloutConfig, RolloutResult, StartStates, start_
 
 # the names this module had before the split: importers may still take them from here (a patch
 # takes effect in the module that uses the name: `offline.real.sides._close_trainer`, ...)
-from agent.player import PlayerProcess, PlayerThread  # noqa: F401
+from agent.player import PlayerThread  # noqa: F401
+from agent.process import PlayerProcess  # noqa: F401
 from .real.players import (_HoldBrain, _RemoteBrain, _RemoteHold, _set_brain_attr,  # noqa: F401
                            shared_kick, use_processes)
 from .real.rules import KICK_NOISE, _ball_lost, duel_starts, own_kick_accel  # noqa: F401

@@ -159,7 +159,7 @@ def test_player_process_plays_applies_and_stops():
     `apply` runs in the child (not here) and returns its result; `stop` says bye, brings the
     stats back and leaves no process."""
     import os
-    from agent.player import _LIVE_PROCESSES, PlayerProcess
+    from agent.process import _LIVE_PROCESSES, PlayerProcess
     from tests.mock import MockServer
     with MockServer() as m:
         p = PlayerProcess("Dribblers", m.player_port)
@@ -181,7 +181,7 @@ def test_player_process_plays_applies_and_stops():
 def test_player_process_reports_a_failure_and_a_killed_child():
     import os
     import signal
-    from agent.player import PlayerProcess
+    from agent.process import PlayerProcess
     from tests.mock import MockServer
     with MockServer() as m:
         p = PlayerProcess("Dribblers", m.player_port)

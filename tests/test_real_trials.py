@@ -117,7 +117,7 @@ def test_every_trial_starts_rested(monkeypatch):
 
 def _recorded_processes(monkeypatch) -> list:
     """Every `PlayerProcess` the trials start, recorded."""
-    from agent.player import PlayerProcess
+    from agent.process import PlayerProcess
     made = []
     real = PlayerProcess.__init__
 
@@ -192,7 +192,7 @@ def test_skill_swaps_reach_the_player_process():
     dribbler's process: a skill it inherited by index, another one pickled; the hold's
     release time is shared memory."""
     from agent.behaviours import BrainParams
-    from agent.player import PlayerProcess
+    from agent.process import PlayerProcess
     from offline.real.sides import _Sides
     from tests.mock import MockServer
     a, b, c = DribbleSkill(), DribbleSkill(), DribbleSkill()

@@ -30,7 +30,7 @@ from agent.defenders.chaser_rule import (ChaserParams, ChaserState, Intercept,  
                                          ball_in_body_frame, decide, go_to_one,
                                          intercept_point, tackle_probability)
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
-from agent.player import shared_int, value_property
+from agent.process import shared_int, value_property
 from agent.protocol import parse
 from agent.protocol.fullstate import FullState, own_attack_angle, parse_fullstate
 
@@ -185,7 +185,7 @@ def _fullstates(chaser: Chaser) -> int:
 
 
 class ChaserProcess:
-    """A `Chaser` playing in a process of its own (`agent.player.ClientProcess`: forked, its
+    """A `Chaser` playing in a process of its own (`agent.process.ClientProcess`: forked, its
     own session, stopped by its pid); ``release_time`` is shared memory; ``stats`` come back
     at ``stop()``, ``fullstates()`` asks the child now."""
 
@@ -193,7 +193,7 @@ class ChaserProcess:
                  params: ChaserParams = ChaserParams(), goalie: bool = False,
                  server_timeout: float = 3.0) -> None:
         import functools
-        from agent.player import ClientProcess
+        from agent.process import ClientProcess
         self._release = shared_int()
         self.process = ClientProcess(
             functools.partial(Chaser, team, port, host, params, goalie, server_timeout,

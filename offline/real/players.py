@@ -2,7 +2,7 @@
 command while the trainer places them (``release_time``), so a trial starts from exactly the
 placed state, and records the dribbler's last kick for the strict judge (`kick_in`).
 They play in processes of their own, forked from the trials' one
-(`agent.player.PlayerProcess`: their decisions run beside the trainer's and the chaser's
+(`agent.process.PlayerProcess`: their decisions run beside the trainer's and the chaser's
 threads instead of sharing one interpreter lock; each is stopped by its pid when the trials end
 or fail, and a player that dies stops the trials at the next start); ``RCSS_TRIAL_THREADS=1``
 plays them in threads of this process, as before (`use_processes`). The release cycle is shared
@@ -15,7 +15,7 @@ import os
 
 from agent.behaviours import Brain
 from agent.commands import Kick, Turn
-from agent.player import shared_int, value_property
+from agent.process import shared_int, value_property
 
 from .rules import Frame
 
@@ -98,7 +98,7 @@ def kick_in(hold, before: Frame) -> tuple[float, float] | None:
 
 def use_processes() -> bool:
     """Whether our trial players (dribbler, ``player`` defender) play in processes of their
-    own (`agent.player.PlayerProcess`, the default on Linux) rather than threads of this one
+    own (`agent.process.PlayerProcess`, the default on Linux) rather than threads of this one
     (``RCSS_TRIAL_THREADS=1``)."""
     return os.environ.get("RCSS_TRIAL_THREADS", "") not in ("1", "true", "yes") and \
         hasattr(os, "fork")

@@ -25,7 +25,8 @@ import time
 from pathlib import Path
 
 from agent.behaviours import Brain, BrainParams
-from agent.player import PlayerProcess, PlayerThread
+from agent.player import PlayerThread
+from agent.process import PlayerProcess
 from agent.skills.dribble import DribbleSkill
 from agent.trainer import Trainer
 

@@ -5,7 +5,7 @@ Target (issue 12): at least 600 simulated cycles per second. Needs rcssserver (t
 $RCSSSERVER or PATH); prints one line and exits 0 without it. Reports the server cycles per
 wall-clock second over the whole run (placement and settling included) and the trial cycles
 alone; per server cycle the CPU of rcssserver, of this process (the trainer) and of our player
-(our player and the chaser play in processes of their own by default, `agent.player.PlayerProcess`
+(our player and the chaser play in processes of their own by default, `agent.process.PlayerProcess`
 and `agent.defenders.chaser.ChaserProcess`; ``RCSS_TRIAL_THREADS=1``: threads of this one, as
 before); and `DribbleSkill.decide`'s CPU per call, over all trial cycles
 and over those in which the duel executor chose the command (the duels proper), with the load
