@@ -1,7 +1,7 @@
 """``python -m agent``: one player against rcssserver 19.
 
     python -m agent --host 127.0.0.1 --port 6000 --team NAME [--goalie] [--plans FILE]
-                    [--log-level info] [--trace FILE] [--cycles N]
+                    [--log-level info] [--trace FILE] [--record FILE] [--cycles N]
 
 Exit codes: 0 after a game (the server went quiet or said bye), 1 a bad plan file or option,
 3 no server answered, 4 the server refused the player.
@@ -19,6 +19,7 @@ from plans import PlanError
 from agent.behaviours import Brain
 from agent.connection import ConnectionFailed, PlayerConnection
 from agent.player import Player
+from agent.record import open_recording
 from agent.skills.dribble import DribbleSkill
 from agent.world import WorldModel
 
@@ -38,6 +39,9 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--no-fullstate", action="store_true",
                     help="play from vision even when the server sends fullstate (server::fullstate_l/_r)")
     ap.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle to FILE")
+    ap.add_argument("--record", metavar="FILE",
+                    help="record every datagram in and out to FILE (JSON lines, agent.record; "
+                         "python -m offline.world_replay report FILE replays it)")
     ap.add_argument("--cycles", type=int, default=None,
                     help="leave when the server's clock reaches cycle N (default: play on)")
     ap.add_argument("--init-timeout", type=float, default=1.0, help="seconds per init attempt")
@@ -62,12 +66,14 @@ def main(argv: list[str] | None = None) -> int:
     except PlanError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
-    trace = None
+    trace = record = None
     try:
         if args.trace:
             trace = open(args.trace, "w", encoding="utf-8")
         conn = PlayerConnection(args.team, args.host, args.port, goalie=args.goalie,
                                 init_timeout=args.init_timeout, init_attempts=args.init_attempts)
+        if args.record:
+            record = conn.record = open_recording(args.record)
         try:
             conn.connect()
         except ConnectionFailed as exc:
@@ -89,8 +95,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 1
     finally:
-        if trace is not None:
-            trace.close()
+        for f in (trace, record):
+            if f is not None:
+                f.close()
 
 
 if __name__ == "__main__":

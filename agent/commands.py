@@ -7,6 +7,7 @@ the conversion to degrees happens here and nowhere else.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 
@@ -144,3 +145,41 @@ class Raw(Command):
 
     def to_wire(self) -> str:
         return self.text
+
+
+_WIRE_COMMAND = re.compile(r"\((\w+)((?:\s+[^\s()]+)*)\s*\)")
+
+
+def parse_commands(text: str) -> list[Command]:
+    """The commands of a datagram we sent (``to_wire`` forms, back to radians): dash, turn,
+    kick, tackle, move, catch, turn_neck and change_view as their classes, any other (say,
+    done, ...) as `Raw`. ``ValueError`` names the command that does not parse."""
+    out: list[Command] = []
+    for match in _WIRE_COMMAND.finditer(text):
+        name, args = match.group(1), match.group(2).split()
+        try:
+            out.append(_from_wire(name, args, match.group(0)))
+        except (ValueError, IndexError):
+            raise ValueError(f"parse_commands: cannot read {match.group(0)!r}") from None
+    return out
+
+
+def _from_wire(name: str, args: list[str], text: str) -> Command:
+    rad = math.radians
+    if name == "dash":
+        return Dash(float(args[0]), rad(float(args[1])) if len(args) > 1 else 0.0)
+    if name == "turn":
+        return Turn(rad(float(args[0])))
+    if name == "kick":
+        return Kick(float(args[0]), rad(float(args[1])))
+    if name == "tackle":
+        return Tackle(rad(float(args[0])), len(args) > 1 and args[1] == "on")
+    if name == "move":
+        return Move(float(args[0]), float(args[1]))
+    if name == "catch":
+        return Catch(rad(float(args[0])))
+    if name == "turn_neck":
+        return TurnNeck(rad(float(args[0])))
+    if name == "change_view":
+        return ChangeView(args[0])
+    return Raw(text)

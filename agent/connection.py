@@ -22,11 +22,12 @@ import select
 import socket
 import time
 from collections import deque
-from typing import Iterable
+from typing import IO, Iterable
 
 from agent.protocol import messages as m
 from agent.protocol.session import PlayerSession, explain_error
 from agent.protocol.wire import CommandLike
+from agent.record import record_datagram
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 6000
@@ -74,6 +75,8 @@ class PlayerConnection:
         self.sock: socket.socket | None = None
         self._pending: deque[m.Message] = deque()
         self._host_ip: str | None = None
+        #: a text file to record every datagram in and out to (`agent.record`), or None
+        self.record: IO[str] | None = None
 
     # ------------------------------------------------------------------ lifecycle
     def __enter__(self) -> PlayerConnection:
@@ -151,7 +154,7 @@ class PlayerConnection:
             if addr[0] != self._host_ip:
                 self.log.debug("ignoring a datagram from %s:%d", *addr)
                 continue
-            for msg in self.session.receive(data):
+            for msg in self._receive(data):
                 if isinstance(msg, (m.Init, m.Reconnect)):
                     self.server_addr = addr
                     self._pending.append(msg)
@@ -206,6 +209,8 @@ class PlayerConnection:
 
     def _sendto(self, data: bytes) -> None:
         assert self.sock is not None and self.server_addr is not None
+        if self.record is not None:
+            record_datagram(self.record, "out", data)
         try:
             self.sock.sendto(data, self.server_addr)
         except BlockingIOError:
@@ -242,8 +247,13 @@ class PlayerConnection:
             if addr[0] != self._host_ip:
                 self.log.debug("ignoring a datagram from %s:%d (not the server)", *addr)
                 continue
-            out.extend(self.session.receive(data))
+            out.extend(self._receive(data))
         return out
+
+    def _receive(self, data: bytes) -> list[m.Message]:
+        if self.record is not None:
+            record_datagram(self.record, "in", data)
+        return self.session.receive(data)
 
     @property
     def side(self) -> str | None:

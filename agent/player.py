@@ -16,12 +16,14 @@ import logging
 import math
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import IO
 
 from agent.behaviours import Brain
 from agent.commands import Command
 from agent.connection import PlayerConnection
 from agent.protocol import ErrorReply, SenseBody, Think, WarningReply
+from agent.record import open_recording
 from agent.world import WorldModel
 
 log = logging.getLogger("agent.player")
@@ -131,15 +133,19 @@ class Player:
 class PlayerThread:
     """A full player (connection, world model, brain) playing in a background thread: for
     trials and tests that drive the server from the same process. ``stop()`` says bye.
-    ``use_fullstate``: as `WorldModel`'s (False: vision only, whatever the server sends).
+    ``use_fullstate``: as `WorldModel`'s (False: vision only, whatever the server sends);
+    ``record``: a file to record its traffic to (`agent.record`).
     (`PlayerProcess` plays in a process of its own, beside this one's threads.)"""
 
     def __init__(self, team: str, port: int, host: str = "127.0.0.1", brain: Brain | None = None,
                  goalie: bool = False, trace: IO[str] | None = None,
-                 server_timeout: float = 3.0, use_fullstate: bool = True) -> None:
+                 server_timeout: float = 3.0, use_fullstate: bool = True,
+                 record: str | Path | None = None) -> None:
         import threading
         from agent.skills.dribble import DribbleSkill
         self.conn = PlayerConnection(team, host, port, goalie=goalie)
+        if record is not None:
+            self.conn.record = open_recording(record)
         self.conn.connect()
         self.world = WorldModel(team, use_fullstate)
         self.player = Player(self.conn, self.world, brain or Brain(DribbleSkill(), goalie=goalie),
@@ -171,3 +177,5 @@ class PlayerThread:
         self.player.stopped = True
         self.thread.join(5)
         self.conn.close()
+        if self.conn.record is not None:
+            self.conn.record.close()

@@ -11,10 +11,12 @@ import select
 import signal
 import time
 import traceback
+from pathlib import Path
 
 from agent.behaviours import Brain
 from agent.connection import PlayerConnection
 from agent.player import Player, PlayerStats
+from agent.record import open_recording
 from agent.world import WorldModel
 
 log = logging.getLogger("agent.player")
@@ -54,9 +56,12 @@ def _die_with_parent() -> None:
 
 
 def _make_player(team: str, port: int, host: str, brain: Brain, goalie: bool,
-                 server_timeout: float, use_fullstate: bool = True) -> Player:
+                 server_timeout: float, use_fullstate: bool = True,
+                 record: str | Path | None = None) -> Player:
     """A connected `Player` (in a `PlayerProcess`)."""
     conn = PlayerConnection(team, host, port, goalie=goalie)
+    if record is not None:
+        conn.record = open_recording(record)
     conn.connect()
     return Player(conn, WorldModel(team, use_fullstate), brain, None,
                   server_timeout=server_timeout)
@@ -225,14 +230,16 @@ class ClientProcess:
 
 class PlayerProcess(ClientProcess):
     """A full player (connection, world model, ``brain``) in a process of its own (see
-    `ClientProcess`; ``apply`` works on its brain; ``use_fullstate`` as `PlayerThread`'s)."""
+    `ClientProcess`; ``apply`` works on its brain; ``use_fullstate`` and ``record`` as
+    `PlayerThread`'s)."""
 
     def __init__(self, team: str, port: int, host: str = "127.0.0.1", brain: Brain | None = None,
                  goalie: bool = False, server_timeout: float = 3.0, start_timeout: float = 10.0,
-                 stop_timeout: float = 5.0, use_fullstate: bool = True) -> None:
+                 stop_timeout: float = 5.0, use_fullstate: bool = True,
+                 record: str | Path | None = None) -> None:
         import functools
         from agent.skills.dribble import DribbleSkill
         make = functools.partial(_make_player, team, port, host,
                                  brain or Brain(DribbleSkill(), goalie=goalie), goalie,
-                                 server_timeout, use_fullstate)
+                                 server_timeout, use_fullstate, record)
         super().__init__(make, f"player-{team}", PlayerStats(), start_timeout, stop_timeout)

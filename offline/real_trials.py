@@ -186,12 +186,16 @@ class DuelSession:
     sets (`play`): a server takes 11 players a team in its life (it keeps a departed player's
     number), so a caller playing many sets keeps one session. ``skills``: every skill `play`
     will be given (a dribbler in a process of its own inherits them at the start). `close`
-    (or leaving the ``with``) stops the players and checks that none failed."""
+    (or leaving the ``with``) stops the players and checks that none failed.
+    ``dribbler_fullstate``: the dribbler takes a fullstate the server sends (False: its own
+    vision, whatever the server sends); ``dribbler_record``: a file for its traffic
+    (`agent.record`, as `offline.world_replay` records)."""
 
     def __init__(self, skills: list[DribbleSkill], port: int, coach_port: int,
                  host: str = "127.0.0.1", defender: str = "chaser",
                  config: DuelConfig = DuelConfig(), settle_cycles: int = 2,
-                 brain_params: BrainParams | None = None, log_dir=None) -> None:
+                 brain_params: BrainParams | None = None, log_dir=None,
+                 dribbler_fullstate: bool = True, dribbler_record=None) -> None:
         if not skills:
             raise ValueError("a duel session needs at least one skill")
         self.config, self.settle_cycles = config, settle_cycles
@@ -199,7 +203,8 @@ class DuelSession:
         # a duel measures the dribble: near the goal no shot
         self.sides = _Sides(self.known[0], port, coach_port, host, defender,
                             DUEL_BRAIN if brain_params is None else brain_params, log_dir,
-                            skills=self.known)
+                            skills=self.known, dribbler_fullstate=dribbler_fullstate,
+                            dribbler_record=dribbler_record)
         try:
             self.sides.trainer.step(3)
             self.sides.trainer.change_mode("play_on")

@@ -135,7 +135,8 @@ class _Sides:
 
     def __init__(self, skill: DribbleSkill, port: int, coach_port: int, host: str,
                  defender: str, brain_params: BrainParams, log_dir=None, skills=(),
-                 processes: bool | None = None) -> None:
+                 processes: bool | None = None, dribbler_fullstate: bool = True,
+                 dribbler_record: str | Path | None = None) -> None:
         if defender not in DEFENDER_KINDS:
             raise ValueError(f"defender must be one of {', '.join(DEFENDER_KINDS)}, got {defender!r}")
         self.kind = defender
@@ -148,7 +149,8 @@ class _Sides:
         self.checked_fullstate = False
         try:
             known = [skill] + [k for k in skills if k is not skill]
-            self.me = self._player(DRIBBLERS, port, host, _HoldBrain(Brain(skill, brain_params), known))
+            self.me = self._player(DRIBBLERS, port, host, _HoldBrain(Brain(skill, brain_params), known),
+                                   use_fullstate=dribbler_fullstate, record=dribbler_record)
             self.mu = self.me.unum            # a server keeps a departed player's number
             if defender == "player":
                 # our own player as the defender plays from its own vision, although the
@@ -188,16 +190,17 @@ class _Sides:
             raise
 
     def _player(self, team: str, port: int, host: str, brain: _HoldBrain,
-                use_fullstate: bool = True):
+                use_fullstate: bool = True, record: str | Path | None = None):
         """One of our players, in a process of its own or a thread (``self.processes``);
         ``use_fullstate``: it takes a fullstate the server sends (our dribbler: only with
-        ``server::fullstate_l``, as ``offline.evaluate --exact-state``)."""
+        ``server::fullstate_l``, as ``offline.evaluate --exact-state``); ``record``: a file for
+        its traffic (`agent.record`)."""
         if self.processes:
-            p = PlayerProcess(team, port, host, brain, use_fullstate=use_fullstate)
+            p = PlayerProcess(team, port, host, brain, use_fullstate=use_fullstate, record=record)
             self.others.append(p)
             self.holds.append(_RemoteHold(brain, p))
         else:
-            p = PlayerThread(team, port, host, brain, use_fullstate=use_fullstate)
+            p = PlayerThread(team, port, host, brain, use_fullstate=use_fullstate, record=record)
             self.others.append(p)
             self.holds.append(brain)
         return p
