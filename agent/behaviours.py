@@ -20,7 +20,8 @@ coordinates are the server's own-side ones, which are the same thing.
 - set plays: our kick-off, kick-in, corner, goal kick, free kicks: the nearest player goes to
   the ball and kicks it forward; theirs: everyone holds formation, keeping 9.15 m off the ball.
 - the view: narrow (a see every cycle) while dribbling, shooting or intercepting with an
-  opponent within ``duel_reach`` of the ball (a duel), normal otherwise; the neck then follows
+  opponent within ``duel_reach`` of the ball (a duel; an opponent not seen for some cycles
+  counted as near as it may have run since), normal otherwise; the neck then follows
   `DribbleSkill.turn_neck` (the opponent in view, the ball near enough to be seen anyway), else
   looks at the ball.
 """
@@ -36,7 +37,7 @@ from agent.commands import Catch, ChangeView, Command, Dash, Kick, Move, Tackle,
 from agent.physics import KIND_DASH, KIND_TURN, BallState, PlayerState
 from agent.skills.dribble import DribbleSkill, DribbleState, Encounter
 from agent.skills.intercept import go_to, intercept
-from agent.world import WorldModel
+from agent.world import ObjectState, WorldModel
 from agent.world.see import HALF_VIEW
 
 #: 4-4-2 kick-off positions (own half, our frame), by uniform number; 1 is the goalie.
@@ -162,11 +163,19 @@ class Brain:
         if target is not None or (set_play and self._nearest_to_ball(world)):
             self.last_action = "intercept"
             ob = world.obstacle(min_conf=0.1)
-            if ob is not None and np.hypot(*(ob.pos - ball.pos)) <= self.params.duel_reach:
+            if ob is not None and self._in_duel(world, ob):
                 self._chasing_in_duel = True      # the neck keeps the opponent in view
                 self._dribbled = self._dribble_state(world)
             return self._intercept(world, target)
         return self._hold(world, keep_off_ball=False)
+
+    def _in_duel(self, world: WorldModel, ob: ObjectState) -> bool:
+        """The opponent ``ob`` may be within ``duel_reach`` of the ball: its estimate's
+        distance, less the run it may have made since it was last seen (player_speed_max a
+        cycle). A defender unseen behind us (beyond visible_distance, outside the cone) is
+        then looked for, where the ball alone would keep it out of view for good."""
+        run = world.player_type.player_speed_max * ob.age(world.time)
+        return float(np.hypot(*(ob.pos - world.ball.pos))) - run <= self.params.duel_reach
 
     def _should_tackle(self, world: WorldModel) -> bool:
         """An opponent has the ball within its kickable area and our tackle would succeed with
