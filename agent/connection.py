@@ -113,6 +113,8 @@ class PlayerConnection:
                               self.host, self.port, datagram[:-1].decode())
                 try:
                     sock.sendto(datagram, init_addr)
+                    if self.record is not None:
+                        record_datagram(self.record, "out", datagram)
                 except OSError as e:
                     last = f"send failed ({e.strerror or e})"
                     self.log.warning("init to %s:%d: %s", self.host, self.port, last)

@@ -1,6 +1,6 @@
 """A player's traffic with the server, recorded: one JSON line per datagram, ``{"in": TEXT}``
-for each the server sent, ``{"out": TEXT}`` for each the player sent (its commands, ``(done)``;
-the init and the bye are not recorded), in the order they passed. `python -m agent --record
+for each the server sent, ``{"out": TEXT}`` for each the player sent (its init, its commands,
+``(done)``; not the bye), in the order they passed. `python -m agent --record
 FILE` writes it; `offline.world_replay` feeds a recording to a world model again (the same
 messages and commands, so two world models can be compared on exactly the same inputs)."""
 from __future__ import annotations

@@ -39,15 +39,19 @@ BALL_BINS = (("kickable", 0.0, 1.085), ("1.1-3 m", 1.085, 3.0), ("3-8 m", 3.0, 8
 DEFENDER_BINS = (("0-3 m", 0.0, 3.0), ("3-6 m", 3.0, 6.0))
 
 
-def replay(path: str | Path, team: str = "Dribblers") -> Iterator[tuple[WorldModel, FullState | None, list[Command]]]:
-    """Feed a recording to a new ``WorldModel(team, use_fullstate=False)``: at each decision
-    (a datagram of commands we sent, not a lone ``(done)`` or a zero turn) yields the world
-    model as it decided, the fullstate of that cycle (None if none came) and the commands;
-    the commands are noted afterwards, as the player notes them. A message that does not
-    parse is skipped, as the player skips it."""
-    world = WorldModel(team, use_fullstate=False)
+def replay(path: str | Path, team: str | None = None
+           ) -> Iterator[tuple[WorldModel, FullState | None, list[Command]]]:
+    """Feed a recording to a new ``WorldModel(team, use_fullstate=False)`` (``team``: the
+    recorded init's, else "Dribblers"): at each decision (a datagram of commands we sent, not
+    a lone ``(done)`` or a zero turn) yields the world model as it decided, the fullstate of
+    that cycle (None if none came) and the commands; the commands are noted afterwards, as
+    the player notes them. A message that does not parse is skipped, as the player skips it."""
+    world = WorldModel(team or "Dribblers", use_fullstate=False)
     fullstate: FullState | None = None
     for direction, text in read_recording(path):
+        if direction == "out" and text.startswith("(init ") and team is None:
+            world.team = text.split()[1]
+            continue
         if direction == "in":
             try:
                 msg = parse(text)

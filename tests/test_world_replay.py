@@ -83,7 +83,7 @@ def test_the_replayed_world_model_is_the_one_that_played(tmp_path):
     live = {t: rest for t, *rest in watch.seen}
     replayed = [(w.time, w.me.x, w.me.y, w.me.body,
                  None if w.ball is None else (w.ball.x, w.ball.y, w.ball.vx, w.ball.vy))
-                for w, _, _ in replay(path, "TeamA")]
+                for w, _, _ in replay(path)]
     assert len(replayed) >= 55
     kicked = 0
     for t, x, y, body, ball in replayed:
@@ -148,6 +148,7 @@ def test_the_player_records_its_traffic_from_the_command_line(mock_server, tmp_p
     assert ins[0].startswith("(init l 1 ") and any(t.startswith("(server_param") for t in ins)
     assert sum(t.startswith("(sense_body") for t in ins) >= 30
     assert sum(t == "(done)" for t in outs) >= 30
+    assert outs[0].startswith("(init Dribblers (version 19)")
     decisions = list(replay(path))
     assert len(decisions) >= 25 and all(fs is None for _, fs, _ in decisions)
-    assert decisions[-1][0].time >= 25
+    assert decisions[-1][0].time >= 25 and decisions[-1][0].team == "Dribblers"
