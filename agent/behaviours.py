@@ -172,17 +172,10 @@ class Brain:
     def _in_duel(self, world: WorldModel, ob: ObjectState) -> bool:
         """The opponent ``ob`` may be within ``duel_reach`` of the ball: its estimate's
         distance, less the run it may have made since it was last seen (player_speed_max a
-        cycle) while the neck can bring its estimate into the narrow cone. A defender unseen
-        beside or behind us (beyond visible_distance, outside the cone) is then looked for,
-        where the ball alone would keep it out of view for good."""
-        d = float(np.hypot(*(ob.pos - world.ball.pos)))
-        if d <= self.params.duel_reach:
-            return True
-        me, sp = world.me, world.server_params
-        reach = sp.maxneckang + HALF_VIEW["narrow"] - math.radians(10)
-        if abs(_wrap(math.atan2(ob.y - me.y, ob.x - me.x) - me.body)) > reach:
-            return False
-        return d - world.player_type.player_speed_max * ob.age(world.time) <= self.params.duel_reach
+        cycle). A defender unseen behind us (beyond visible_distance, outside the cone) is
+        then looked for, where the ball alone would keep it out of view for good."""
+        run = world.player_type.player_speed_max * ob.age(world.time)
+        return float(np.hypot(*(ob.pos - world.ball.pos))) - run <= self.params.duel_reach
 
     def _should_tackle(self, world: WorldModel) -> bool:
         """An opponent has the ball within its kickable area and our tackle would succeed with
