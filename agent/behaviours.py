@@ -90,20 +90,21 @@ class Brain:
         self._dribbled: DribbleState | None = None
         self.last_action = ""
         self._chasing_in_duel = False   # intercepting with an opponent within duel_reach
+        self._looking_for = False       # ... only as far as it may have run unseen
         self.encounter = Encounter()    # where this duel's plan is retrieved
 
     # ------------------------------------------------------------------ entry
 
     def decide(self, world: WorldModel) -> list[Command]:
         """The commands of this cycle (one body command first)."""
-        self._chasing_in_duel = False
+        self._chasing_in_duel = self._looking_for = False
         body = self._body(world)
         out = [body]
         neck = self._neck(world)
         if neck is not None:
             out.append(neck)
         duel = self.last_action in ("dribble", "shoot") or self._chasing_in_duel
-        want = self.params.dribble_view if duel else "normal"
+        want = self.params.dribble_view if duel and not self._looking_for else "normal"
         if world.me.view_width != want and world.sense is not None:
             out.append(ChangeView(want))
         return out
@@ -173,9 +174,14 @@ class Brain:
         """The opponent ``ob`` may be within ``duel_reach`` of the ball: its estimate's
         distance, less the run it may have made since it was last seen (player_speed_max a
         cycle). A defender unseen behind us (beyond visible_distance, outside the cone) is
-        then looked for, where the ball alone would keep it out of view for good."""
+        then looked for (``_looking_for``: with the normal view's wider cone), where the ball
+        alone would keep it out of view for good."""
+        d = float(np.hypot(*(ob.pos - world.ball.pos)))
+        if d <= self.params.duel_reach:
+            return True
         run = world.player_type.player_speed_max * ob.age(world.time)
-        return float(np.hypot(*(ob.pos - world.ball.pos))) - run <= self.params.duel_reach
+        self._looking_for = d - run <= self.params.duel_reach
+        return self._looking_for
 
     def _should_tackle(self, world: WorldModel) -> bool:
         """An opponent has the ball within its kickable area and our tackle would succeed with

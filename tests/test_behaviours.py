@@ -101,7 +101,7 @@ def test_chasing_the_ball_in_a_duel_keeps_the_narrow_view_and_the_opponent_in_it
 def test_an_opponent_unseen_for_some_cycles_counts_as_near_as_it_may_have_run():
     """Chasing the ball with an opponent 9 m from it: no duel when it was just seen (the
     normal view, the neck on the ball); seen 4 cycles ago it may have run 4.2 m since (within
-    duel_reach 6 m): a duel, the narrow view, the neck turned to look for it."""
+    duel_reach 6 m): a duel, the neck turned to look for it in the normal view's wider cone."""
     from agent.commands import ChangeView, TurnNeck
     b = Brain(DribbleSkill())
     opp = ObjectState(-7.0, -5.0, side="their", unum=3, seen_time=10)
@@ -113,6 +113,7 @@ def test_an_opponent_unseen_for_some_cycles_counts_as_near_as_it_may_have_run():
     assert next(c for c in out if isinstance(c, TurnNeck)).angle == pytest.approx(0.0, abs=0.02)
     w.time, w.ball.seen_time = 14, 14
     out = b.decide(w)
-    assert b.last_action == "intercept" and ChangeView("narrow") in out
+    assert b.last_action == "intercept" and b._chasing_in_duel
+    assert not any(isinstance(c, ChangeView) for c in out)     # the normal view's wide cone
     neck = next(c for c in out if isinstance(c, TurnNeck))
     assert neck.angle < -math.radians(60)        # towards the opponent behind-right
