@@ -20,8 +20,9 @@ coordinates are the server's own-side ones, which are the same thing.
 - set plays: our kick-off, kick-in, corner, goal kick, free kicks: the nearest player goes to
   the ball and kicks it forward; theirs: everyone holds formation, keeping 9.15 m off the ball.
 - the view: narrow (a see every cycle) while dribbling, shooting or intercepting with an
-  opponent within ``duel_reach`` of the ball (a duel; an opponent not seen for some cycles
-  counted as near as it may have run since), normal otherwise; the neck then follows
+  opponent within ``duel_reach`` of the ball (a duel), normal otherwise (also in a duel whose
+  opponent, not seen for some cycles, is counted as near as it may have run since: looked
+  for in the wider cone); the neck then follows
   `DribbleSkill.turn_neck` (the opponent in view, the ball near enough to be seen anyway), else
   looks at the ball.
 """
