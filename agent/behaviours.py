@@ -165,24 +165,25 @@ class Brain:
         if target is not None or (set_play and self._nearest_to_ball(world)):
             self.last_action = "intercept"
             ob = world.obstacle(min_conf=0.1)
-            if ob is not None and self._in_duel(world, ob):
+            duel = None if ob is None else self._duel(world, ob)
+            if duel is not None:
                 self._chasing_in_duel = True      # the neck keeps the opponent in view
+                self._looking_for = duel == "unseen"
                 self._dribbled = self._dribble_state(world)
             return self._intercept(world, target)
         return self._hold(world, keep_off_ball=False)
 
-    def _in_duel(self, world: WorldModel, ob: ObjectState) -> bool:
-        """The opponent ``ob`` may be within ``duel_reach`` of the ball: its estimate's
-        distance, less the run it may have made since it was last seen (player_speed_max a
-        cycle). A defender unseen behind us (beyond visible_distance, outside the cone) is
-        then looked for (``_looking_for``: with the normal view's wider cone), where the ball
-        alone would keep it out of view for good."""
+    def _duel(self, world: WorldModel, ob: ObjectState) -> str | None:
+        """"near" when the opponent ``ob``'s estimate is within ``duel_reach`` of the ball;
+        "unseen" when only the run it may have made since it was last seen (player_speed_max
+        a cycle) brings it there: a defender unseen behind us (beyond visible_distance,
+        outside the cone), to be looked for in the normal view's wider cone where the ball
+        alone would keep it out of view for good; None otherwise."""
         d = float(np.hypot(*(ob.pos - world.ball.pos)))
         if d <= self.params.duel_reach:
-            return True
+            return "near"
         run = world.player_type.player_speed_max * ob.age(world.time)
-        self._looking_for = d - run <= self.params.duel_reach
-        return self._looking_for
+        return "unseen" if d - run <= self.params.duel_reach else None
 
     def _should_tackle(self, world: WorldModel) -> bool:
         """An opponent has the ball within its kickable area and our tackle would succeed with

@@ -75,7 +75,8 @@ class PlayerConnection:
         self.sock: socket.socket | None = None
         self._pending: deque[m.Message] = deque()
         self._host_ip: str | None = None
-        #: a text file to record every datagram in and out to (`agent.record`), or None
+        #: a text file to record every datagram in and out to (`agent.record`; `close` closes
+        #: it), or None
         self.record: IO[str] | None = None
 
     # ------------------------------------------------------------------ lifecycle
@@ -169,7 +170,11 @@ class PlayerConnection:
                 self._pending.append(msg)
 
     def close(self) -> None:
-        """Send ``(bye)`` (once, if connected) and close the socket. Idempotent."""
+        """Send ``(bye)`` (once, if connected) and close the socket and the recording, if
+        any. Idempotent."""
+        if self.record is not None:
+            self.record.close()
+            self.record = None
         if self.sock is None:
             return
         if self.server_addr is not None and self.session.state != "closed":

@@ -130,6 +130,17 @@ class Player:
         self.trace.write(json.dumps(rec) + "\n")
 
 
+def connect_player(team: str, port: int, host: str, goalie: bool = False,
+                   record: str | Path | None = None) -> PlayerConnection:
+    """A connected `PlayerConnection`, its traffic recorded to the file ``record`` if given
+    (`agent.record`; the connection's ``close`` closes it)."""
+    conn = PlayerConnection(team, host, port, goalie=goalie)
+    if record is not None:
+        conn.record = open_recording(record)
+    conn.connect()
+    return conn
+
+
 class PlayerThread:
     """A full player (connection, world model, brain) playing in a background thread: for
     trials and tests that drive the server from the same process. ``stop()`` says bye.
@@ -143,10 +154,7 @@ class PlayerThread:
                  record: str | Path | None = None) -> None:
         import threading
         from agent.skills.dribble import DribbleSkill
-        self.conn = PlayerConnection(team, host, port, goalie=goalie)
-        if record is not None:
-            self.conn.record = open_recording(record)
-        self.conn.connect()
+        self.conn = connect_player(team, port, host, goalie, record)
         self.world = WorldModel(team, use_fullstate)
         self.player = Player(self.conn, self.world, brain or Brain(DribbleSkill(), goalie=goalie),
                              trace, server_timeout=server_timeout)
@@ -177,5 +185,3 @@ class PlayerThread:
         self.player.stopped = True
         self.thread.join(5)
         self.conn.close()
-        if self.conn.record is not None:
-            self.conn.record.close()

@@ -14,9 +14,7 @@ import traceback
 from pathlib import Path
 
 from agent.behaviours import Brain
-from agent.connection import PlayerConnection
-from agent.player import Player, PlayerStats
-from agent.record import open_recording
+from agent.player import Player, PlayerStats, connect_player
 from agent.world import WorldModel
 
 log = logging.getLogger("agent.player")
@@ -59,12 +57,8 @@ def _make_player(team: str, port: int, host: str, brain: Brain, goalie: bool,
                  server_timeout: float, use_fullstate: bool = True,
                  record: str | Path | None = None) -> Player:
     """A connected `Player` (in a `PlayerProcess`)."""
-    conn = PlayerConnection(team, host, port, goalie=goalie)
-    if record is not None:
-        conn.record = open_recording(record)
-    conn.connect()
-    return Player(conn, WorldModel(team, use_fullstate), brain, None,
-                  server_timeout=server_timeout)
+    return Player(connect_player(team, port, host, goalie, record),
+                  WorldModel(team, use_fullstate), brain, None, server_timeout=server_timeout)
 
 
 def _process_main(ctl, make, parent: int) -> None:

@@ -12,7 +12,8 @@ from agent.commands import Command, Dash, Kick, Move, Turn, TurnNeck
 from agent.localize import wrap
 from agent.params import PlayerType, ServerParams
 from agent.physics.collisions import COLLISION_VEL, _collision_pos
-from agent.physics.kick import _kick_args, _kick_max_rand, _kick_terms, _kick_xy
+from agent.physics.kick import (_kick_args, _kick_factor, _kick_max_rand, _kick_push,
+                                _kick_terms)
 from agent.protocol import messages as m
 from agent.world.ball_filter import UNMODELLED_VEL_VAR, ball_rand_var, kick_noise_var
 from agent.world.objects import CONF_DECAY, FORGET_CONFIDENCE
@@ -64,7 +65,8 @@ class TimeUpdateMixin:
                 cov.add_velocity_noise(kick_noise_var(max_rand))
             speed = math.hypot(vx, vy)
             for _ in range(dt):
-                cov.add_velocity_noise(ball_rand_var(speed, float(sp.ball_rand)) + UNMODELLED_VEL_VAR)
+                cov.add_velocity_noise(ball_rand_var(speed, float(sp.ball_rand))
+                                       + UNMODELLED_VEL_VAR)
                 cov.step(bdec)
                 speed *= bdec
             g, dn = _decay_sum(bdec, dt)
@@ -132,17 +134,18 @@ class TimeUpdateMixin:
         ball_accel_max) and its noise bound (``max_rand``, m/cycle), on the estimates."""
         me, ball = self.me, self.ball
         assert ball is not None
-        # `physics.kick_accel` of one kick, its core on floats (the same values)
+        # `physics.kick_accel` of one kick, its core (`_kick_xy` without noise) on floats: the
+        # same values; the kick's geometry once for the push and the noise bound
         power, direction = _kick_args(float(kick.power), float(kick.direction), sp, FLOATS)
-        ax, ay = _kick_xy(me.x, me.y, me.body, ball.x, ball.y, ball.vx, ball.vy, power, direction,
-                          pt.player_size, pt.kickable_margin, pt.kick_power_rate, pt.kick_rand,
-                          sp, None, FLOATS)
+        ok, dir_diff, dist_ball = _kick_terms(ball.x - me.x, ball.y - me.y, me.body,
+                                              pt.player_size, pt.kickable_margin, sp, FLOATS)
+        ax, ay = _kick_push(power, direction, me.body, ok,
+                            _kick_factor(dir_diff, dist_ball, pt.kickable_margin),
+                            pt.kick_power_rate, FLOATS)
         ax, ay = float(ax), float(ay)
         s = math.hypot(ax, ay)
         if s > sp.ball_accel_max:
             ax, ay = ax * sp.ball_accel_max / s, ay * sp.ball_accel_max / s
-        _, dir_diff, dist_ball = _kick_terms(ball.x - me.x, ball.y - me.y, me.body,
-                                             pt.player_size, pt.kickable_margin, sp, FLOATS)
         max_rand = _kick_max_rand(dir_diff, max(dist_ball, 0.0), ball.vx, ball.vy, power,
                                   pt.kick_rand, pt.kickable_margin, sp, FLOATS)
         return ax, ay, float(max_rand)
