@@ -6,7 +6,9 @@ its own vision), and records the dribbler's traffic (`agent.record`). ``report``
 recording to a world model again, every message and command in its order, and at each of the
 dribbler's decisions (in play_on) sets the estimates against the same cycle's fullstate: the
 ball relative to us and its velocity (by the true ball's distance: kickable, 1.1-3 m, 3-8 m),
-and the defender (the opponent nearest the true ball, against the world model's obstacle).
+and the defender (the opponent nearest the true ball, against the world model's obstacle:
+its position, velocity and body direction, and, with it near the ball, whether its tackle
+would succeed with p >= 0.5 as the executor judges it from the estimates).
 The same recording replayed by two versions of the code compares two world models on the same
 inputs, where two real runs differ by more than a world-model change does (the decisions stay
 the recording's). A zero turn is not a decision (the trials' hold while they place the players).
@@ -28,6 +30,8 @@ from typing import Iterator
 import numpy as np
 
 from agent.commands import Command, Raw, Turn, parse_commands
+from agent.defenders.chaser_rule import tackle_probability
+from agent.localize import wrap
 from agent.protocol import ProtocolError, parse
 from agent.protocol.fullstate import FullState
 from agent.record import read_recording
@@ -70,17 +74,56 @@ def replay(path: str | Path, team: str | None = None
         world.note_commands(commands)
 
 
+#: m: the defender this near the true ball has its tackle judged (tackle_dist 2 plus the noise)
+TACKLE_JUDGED = 2.2
+
+
 @dataclass
 class Errors:
     """Per decision: the true ball's distance from us (m), the ball's error relative to us
     (m), its velocity's error (m/cycle), the true defender's distance from us and its
-    position error (m; nan without an estimate)."""
+    position error (m), velocity error (m/cycle) and body direction error (rad; nan without
+    an estimate or a body), the true defender's distance from the true ball (m), and whether
+    its tackle would succeed with p >= 0.5, true and estimated (1.0 / 0.0; nan without an
+    estimate; an unknown body taken as facing the ball, as the executor takes it)."""
 
     ball_dist: np.ndarray
     ball_rel: np.ndarray
     ball_vel: np.ndarray
     defender_dist: np.ndarray
     defender_pos: np.ndarray
+    defender_vel: np.ndarray
+    defender_body: np.ndarray
+    defender_ball: np.ndarray
+    tackle_true: np.ndarray
+    tackle_est: np.ndarray
+
+
+def _tackle_ok(bx: float, by: float, px: float, py: float, body: float) -> float:
+    """1.0 when a player at (px, py) facing ``body`` (rad) tackles the ball at (bx, by) with
+    p >= 0.5 (the server's tackle model), else 0.0."""
+    ux, uy = bx - px, by - py
+    c, s_ = math.cos(body), math.sin(body)
+    return float(tackle_probability(ux * c + uy * s_, -ux * s_ + uy * c) >= 0.5)
+
+
+def _defender_errors(w: WorldModel, d, s: float, ball: tuple) -> tuple:
+    """(distance from us, position, velocity, body error, distance from the ball, tackle
+    true, tackle estimated) of the true defender ``d`` (a fullstate player, the left's frame
+    turned by ``s``) against the world model's obstacle."""
+    nan = math.nan
+    dx, dy, dvx, dvy = s * d.x, s * d.y, s * d.vx, s * d.vy
+    body = wrap(d.body + (math.pi if s < 0 else 0.0))
+    true_tackle = _tackle_ok(ball[0], ball[1], dx, dy, body)
+    ob = w.obstacle()
+    dist = math.hypot(dx - w.me.x, dy - w.me.y)
+    if ob is None:
+        return dist, nan, nan, nan, math.hypot(dx - ball[0], dy - ball[1]), true_tackle, nan
+    est_body = ob.body if ob.body is not None else math.atan2(w.ball.y - ob.y, w.ball.x - ob.x)
+    body_err = nan if ob.body is None else abs(wrap(ob.body - body))
+    return (dist, math.hypot(ob.x - dx, ob.y - dy), math.hypot(ob.vx - dvx, ob.vy - dvy),
+            body_err, math.hypot(dx - ball[0], dy - ball[1]), true_tackle,
+            _tackle_ok(w.ball.x, w.ball.y, ob.x, ob.y, est_body))
 
 
 def errors(paths: list[str | Path]) -> Errors:
@@ -102,15 +145,14 @@ def errors(paths: list[str | Path]) -> Errors:
             opp = [p for p in fs.players if p.side != w.side]
             if opp:
                 d = min(opp, key=lambda p: (s * p.x - ball[0]) ** 2 + (s * p.y - ball[1]) ** 2)
-                dpos = (s * d.x, s * d.y)
-                ob = w.obstacle()
-                derr = math.nan if ob is None else math.hypot(ob.x - dpos[0], ob.y - dpos[1])
-                ddist = math.hypot(dpos[0] - me[0], dpos[1] - me[1])
+                defender = _defender_errors(w, d, s, ball)
+                # its distance from us measured from our true position
+                defender = (math.hypot(s * d.x - me[0], s * d.y - me[1]),) + defender[1:]
             else:
-                derr = ddist = math.nan
+                defender = (math.nan,) * 7
             rows.append((math.hypot(*rel), math.hypot(est[0] - rel[0], est[1] - rel[1]),
-                         math.hypot(w.ball.vx - ball[2], w.ball.vy - ball[3]), ddist, derr))
-    a = np.array(rows, dtype=float).reshape(-1, 5)
+                         math.hypot(w.ball.vx - ball[2], w.ball.vy - ball[3])) + defender)
+    a = np.array(rows, dtype=float).reshape(-1, 10)
     return Errors(*a.T)
 
 
@@ -125,14 +167,22 @@ def report(e: Errors) -> str:
             v, r = e.ball_vel[s], e.ball_rel[s]
             lines.append(f"| {label} | {s.sum()} | {v.mean():.3f} | {np.mean(v > 0.1):.1%} | "
                          f"{np.percentile(v, 90):.3f} | {r.mean():.3f} | {np.mean(r > 0.3):.1%} |")
-    lines += ["", "| defender from us | decisions | position error median (m) | mean | > 1 m |",
-              "|---|---|---|---|---|"]
+    lines += ["", "| defender from us | decisions | position error median (m) | mean | > 1 m | "
+              "velocity error mean (m/cycle) | body > 30 deg off |", "|---|---|---|---|---|---|---|"]
     for label, lo, hi in DEFENDER_BINS:
         s = (e.defender_dist >= lo) & (e.defender_dist < hi) & np.isfinite(e.defender_pos)
         if s.any():
-            d = e.defender_pos[s]
+            d, body = e.defender_pos[s], e.defender_body[s]
+            off = np.mean(body[np.isfinite(body)] > math.radians(30)) if np.isfinite(body).any() \
+                else math.nan
             lines.append(f"| {label} | {s.sum()} | {np.median(d):.2f} | {d.mean():.2f} | "
-                         f"{np.mean(d > 1.0):.1%} |")
+                         f"{np.mean(d > 1.0):.1%} | {e.defender_vel[s].mean():.3f} | {off:.1%} |")
+    s = (e.defender_ball < TACKLE_JUDGED) & np.isfinite(e.tackle_est)
+    if s.any():
+        t, est = e.tackle_true[s] == 1.0, e.tackle_est[s] == 1.0
+        lines += ["", f"defender within {TACKLE_JUDGED:g} m of the ball: {s.sum()} decisions, its "
+                  f"tackle at p >= 0.5 {t.mean():.1%}, judged so {est.mean():.1%}, misjudged "
+                  f"{np.mean(t != est):.1%}"]
     return "\n".join(lines)
 
 

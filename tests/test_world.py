@@ -558,3 +558,36 @@ def test_a_player_felt_behind_us_takes_the_velocity_of_its_steps():
     cycle(w, 1, " ((P) 2.9 180)")
     p, = cycle(w, 2, " ((P) 0.5 180)")                  # 2.4 m in a cycle: not a run
     assert p.vx == pytest.approx(0.0) and p.vel_time is None
+
+
+@pytest.mark.parametrize("seen_body, step, expect", [
+    (90.0, 0.6, "run"),        # running 90 deg off its last seen body: it turned, face the run
+    (10.0, 0.6, "seen"),       # its run within 25 deg of the body seen: the sighting is kept
+    (90.0, 0.2, "seen"),       # too slow (0.08 m/cycle) for its run to say where it faces
+])
+def test_a_player_felt_behind_us_faces_along_its_run(seen_body, step, expect):
+    """A player seen in the view cone (its body direction given) and then only felt in the
+    close circle (``(P)``, no body direction) while it runs: its body is taken along its run
+    when it runs at least BODY_FROM_RUN_SPEED and its last seen body is more than
+    BODY_RUN_TOLERANCE off the run; else the last seen body is kept."""
+    from agent.localize import wrap
+    w = WorldModel("TeamA")
+    w.update(P.Init("l", 1, "play_on"))
+
+    def cycle(t, players):
+        sb = P.parse(_SENSE_BODY_1)
+        w.update(P.SenseBody(**{**{f: getattr(sb, f) for f in sb.__slots__}, "time": t}))
+        w.update(P.parse(f"(see {t} {_FLAGS}{players})"))
+        return w.players
+
+    d0 = 2.0
+    p, = cycle(1, f' ((p "TeamB" 5) {d0} 170 0 0 {seen_body:g} 0)')
+    face = w.me.body + w.me.neck
+    assert p.body == pytest.approx(wrap(face + math.radians(seen_body)))
+    x0, y0 = p.x, p.y
+    p, = cycle(2, f" ((P) {d0 - step:g} 170)")          # nearer along the same line: a run
+    run = math.atan2(p.y - y0, p.x - x0)
+    if expect == "run":
+        assert p.body == pytest.approx(run)
+    else:
+        assert p.body == pytest.approx(wrap(face + math.radians(seen_body)))

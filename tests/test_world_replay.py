@@ -122,7 +122,23 @@ def test_a_real_recording_against_the_fullstate(real_server_factory, tmp_path):
     assert kickable.sum() > 30 and near.sum() > 30
     assert e.ball_vel[kickable].mean() < 0.06
     assert float(sorted(e.defender_pos[near])[near.sum() // 2]) < 0.3
-    assert "| kickable |" in report(e)
+    # its body, felt behind us without one, taken along its run (> 30 deg off in 31% of such
+    # decisions when kept from the last full sighting, 9% along the run: 300 duels)
+    body = e.defender_body[near & (e.defender_body == e.defender_body)]
+    assert body.size > 30 and (body > math.radians(30)).mean() < 0.2
+    assert e.defender_vel[near].mean() < 0.15
+    text = report(e)
+    assert "| kickable |" in text and "body > 30 deg off" in text and "misjudged" in text
+
+
+def test_the_tackle_judgement_is_the_servers_p_at_least_half():
+    """`_tackle_ok`: a ball 1 m ahead of a player facing it is tackled at p >= 0.5, the same
+    ball behind it or 1.9 m ahead not (tackle_dist 2, exponent 6: p = 0.5 at 1.78 m)."""
+    from offline.world_replay import _tackle_ok
+    assert _tackle_ok(1.0, 0.0, 0.0, 0.0, 0.0) == 1.0
+    assert _tackle_ok(-1.0, 0.0, 0.0, 0.0, 0.0) == 0.0
+    assert _tackle_ok(1.9, 0.0, 0.0, 0.0, 0.0) == 0.0
+    assert _tackle_ok(0.0, 1.0, 0.0, 0.0, math.pi / 2) == 1.0     # facing it, 1 m to its left
 
 
 def test_the_player_records_its_traffic_from_the_command_line(mock_server, tmp_path):

@@ -32,6 +32,15 @@ HALF_VIEW = {"narrow": math.radians(30), "normal": math.radians(60), "wide": mat
 #: m a cycle: a longer step between two sightings is not one player's run (player_speed_max
 #: 1.05 plus the sightings' noise)
 PLAYER_STEP_MAX = 1.5
+#: m/cycle: a player seen without its body direction (the close circle, outside the view
+#: cone) that runs at least this fast is taken to face along its run. A player dashes mostly
+#: ahead; on 300 real duels against the chaser (`offline.world_replay`), its body within 3 m of
+#: us and outside our view cone was > 30 deg off in 29-43% of decisions when kept from its last
+#: full sighting, its run's direction 8-12 deg off at the median (p90 23-34 deg).
+BODY_FROM_RUN_SPEED = 0.15
+#: rad: a last known body within this of the run's direction is kept (it was seen; the run's
+#: direction is the rougher estimate)
+BODY_RUN_TOLERANCE = math.radians(25)
 
 
 class SeeMixin:
@@ -204,6 +213,8 @@ class SeeMixin:
             else:
                 if vx is None:      # no change values (the close circle, behind): its steps
                     vx, vy = self._stepped_velocity(est, x, y, t)
+                    if body is None and vx is not None:
+                        body = self._body_from_run(est, vx, vy)
                 if vx is not None:  # else keep the predicted velocity
                     est.vx, est.vy, est.vel_time = vx, vy, t
                 est.x, est.y, est.seen_time, est.conf, est.dist = x, y, t, 1.0, dist
@@ -221,6 +232,19 @@ class SeeMixin:
             if id(p) not in used and p.seen_time < t and self._should_see(p, face):
                 p.conf = 0.0  # it is not where we thought: forget it
         self.players = [p for p in self.players if p.conf >= FORGET_CONFIDENCE]
+
+    @staticmethod
+    def _body_from_run(est: ObjectState, vx: float, vy: float) -> float | None:
+        """The body direction (rad, our frame) of a player seen without one, from its run
+        (vx, vy) m/cycle: its run's direction when it runs at least BODY_FROM_RUN_SPEED and
+        its last known body is unknown or more than BODY_RUN_TOLERANCE off it; else None (the
+        last known body kept)."""
+        if math.hypot(vx, vy) < BODY_FROM_RUN_SPEED:
+            return None
+        run = math.atan2(vy, vx)
+        if est.body is not None and abs(wrap(run - est.body)) <= BODY_RUN_TOLERANCE:
+            return None
+        return run
 
     def _stepped_velocity(self, est: ObjectState, x: float, y: float,
                           t: int) -> tuple[float | None, float | None]:
