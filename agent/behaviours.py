@@ -101,7 +101,7 @@ class Brain:
         self._chasing_in_duel = self._looking_for = False
         body = self._body(world)
         out = [body]
-        neck = self._neck(world)
+        neck = self._neck(world, body)
         if neck is not None:
             out.append(neck)
         duel = self.last_action in ("dribble", "shoot") or self._chasing_in_duel
@@ -309,15 +309,21 @@ class Brain:
 
     # ------------------------------------------------------------------ neck
 
-    def _neck(self, world: WorldModel) -> TurnNeck | None:
+    def _neck(self, world: WorldModel, body: Command) -> TurnNeck | None:
+        """This cycle's turn_neck, aimed from the body as ``body`` (this cycle's body command)
+        leaves it: the neck is relative to the body, and a turn moves the view cone with it."""
         me, ball = world.me, world.ball
         sp = world.server_params
         if ball is None:
             target = 0.0 if me.neck < 0 else -1.0   # sweep
             return TurnNeck(_clip(target * sp.maxneckang, sp) - me.neck)
         if self.last_action == "dribble" or self._chasing_in_duel:
-            return self.skill.turn_neck(self._dribbled, 2.0 * HALF_VIEW[world.me.view_width])
-        ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - me.body)
+            return self.skill.turn_neck(self._dribbled, 2.0 * HALF_VIEW[world.me.view_width], body)
+        turned = me.body
+        if isinstance(body, Turn):
+            turned += float(physics.turn_angle(body.moment, math.hypot(me.vx, me.vy), sp,
+                                               world.player_type))
+        ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - turned)
         return TurnNeck(_clip(ang, sp) - me.neck)
 
 

@@ -117,3 +117,20 @@ def test_an_opponent_unseen_for_some_cycles_counts_as_near_as_it_may_have_run():
     assert not any(isinstance(c, ChangeView) for c in out)     # the normal view's wide cone
     neck = next(c for c in out if isinstance(c, TurnNeck))
     assert neck.angle < -math.radians(60)        # towards the opponent behind-right
+
+
+def test_the_neck_is_aimed_from_the_body_the_cycles_turn_leaves():
+    """Chasing a ball off to the side, the Brain turns its body and aims the neck from the
+    turned body (the server turns the body at once and the neck is relative to it): the face
+    after both commands points at the ball."""
+    from agent import physics
+    from agent.commands import Turn, TurnNeck
+    b = Brain(DribbleSkill())
+    w = world(me=(0.0, 0.0), body=0.0, ball=(2.0, 4.0))
+    cmds = b.decide(w)
+    turn = cmds[0]
+    assert b.last_action == "intercept" and isinstance(turn, Turn)
+    neck, = [c for c in cmds if isinstance(c, TurnNeck)]
+    turned = float(physics.turn_angle(turn.moment, 0.0, w.server_params, w.player_type))
+    face = w.me.body + turned + w.me.neck + neck.angle
+    assert face == pytest.approx(math.atan2(4.0, 2.0), abs=math.radians(1))

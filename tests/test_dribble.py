@@ -142,6 +142,25 @@ def test_turn_neck_keeps_ball_and_obstacle_in_the_cone_or_the_ball_first():
     assert math.degrees(wide.angle) == pytest.approx(45.0, abs=1.0)
 
 
+def test_turn_neck_aims_from_the_body_this_cycles_turn_leaves():
+    """The neck is relative to the body and the server turns the body in the same cycle
+    (`Player::turn` sets the body at once): after a Turn the neck is aimed from the turned body
+    (moment / (1 + inertia_moment x speed)), so that the face still points at the obstacle."""
+    from agent import physics
+    from agent.commands import Dash, Turn
+    skill = DribbleSkill()
+    st = DribbleState((0, 0), (0.2, 0.0), 0.0, 8000.0, (0.6, 0.0), (0, 0), (3.0, 3.0),
+                      neck_angle=0.0)
+    want = math.atan2(3.0, 3.0 - 0.2)                 # the obstacle from the next position
+    turn = Turn(math.radians(60))
+    turned = float(physics.turn_angle(turn.moment, 0.2, skill.server, skill.player_type))
+    assert math.radians(20) < turned < math.radians(60)    # slowed by the speed, but a turn
+    neck = skill.turn_neck(st, body=turn).angle
+    assert turned + neck == pytest.approx(want, abs=math.radians(1))      # the face after both
+    assert skill.turn_neck(st, body=Dash(100.0)).angle == pytest.approx(skill.turn_neck(st).angle)
+    assert skill.turn_neck(st).angle == pytest.approx(want, abs=math.radians(1))
+
+
 def test_params_validated():
     with pytest.raises(ValueError, match="control_cycles"):
         DribbleParams(control_cycles=0)

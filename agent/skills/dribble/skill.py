@@ -11,7 +11,8 @@ import plans
 from plans import PlanLibrary, TrajectoryPlan
 from plans.frames import frame_angle, wrap_angle
 
-from agent.commands import TurnNeck
+from agent import physics
+from agent.commands import Command, Turn, TurnNeck
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.skills.dribble.batch import _BatchPath
 from agent.skills.dribble.constants import _TypeConstants
@@ -48,14 +49,22 @@ class DribbleSkill(_OneStatePath, _BatchPath, _DuelOverride):
 
     # ------------------------------------------------------------------ public
 
-    def turn_neck(self, state: DribbleState, view_width: float = math.radians(60)) -> TurnNeck:
+    def turn_neck(self, state: DribbleState, view_width: float = math.radians(60),
+                  body: Command | None = None) -> TurnNeck:
         """A turn_neck (radians moment; the neck kept within [minneckang, maxneckang]) for the
         next see, with a view cone ``view_width`` wide (narrow: 60 deg): at the obstacle while
         the ball stays within the server's visible_distance (seen there in any direction, its
         velocity from the kick model), else between ball and obstacle when both fit the cone
         (5 deg inside each edge), else at the ball. Seeing the obstacle in the cone every cycle
-        gives its body direction and velocity, which the duel executor's tackle reach needs."""
+        gives its body direction and velocity, which the duel executor's tackle reach needs.
+        ``body``: this cycle's body command (from `decide`): the neck is relative to the body,
+        so after a `Turn` it is aimed from the turned body (the turn's expected angle)."""
         sp = self.server
+        body_dir = state.body_dir
+        if isinstance(body, Turn):
+            speed = math.hypot(*np.asarray(state.self_vel, float))
+            pt = state.player_type or self.player_type
+            body_dir = body_dir + float(physics.turn_angle(body.moment, speed, sp, pt))
         me = np.asarray(state.self_pos, float) + np.asarray(state.self_vel, float)
         b = np.asarray(state.ball_pos, float) + np.asarray(state.ball_vel, float) - me
         o = np.asarray(state.obstacle_pos, float) + np.asarray(state.obstacle_vel, float) - me
@@ -67,7 +76,7 @@ class DribbleSkill(_OneStatePath, _BatchPath, _DuelOverride):
             target = a_b + 0.5 * gap
         else:
             target = a_b
-        neck = float(wrap_angle(target - state.body_dir))
+        neck = float(wrap_angle(target - body_dir))
         neck = min(max(neck, sp.minneckang), sp.maxneckang)
         return TurnNeck(_round_dir(neck - state.neck_angle))
 
