@@ -92,8 +92,14 @@ class RolloutConfig:
         Then the dribbler's vision as against the chaser, 0.3 m of noise on the defender's
         position (the same dribbler against either defender; before 0.1 m here, which had
         made up for the defender's strength): 60.6 / 58.8 / 51.1% against the real 56.0 /
-        57.6 / 54.0% on the same duels."""
-        base = dict(defender_rule="intercept", reaction_delay=0, view_period=3,
+        57.6 / 54.0% on the same duels. Refitted (2026-12-18, twelfth session) after our
+        player's neck was aimed from the body its turn leaves, which made it a far better
+        defender (real, 1,000 tuning duels of `duel_starts(1000, seed=466)`: 46.2 / 46.0 /
+        37.7% against it, 60.8 / 57.1 / 49.9% before): ``view_period`` 2 (its picture 0-1
+        cycles old, one fresher), the rest kept: simulated 50.5 / 46.6 / 42.3% (3 noise seeds;
+        view period 3 62.9 / 60.9 / 51.0%, tackles at p >= 0.95 49.3 / 45.2 / 40.3%); on the
+        held-out duels 50.2 / 46.1 / 41.6% against the real 46.7 / 42.3 / 44.0%."""
+        base = dict(defender_rule="intercept", reaction_delay=0, view_period=2,
                     turn_threshold=math.radians(20), tackle_threshold=0.9, intercept_horizon=30,
                     tackle_needs_owner=True, tackle_clip=False, start_miss=0.0, dribbler_delay=0,
                     obstacle_noise=0.3)
