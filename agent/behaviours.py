@@ -319,10 +319,7 @@ class Brain:
             return TurnNeck(_clip(target * sp.maxneckang, sp) - me.neck)
         if self.last_action == "dribble" or self._chasing_in_duel:
             return self.skill.turn_neck(self._dribbled, 2.0 * HALF_VIEW[world.me.view_width], body)
-        turned = me.body
-        if isinstance(body, Turn):
-            turned += float(physics.turn_angle(body.moment, math.hypot(me.vx, me.vy), sp,
-                                               world.player_type))
+        turned = physics.body_after(me.body, me.vx, me.vy, body, sp, world.player_type)
         ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - turned)
         return TurnNeck(_clip(ang, sp) - me.neck)
 

@@ -107,16 +107,17 @@ def _tackle_ok(bx: float, by: float, px: float, py: float, body: float) -> float
     return float(tackle_probability(ux * c + uy * s_, -ux * s_ + uy * c) >= 0.5)
 
 
-def _defender_errors(w: WorldModel, d, s: float, ball: tuple) -> tuple:
+def _defender_errors(w: WorldModel, d, s: float, me: tuple, ball: tuple) -> tuple:
     """(distance from us, position, velocity, body error, distance from the ball, tackle
     true, tackle estimated) of the true defender ``d`` (a fullstate player, the left's frame
-    turned by ``s``) against the world model's obstacle."""
+    turned by ``s``; ``me`` and ``ball`` true, in our frame) against the world model's
+    obstacle."""
     nan = math.nan
     dx, dy, dvx, dvy = s * d.x, s * d.y, s * d.vx, s * d.vy
     body = wrap(d.body + (math.pi if s < 0 else 0.0))
     true_tackle = _tackle_ok(ball[0], ball[1], dx, dy, body)
     ob = w.obstacle()
-    dist = math.hypot(dx - w.me.x, dy - w.me.y)
+    dist = math.hypot(dx - me[0], dy - me[1])
     if ob is None:
         return dist, nan, nan, nan, math.hypot(dx - ball[0], dy - ball[1]), true_tackle, nan
     est_body = ob.body if ob.body is not None else math.atan2(w.ball.y - ob.y, w.ball.x - ob.x)
@@ -145,9 +146,7 @@ def errors(paths: list[str | Path]) -> Errors:
             opp = [p for p in fs.players if p.side != w.side]
             if opp:
                 d = min(opp, key=lambda p: (s * p.x - ball[0]) ** 2 + (s * p.y - ball[1]) ** 2)
-                defender = _defender_errors(w, d, s, ball)
-                # its distance from us measured from our true position
-                defender = (math.hypot(s * d.x - me[0], s * d.y - me[1]),) + defender[1:]
+                defender = _defender_errors(w, d, s, me, ball)
             else:
                 defender = (math.nan,) * 7
             rows.append((math.hypot(*rel), math.hypot(est[0] - rel[0], est[1] - rel[1]),

@@ -48,7 +48,7 @@ from agent.physics.stamina import update_stamina
 from agent.physics.state import BallState, PlayerState, normalize_angle
 from agent.physics.cycle import step, step_players
 from agent.physics.tackle import tackle_accel, tackle_probability, tackle_probability_at
-from agent.physics.turn import turn_angle
+from agent.physics.turn import body_after, turn_angle
 
 # Re-exported for code that reaches them as ``physics.<name>``: the private cores
 # `agent.skills.dribble` and `agent.skills.duel` call (float or array arguments, `agent.xp`),
@@ -71,7 +71,7 @@ from agent.physics.turn import _turned_body as _turned_body
 __all__ = [
     "KIND_NONE", "KIND_DASH", "KIND_TURN", "KIND_KICK",
     "PlayerState", "BallState", "DashEffect",
-    "normalize_angle", "dash_dir_rate", "normalize_dash", "dash_accel", "turn_angle",
+    "normalize_angle", "dash_dir_rate", "normalize_dash", "dash_accel", "turn_angle", "body_after",
     "kickable", "kick_power_rate", "kick_accel",
     "tackle_probability", "tackle_probability_at", "tackle_accel",
     "update_stamina", "step", "step_players", "apply_commands", "command_effects",

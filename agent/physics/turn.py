@@ -6,7 +6,8 @@ import numpy as np
 
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.physics.state import _Array, _ArrayLike, _normalize_angle, _uniform
-from agent.xp import ARRAYS
+from agent.commands import Turn
+from agent.xp import ARRAYS, FLOATS
 
 
 def turn_angle(moment: _ArrayLike, speed: _ArrayLike,
@@ -18,6 +19,18 @@ def turn_angle(moment: _ArrayLike, speed: _ArrayLike,
     divided by 1 + inertia_moment * speed (speed = |vel| at command time, m/cycle)."""
     m = np.clip(np.asarray(moment, dtype=float), sp.minmoment, sp.maxmoment)
     return _turn(m, np.asarray(speed, dtype=float), ptype.inertia_moment, sp, rng)
+
+
+def body_after(body: float, vx: float, vy: float, command: object,
+               sp: ServerParams = DEFAULT_SERVER_PARAMS,
+               ptype: PlayerType = DEFAULT_PLAYER_TYPE) -> float:
+    """The body direction (rad) once this cycle's body ``command`` is executed by a player
+    moving at (vx, vy) m/cycle: a `Turn` turns it (``Player::turn`` sets the body at once, so
+    a turn_neck and the next see of the same cycle are relative to the turned body), any
+    other command leaves it."""
+    if not isinstance(command, Turn):
+        return body
+    return float(_turned_body(body, vx, vy, command.moment, ptype.inertia_moment, sp, None, FLOATS))
 
 
 def _turned_body(body, vx, vy, moment, inertia_moment, sp, rng=None, xp=ARRAYS):

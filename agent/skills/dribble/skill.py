@@ -12,7 +12,7 @@ from plans import PlanLibrary, TrajectoryPlan
 from plans.frames import frame_angle, wrap_angle
 
 from agent import physics
-from agent.commands import Command, Turn, TurnNeck
+from agent.commands import Command, TurnNeck
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
 from agent.skills.dribble.batch import _BatchPath
 from agent.skills.dribble.constants import _TypeConstants
@@ -60,11 +60,9 @@ class DribbleSkill(_OneStatePath, _BatchPath, _DuelOverride):
         ``body``: this cycle's body command (from `decide`): the neck is relative to the body,
         so after a `Turn` it is aimed from the turned body (the turn's expected angle)."""
         sp = self.server
-        body_dir = state.body_dir
-        if isinstance(body, Turn):
-            speed = math.hypot(*np.asarray(state.self_vel, float))
-            pt = state.player_type or self.player_type
-            body_dir = body_dir + float(physics.turn_angle(body.moment, speed, sp, pt))
+        vx, vy = (float(v) for v in state.self_vel)
+        body_dir = physics.body_after(state.body_dir, vx, vy, body, sp,
+                                      state.player_type or self.player_type)
         me = np.asarray(state.self_pos, float) + np.asarray(state.self_vel, float)
         b = np.asarray(state.ball_pos, float) + np.asarray(state.ball_vel, float) - me
         o = np.asarray(state.obstacle_pos, float) + np.asarray(state.obstacle_vel, float) - me
