@@ -173,6 +173,7 @@ def build_config(values: Mapping[str, Any] | None = None) -> BuildConfig:
         except (TypeError, ValueError) as exc:
             raise ConfigError(f"{exc} (or 'cell': half the grid's steps)") from None
     _check_defender(fit.rollout.get("defender"))
+    _check_start_set(fit.rollout)
     kind = v.get("fitness", "mixed")
     if kind not in FITNESS_KINDS:
         raise ConfigError(f"fitness must be one of {', '.join(FITNESS_KINDS)}, got {kind!r}")
@@ -216,6 +217,24 @@ def _check_defender(value: Any) -> None:
     if not names or bad or len(set(names)) != len(names):
         raise ConfigError(f"rollout defender must be one of {', '.join(ROLLOUT_DEFENDERS)} or a "
                           f"list of distinct ones, got {value!r}")
+
+
+def _check_start_set(rollout: dict) -> None:
+    """rollout ``start_distance`` ([low, high] m, 0 < low <= high) and ``start_lateral`` (m,
+    >= 0): the duel starts' range (duels only)."""
+    if rollout.get("start_distance") is not None:
+        lo, hi = _range("rollout start_distance", rollout["start_distance"])
+        if lo <= 0.0:
+            raise ConfigError(f"rollout start_distance must be above 0 m, got "
+                              f"{rollout['start_distance']!r}")
+    lat = rollout.get("start_lateral")
+    if lat is not None and (isinstance(lat, bool) or not isinstance(lat, (int, float))
+                            or not math.isfinite(lat) or lat < 0):
+        raise ConfigError(f"rollout start_lateral must be a number >= 0 (metres), got {lat!r}")
+    if (rollout.get("start_distance") is not None or lat is not None) \
+            and rollout.get("defender") is None:
+        raise ConfigError("rollout start_distance and start_lateral need duels "
+                          "(rollout defender chaser or player)")
 
 
 def _range(name: str, value: Any) -> tuple[float, float]:

@@ -25,6 +25,12 @@ once): one table per defender,
 ``real_results_<defender>.md`` / ``.csv``, with the success and the strict success rate (a
 defender tackle that touched the ball also loses) and their 95% Wilson intervals.
 
+``--start-distance LOW HIGH`` and ``--start-lateral M`` draw the duels (real and simulated)
+from another range of starts than the held-out set's 6-10 m and 1 m, from the same seed (e.g.
+``--start-distance 2 14 --start-lateral 4``: start states the GA was not trained on); each
+real table then comes with the success rate by start distance in 2 m bins
+(``real_by_distance_<defender>.md``).
+
 ``--exact-state``: our dribbler plays on the server's exact state instead of its own vision
 (the server started here runs with ``server::fullstate_l=true``; `agent.world.fullstate`), and
 the simulated tables give it the exact defender (``obstacle_noise`` 0): the simulator against
@@ -48,6 +54,9 @@ from plans import PlanError
 
 from agent.skills.dribble import DribbleParams, DribbleSkill
 
+from .duel_tables import (DuelRow, distance_bins, distance_markdown, duel_csv, duel_markdown,
+                          fmt_number, summarise_duels)
+from .real.rules import HELD_OUT_DISTANCE, HELD_OUT_LATERAL
 from .real.sides import SERVER_ARGS
 from .simulate import (LOSS_CAUSES, LOST, SUCCESS, TIMEOUT, RolloutConfig, RolloutResult,
                        Simulator, held_out_starts)
@@ -120,49 +129,18 @@ def evaluate_real(controllers: dict[str, DribbleSkill], obstacles, n_starts: int
             for name, skill in controllers.items()]
 
 
-@dataclass
-class DuelRow:
-    """One controller's duels against one defender (`offline.real.rules.DuelResult`)."""
-
-    name: str
-    defender: str
-    trials: int
-    successes: int
-    success_low: float
-    success_high: float
-    strict: int
-    strict_low: float
-    strict_high: float
-    cycles_mean: float
-    causes: dict[str, int]
-
-
-def summarise_duels(name: str, defender: str, res) -> DuelRow:
-    """A duel table row: both rates with Wilson intervals, the mean cycles of the successes and
-    the causes: the defender had the ball within its kickable distance, the ball out of the field
-    (after a defender tackle touched it, or with no such tackle: the dribbler's doing), timeout (the
-    non-strict outcome) and how many trials a defender tackle touched the ball in."""
-    n, k, ks = len(res.outcome), int((res.outcome == SUCCESS).sum()), int(res.strict.sum())
-    lo, hi = wilson_interval(k, n)
-    slo, shi = wilson_interval(ks, n)
-    cyc = res.cycles[res.outcome == SUCCESS]
-    out = (res.outcome == LOST) & (res.cause == 3)
-    causes = {"defender reached ball": int(((res.outcome == LOST) & (res.cause == 1)).sum()),
-              "ball out after a touching tackle": int((out & res.touched).sum()),
-              "ball out by the dribbler": int((out & ~res.touched).sum()),
-              "timeout": int((res.outcome == TIMEOUT).sum()),
-              "tackle touched ball": int(res.touched.sum())}
-    return DuelRow(name, defender, n, k, lo, hi, ks, slo, shi,
-                   float(cyc.mean()) if cyc.size else float("nan"), causes)
-
-
 def evaluate_duels(controllers: dict[str, DribbleSkill], n_duels: int, host: str, port: int,
-                   coach_port: int, defender: str = "chaser") -> list[DuelRow]:
-    """Every controller on the same held-out duels against ``defender`` on a running server."""
+                   coach_port: int, defender: str = "chaser", distance=HELD_OUT_DISTANCE,
+                   lateral: float = HELD_OUT_LATERAL) -> tuple[list[DuelRow], dict]:
+    """Every controller on the same held-out duels against ``defender`` on a running server
+    (the dribbler ``distance`` (lo, hi) m in front of the defender, up to ``lateral`` m aside:
+    by default the held-out set's 6-10 m and 1 m): the table rows and each controller's
+    DuelResult."""
     from .real.rules import duel_starts
     from .real_trials import run_duel_set
-    res = run_duel_set(controllers, duel_starts(n_duels), port, coach_port, host, defender)
-    return [summarise_duels(name, defender, r) for name, r in res.items()]
+    res = run_duel_set(controllers, duel_starts(n_duels, distance=distance, lateral=lateral),
+                       port, coach_port, host, defender)
+    return [summarise_duels(name, defender, r) for name, r in res.items()], res
 
 
 #: how often the simulated duel tables play each duel (noise seeds seed, seed + 1, ...): one
@@ -171,51 +149,24 @@ SIM_REPEATS = 4
 
 
 def simulate_duel_rows(controllers: dict[str, DribbleSkill], n_duels: int, defender: str,
-                       seed: int, repeats: int = SIM_REPEATS,
-                       exact_state: bool = False) -> list[DuelRow]:
+                       seed: int, repeats: int = SIM_REPEATS, exact_state: bool = False,
+                       distance=HELD_OUT_DISTANCE, lateral: float = HELD_OUT_LATERAL
+                       ) -> list[DuelRow]:
     """The same held-out duels in simulation (`offline.sim_duels`) against the defender
     fitted to the real ``defender`` (``RolloutConfig.chaser()`` / ``.player()``), each played
     ``repeats`` times with other noise seeds (trials = repeats x n_duels): the simulator's
     expected rate, to hold against one real run. ``exact_state``: our dribbler knows the
-    defender exactly (``obstacle_noise`` 0), as on a server sending it fullstate."""
+    defender exactly (``obstacle_noise`` 0), as on a server sending it fullstate.
+    ``distance``, ``lateral``: the start set's range, as in `evaluate_duels`."""
     from .real.rules import DuelResult, duel_starts
     from .sim_duels import simulate_duels
     config = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}[defender](
         **({"obstacle_noise": 0.0} if exact_state else {}))
-    duels = duel_starts(n_duels)
+    duels = duel_starts(n_duels, distance=distance, lateral=lateral)
     return [summarise_duels(name, f"{defender} (simulated)", DuelResult.concat(
                 [simulate_duels(skill, duels, config, seed=seed + k).result
                  for k in range(repeats)]))
             for name, skill in controllers.items()]
-
-
-def duel_markdown(rows: list[DuelRow]) -> str:
-    """The duel results as a Markdown table (the defender named in the first column)."""
-    causes = list(rows[0].causes) if rows else []
-    head = ["controller", "defender", "trials", "success (95% CI)", "strict success (95% CI)",
-            "mean cycles of successes"] + causes
-    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for r in rows:
-        cells = [r.name, r.defender, str(r.trials),
-                 f"{r.successes / r.trials:.1%} ({r.success_low:.1%}-{r.success_high:.1%})",
-                 f"{r.strict / r.trials:.1%} ({r.strict_low:.1%}-{r.strict_high:.1%})",
-                 _fmt(r.cycles_mean)] + [str(r.causes[c]) for c in causes]
-        out.append("| " + " | ".join(cells) + " |")
-    return "\n".join(out) + "\n"
-
-
-def duel_csv(rows: list[DuelRow]) -> str:
-    """The duel results as CSV text."""
-    buf = io.StringIO()
-    causes = list(rows[0].causes) if rows else []
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["controller", "defender", "trials", "successes", "success_low", "success_high",
-                "strict", "strict_low", "strict_high", "cycles_mean"] + causes)
-    for r in rows:
-        w.writerow([r.name, r.defender, r.trials, r.successes, f"{r.success_low:.4f}",
-                    f"{r.success_high:.4f}", r.strict, f"{r.strict_low:.4f}", f"{r.strict_high:.4f}",
-                    f"{r.cycles_mean:.2f}"] + [r.causes[c] for c in causes])
-    return buf.getvalue()
 
 
 def parse_server(text: str) -> tuple[str, int, int]:
@@ -227,10 +178,6 @@ def parse_server(text: str) -> tuple[str, int, int]:
     return parts[0], int(parts[1]), int(parts[2])
 
 
-def _fmt(v: float, spec: str = ".1f") -> str:
-    return "-" if v != v else format(v, spec)
-
-
 def markdown(rows: list[Row]) -> str:
     """The results as a Markdown table."""
     causes = list(rows[0].causes) if rows else []
@@ -239,7 +186,7 @@ def markdown(rows: list[Row]) -> str:
     for r in rows:
         cells = [r.name, str(r.trials),
                  f"{r.success_rate:.1%} ({r.success_low:.1%}-{r.success_high:.1%})",
-                 f"{_fmt(r.cycles_mean)} ({_fmt(r.cycles_low)}-{_fmt(r.cycles_high)})"]
+                 f"{fmt_number(r.cycles_mean)} ({fmt_number(r.cycles_low)}-{fmt_number(r.cycles_high)})"]
         cells += [str(r.causes[c]) for c in causes]
         out.append("| " + " | ".join(cells) + " |")
     return "\n".join(out) + "\n"
@@ -265,11 +212,17 @@ def _real_tables(tables: dict, controllers: dict[str, DribbleSkill], args, real,
     """Play the duel set on the server ``real`` (host, port, coach port) against each
     defender of ``args.defender``, adding a table each to ``tables``; True after an error
     (printed, naming the defender and the server)."""
+    from .real.rules import duel_starts
     from .real.sides import HeliosUnavailable
+    start = -duel_starts(args.real_starts, distance=args.start_distance,
+                         lateral=args.start_lateral).starts.self_pos[:, 0]
     for defender in dict.fromkeys(args.defender):
         try:
-            tables[f"real_results_{defender}"] = evaluate_duels(controllers, args.real_starts,
-                                                                *real, defender=defender)
+            rows, res = evaluate_duels(controllers, args.real_starts, *real, defender=defender,
+                                       distance=args.start_distance, lateral=args.start_lateral)
+            tables[f"real_results_{defender}"] = rows
+            tables[f"real_by_distance_{defender}"] = distance_markdown(
+                res, start, distance_bins(args.start_distance))
         except HeliosUnavailable as exc:
             print(f"real-server trials against helios skipped: {exc}", file=sys.stderr)
         except (OSError, RuntimeError) as exc:
@@ -299,9 +252,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--defender", nargs="+", choices=("chaser", "player", "helios"),
                     default=["chaser"], help="the real-server defenders, one table each "
                     "(default chaser; the chaser needs server::fullstate_r=true)")
+    ap.add_argument("--start-distance", type=float, nargs=2, metavar=("LOW", "HIGH"),
+                    default=list(HELD_OUT_DISTANCE), help="the duels' start distance range, "
+                    "dribbler to defender (m; default the held-out set's 6 10)")
+    ap.add_argument("--start-lateral", type=float, default=HELD_OUT_LATERAL, metavar="M",
+                    help="the dribbler up to M m to the side of the axis (default 1)")
     args = ap.parse_args(argv)
     if args.starts < 1 or args.real_starts < 1:
         ap.error("--starts and --real-starts must be at least 1")
+    lo, hi = args.start_distance
+    if not (0.0 < lo <= hi < 60.0) or not (0.0 <= args.start_lateral < 30.0):
+        ap.error(f"--start-distance must be 0 < LOW <= HIGH < 60 and --start-lateral within "
+                 f"[0, 30) (metres), got {lo:g} {hi:g} and {args.start_lateral:g}")
     if args.exact_state and (args.real_server or args.no_real):
         ap.error("--exact-state needs the server this command starts (not --real-server or "
                  "--no-real)")
@@ -323,7 +285,8 @@ def main(argv: list[str] | None = None) -> int:
     for defender in dict.fromkeys(args.defender):
         if defender in ("chaser", "player"):      # HELIOS has no simulated counterpart
             tables[f"sim_duels_{defender}"] = simulate_duel_rows(
-                controllers, args.real_starts, defender, args.seed, exact_state=args.exact_state)
+                controllers, args.real_starts, defender, args.seed, exact_state=args.exact_state,
+                distance=args.start_distance, lateral=args.start_lateral)
     if real is not None:
         if _real_tables(tables, controllers, args, real, args.real_server):
             return 1
@@ -353,7 +316,18 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"error: could not start rcssserver: {exc}", file=sys.stderr)
                 return 1
     state = "our dribbler on the exact state" if args.exact_state else "our dribbler's own vision"
+    starts = (f"start distance {lo:g}-{hi:g} m, up to {args.start_lateral:g} m aside"
+              if (lo, hi, args.start_lateral) != (*HELD_OUT_DISTANCE, HELD_OUT_LATERAL)
+              else "held-out duel set")
     for name, rows in tables.items():
+        if name.startswith("real_by_distance_"):
+            if args.out:
+                Path(args.out).mkdir(parents=True, exist_ok=True)
+                (Path(args.out) / f"{name}.md").write_text(rows)
+                print(f"wrote {Path(args.out) / (name + '.md')}")
+            print(f"\nsuccess by start distance against the {name[17:]} ({starts}):")
+            print(rows, end="")
+            continue
         duel = name.startswith(("real_results_", "sim_duels_"))
         md, text = (duel_markdown(rows), duel_csv(rows)) if duel else (markdown(rows), to_csv(rows))
         if args.out:
@@ -364,10 +338,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"wrote {out / (name + '.md')} and {out / (name + '.csv')}")
         if name.startswith("sim_duels_"):
             print(f"\nsimulated duels against the defender fitted to the real {name[10:]} "
-                  f"(the same held-out duel set, {args.real_starts} per controller; {state}):")
+                  f"(the same duels: {starts}, {args.real_starts} per controller; {state}):")
         elif duel:
             print(f"\nreal rcssserver duels against the {rows[0].defender if rows else name[13:]} "
-                  f"(held-out duel set, {args.real_starts} trials per controller; {state}):")
+                  f"({starts}, {args.real_starts} trials per controller; {state}):")
         print(md, end="")
     return 0
 

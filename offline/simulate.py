@@ -309,7 +309,8 @@ def _mixed_defender_fitness(nodes, obstacle_xy, seed, defenders: list, *, n_star
 def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles: int = 80,
                          starts: str = "paper", n_starts: int = 16, noise: bool = False,
                          defender: str | None = None, starts_seed: int = TRAINING_STARTS_SEED,
-                         obstacle_spread=None, **params):
+                         obstacle_spread=None, start_distance=None, start_lateral=None,
+                         **params):
     """The factory `offline.fitness.make_fitness` calls for ``rollout`` and ``mixed``.
 
     ``cycles``: rollout length; ``starts``: ``"paper"`` (the paper's 8 starts at x = -12),
@@ -330,13 +331,17 @@ def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles:
 
     ``obstacle_spread`` (duels only): (sx, sy) metres, the duels' defenders spread around the
     cell (`offline.sim_duels.spread_obstacles`, offsets from ``starts_seed``); None or 0: all at
-    the cell. The build gives half its grid's steps (``"cell"`` in its rollout options)."""
+    the cell. The build gives half its grid's steps (``"cell"`` in its rollout options).
+
+    ``start_distance`` (lo, hi) and ``start_lateral`` (duels only; metres): how far in front of
+    the defender and how far to the side the dribbler starts (None: the held-out set's 6-10 m
+    and 1 m, `offline.real.rules.duel_starts`)."""
     if isinstance(defender, (list, tuple)):
         return _mixed_defender_fitness(nodes, obstacle_xy, seed, list(defender), n_starts=n_starts,
                                        noise=noise, starts_seed=starts_seed,
                                        obstacle_spread=obstacle_spread, **params)
     if defender is not None:
-        from .real.rules import duel_starts
+        from .real.rules import HELD_OUT_DISTANCE, HELD_OUT_LATERAL, duel_starts
         from .sim_duels import DuelRolloutFitness
         presets = {"chaser": RolloutConfig.chaser, "player": RolloutConfig.player}
         if defender not in presets:
@@ -346,7 +351,10 @@ def make_rollout_fitness(nodes, obstacle_xy, seed: int | None = None, *, cycles:
         if obstacle_spread is not None and np.any(np.asarray(obstacle_spread, float) != 0):
             obstacles = spread_obstacles(obstacle_xy, n_starts, parse_spread(obstacle_spread),
                                          seed=starts_seed + 1)
-        return DuelRolloutFitness(nodes, obstacle_xy, duel_starts(n_starts, seed=starts_seed).starts,
+        drawn = duel_starts(n_starts, seed=starts_seed,
+                            distance=HELD_OUT_DISTANCE if start_distance is None else start_distance,
+                            lateral=HELD_OUT_LATERAL if start_lateral is None else start_lateral)
+        return DuelRolloutFitness(nodes, obstacle_xy, drawn.starts,
                                   presets[defender](), DribbleParams(**params),
                                   seed=(seed if noise else None), obstacles=obstacles)
     if starts == "paper":

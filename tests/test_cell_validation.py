@@ -198,6 +198,38 @@ def test_the_rollout_duels_spread_only_when_asked():
         make_rollout_fitness(seed.positions, (0.0, 0.0), obstacle_spread=[-1, 2], **kw)
 
 
+def test_the_rollout_duels_start_where_asked():
+    """rollout start_distance / start_lateral: the training duels' starts drawn over that range
+    (the dribbler's plan-frame x is minus the distance); unset: the held-out set's 6-10 m, 1 m,
+    the same draws as before the options existed."""
+    from offline.simulate import make_rollout_fitness
+    seed = plans.seed_plan()
+    kw = dict(seed=1, defender="chaser", n_starts=200, noise=True)
+    held = make_rollout_fitness(seed.positions, (0.0, 0.0), **kw)
+    np.testing.assert_array_equal(held.starts.self_pos,
+                                  duel_starts(200, seed=TRAINING_STARTS_SEED).starts.self_pos)
+    assert (-held.starts.self_pos[:, 0] >= 6.0).all() and (-held.starts.self_pos[:, 0] <= 10.0).all()
+    wide = make_rollout_fitness(seed.positions, (0.0, 0.0), start_distance=[2, 14],
+                                start_lateral=4, **kw)
+    d, lat = -wide.starts.self_pos[:, 0], wide.starts.self_pos[:, 1]
+    assert d.min() >= 2.0 and d.max() <= 14.0 and d.min() < 4.0 and d.max() > 12.0
+    assert np.abs(lat).max() <= 4.0 and np.abs(lat).max() > 3.0
+    with pytest.raises(ValueError, match="duel start distance must be 0 < low <= high"):
+        duel_starts(5, distance=(4.0, 2.0))
+
+
+@pytest.mark.parametrize("rollout, message", [
+    ({"defender": "chaser", "start_distance": [0, 4]}, "start_distance must be above 0 m"),
+    ({"defender": "chaser", "start_distance": [5, 3]}, "low <= high"),
+    ({"defender": "chaser", "start_distance": "near"}, "start_distance must be two numbers"),
+    ({"defender": "chaser", "start_lateral": -1}, "start_lateral must be a number >= 0"),
+    ({"start_distance": [2, 14]}, "need duels"),
+])
+def test_a_bad_start_range_is_a_config_error(rollout, message):
+    with pytest.raises(ConfigError, match=message):
+        build_config({"rollout": rollout})
+
+
 def test_the_build_spreads_each_cells_duels_over_half_a_grid_step():
     s = bp.settings_from_args(args())
     assert s.fitness.rollout["obstacle_spread"] == "cell"

@@ -9,7 +9,8 @@ import pytest
 
 pytest.register_assert_rewrite("realserver")
 
-from offline.evaluate import duel_markdown, main, summarise_duels  # noqa: E402
+from offline.duel_tables import duel_markdown, summarise_duels  # noqa: E402
+from offline.evaluate import main  # noqa: E402
 from offline.real.rules import (DuelConfig, DuelResult, Frame, duel_starts, judge_duel,  # noqa: E402
                                 tackle_touched)
 from offline.real.sides import HeliosUnavailable, helios_bin  # noqa: E402

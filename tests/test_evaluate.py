@@ -59,13 +59,59 @@ def test_evaluate_bad_library_is_a_clear_error(tmp_path, capsys):
 
 @pytest.mark.realserver
 def test_evaluate_starts_its_own_server_for_the_duels(loopback_shim, tmp_path, capsys):
-    """Without --real-server the duels run on an rcssserver the command starts (and stops)."""
+    """Without --real-server the duels run on an rcssserver the command starts (and stops),
+    each table with the success rate by start distance beside it."""
     assert main(["--starts", "1", "--real-starts", "2", "--defender", "chaser",
                  "--out", str(tmp_path)]) == 0
     text = (tmp_path / "real_results_chaser.md").read_text()
     for name in ("seed plan", "evolved library", "straight (no plan)"):
         assert f"| {name} | chaser | 2 |" in text
-    assert "real rcssserver duels against the chaser" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "real rcssserver duels against the chaser (held-out duel set" in out
+    by = (tmp_path / "real_by_distance_chaser.md").read_text()
+    assert by.startswith("| controller | 6-8 m (") and "| evolved library |" in by
+
+
+def test_distance_table_counts_each_duel_once_in_its_bin():
+    from offline.duel_tables import distance_bins, distance_markdown
+    from offline.real.rules import DuelResult
+    assert distance_bins((2.0, 14.0)) == [(2, 4), (4, 6), (6, 8), (8, 10), (10, 12), (12, 14)]
+    assert distance_bins((6.0, 10.0)) == [(6, 8), (8, 10)]
+    assert distance_bins((6.0, 7.0)) == [(6, 7)] and distance_bins((5.0, 5.0)) == [(5, 5)]
+    assert distance_bins((2.0, 7.0)) == [(2, 4), (4, 6), (6, 7)]
+    d = np.array([2.0, 3.9, 4.0, 5.5, 6.0])            # 6.0: the last bin's upper edge
+    res = DuelResult(np.array([SUCCESS, LOST, SUCCESS, SUCCESS, LOST]), np.zeros(5, int),
+                     np.full(5, 30), np.zeros(5), np.zeros(5, bool))
+    md = distance_markdown({"lib": res}, d, [(2.0, 4.0), (4.0, 6.0)])
+    head, _, row = md.splitlines()
+    assert head == "| controller | 2-4 m (2) | 4-6 m (3) |"
+    assert row.startswith("| lib | 50.0% (") and "| 66.7% (" in row
+    assert distance_markdown({"lib": res}, d, [(10.0, 12.0)]).splitlines()[2] == "| lib | - |"
+
+
+def test_evaluate_draws_the_duels_from_the_start_range_asked(monkeypatch, capsys):
+    """--start-distance / --start-lateral reach the duel set of the simulated (and real)
+    tables; a range that cannot be drawn is refused with exit 2, naming the options."""
+    from offline import evaluate
+    from offline.real import rules
+    seen = []
+    real_draw = rules.duel_starts
+
+    def spy(n, *a, **kw):
+        seen.append((kw.get("distance"), kw.get("lateral")))
+        return real_draw(n, *a, **kw)
+    monkeypatch.setattr(rules, "duel_starts", spy)
+    assert main(["--starts", "1", "--real-starts", "4", "--no-real",
+                 "--start-distance", "2", "14", "--start-lateral", "4"]) == 0
+    assert seen and all(s == ([2.0, 14.0], 4.0) for s in seen)
+    assert "start distance 2-14 m, up to 4 m aside" in capsys.readouterr().out
+    for bad in (["--start-distance", "5", "3"], ["--start-distance", "0", "3"],
+                ["--start-lateral", "-1"]):
+        with pytest.raises(SystemExit) as exc:
+            main(["--no-real"] + bad)
+        assert exc.value.code == 2
+        assert "--start-distance must be 0 < LOW <= HIGH" in capsys.readouterr().err
+    assert evaluate.HELD_OUT_DISTANCE == (6.0, 10.0)
 
 
 def test_simulated_duel_tables_pool_several_noise_seeds():

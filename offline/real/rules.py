@@ -124,17 +124,29 @@ DUEL_X_RANGE = (-40.0, 40.0)
 DUEL_Y_RANGE = (-28.0, 28.0)
 
 
+#: m: the held-out duel set's start distance range (dribbler to defender along the plan axis)
+#: and its lateral offset bound
+HELD_OUT_DISTANCE = (6.0, 10.0)
+HELD_OUT_LATERAL = 1.0
+
+
 def duel_starts(n: int = 300, seed: int = 1913, x_range=DUEL_X_RANGE,
-                y_range=DUEL_Y_RANGE) -> Duels:
+                y_range=DUEL_Y_RANGE, distance=HELD_OUT_DISTANCE,
+                lateral: float = HELD_OUT_LATERAL) -> Duels:
     """The held-out duel set (a fixed seed, the same set every time, never used by the GA):
     the defender anywhere on the field (x, y uniform in the ranges), the dribbler 6-10 m in front
     of it on the plan axis (the defender's position towards the opponent goal) and up to 1 m to
     the side, standing (speed 0), body along the axis, the ball at its feet (0.4-0.6 m ahead at up
-    to +-20 deg). The defender faces the dribbler (`run_duels`)."""
+    to +-20 deg). The defender faces the dribbler (`run_duels`). ``distance`` (lo, hi) and
+    ``lateral`` (m) draw another start set the same way (the seed's draws in the same order)."""
+    lo, hi = (float(v) for v in distance)
+    if not (0.0 < lo <= hi) or not np.isfinite(hi) or not (0.0 <= float(lateral) < np.inf):
+        raise ValueError(f"duel start distance must be 0 < low <= high and lateral >= 0 "
+                         f"(metres), got distance {distance!r}, lateral {lateral!r}")
     rng = np.random.default_rng(seed)
     ob = np.stack([rng.uniform(*x_range, n), rng.uniform(*y_range, n)], axis=1)
-    dist = rng.uniform(6.0, 10.0, n)
-    lat = rng.uniform(-1.0, 1.0, n)
+    dist = rng.uniform(lo, hi, n)
+    lat = rng.uniform(-float(lateral), float(lateral), n)
     ang = np.radians(rng.uniform(-20.0, 20.0, n))
     r = rng.uniform(0.4, 0.6, n)
     starts = StartStates(np.stack([-dist, lat], axis=1), np.zeros(n),
