@@ -25,6 +25,10 @@ coordinates are the server's own-side ones, which are the same thing.
   for in the wider cone); the neck then follows
   `DribbleSkill.turn_neck` (the opponent in view, the ball near enough to be seen anyway), else
   looks at the ball.
+- the opponent's tackles: how often each opponent tackles where its tackle would succeed is
+  learned from what the player sees (`agent.world.tackle_rates.TackleRates`) and handed to
+  the dribble skill (``DribbleState.obstacle_tackle_rate``), whose tackle counter bets on a
+  tackle only as far as that opponent makes them.
 """
 from __future__ import annotations
 
@@ -39,6 +43,7 @@ from agent.physics import KIND_DASH, KIND_TURN, BallState, PlayerState
 from agent.skills.dribble import DribbleSkill, DribbleState, Encounter
 from agent.skills.intercept import go_to, intercept
 from agent.world import ObjectState, WorldModel
+from agent.world.tackle_rates import TackleRates
 from agent.world.see import HALF_VIEW
 
 #: 4-4-2 kick-off positions (own half, our frame), by uniform number; 1 is the goalie.
@@ -93,12 +98,15 @@ class Brain:
         self._chasing_in_duel = False   # intercepting with an opponent within duel_reach
         self._looking_for = False       # ... only as far as it may have run unseen
         self.encounter = Encounter()    # where this duel's plan is retrieved
+        self.tackle_rates = TackleRates()   # how often each opponent tackles where it could
 
     # ------------------------------------------------------------------ entry
 
     def decide(self, world: WorldModel) -> list[Command]:
         """The commands of this cycle (one body command first)."""
         self._chasing_in_duel = self._looking_for = False
+        if world.play_mode == "play_on" and world.ball is not None:
+            self.tackle_rates.observe(world)
         body = self._body(world)
         out = [body]
         neck = self._neck(world, body)
@@ -289,11 +297,12 @@ class Brain:
     def _dribble_state(self, world: WorldModel) -> DribbleState:
         me, ball = world.me, world.ball
         ob = world.obstacle(min_conf=0.1)
-        frozen = 0
+        frozen, tackles = 0, 1.0
         plan_ob = None
         if ob is not None and np.hypot(*(ob.pos - ball.pos)) <= self.params.dribble_reach:
             ob_pos, ob_vel, ob_body = ob.pos, ob.vel, ob.body
             frozen = ob.frozen(world.time, world.server_params.tackle_cycles)
+            tackles = self.tackle_rates.rate(ob.unum, TackleRates.tackle_p(world, ob))
             if self.params.plan_at_encounter:
                 plan_ob = self.encounter.plan_obstacle(world.time, ob.pos, me.pos, ob.unum,
                                                        ob.seen_time)
@@ -305,7 +314,8 @@ class Brain:
             ob_pos, ob_vel = ball.pos + ahead * self.params.free_space_ahead, np.zeros(2)
             ob_body = None
         return DribbleState(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel, ob_pos,
-                            ob_vel, world.player_type, me.neck, ob_body, frozen, plan_ob)
+                            ob_vel, world.player_type, me.neck, ob_body, frozen, plan_ob,
+                            tackles)
 
     # ------------------------------------------------------------------ neck
 

@@ -15,6 +15,12 @@ from .simulate import LOST, SUCCESS, TIMEOUT
 from .stats import wilson_interval
 
 
+def md_table(head: list[str], rows: list[list[str]]) -> str:
+    """A Markdown table: the header cells ``head``, then one line per row of cells."""
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    return "\n".join(lines + ["| " + " | ".join(cells) + " |" for cells in rows]) + "\n"
+
+
 def fmt_number(v: float, spec: str = ".1f") -> str:
     """``v`` formatted by ``spec``; "-" for NaN (no successes to average)."""
     return "-" if v != v else format(v, spec)
@@ -63,28 +69,31 @@ def duel_markdown(rows: list[DuelRow]) -> str:
     causes = list(rows[0].causes) if rows else []
     head = ["controller", "defender", "trials", "success (95% CI)", "strict success (95% CI)",
             "mean cycles of successes"] + causes
-    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for r in rows:
-        cells = [r.name, r.defender, str(r.trials),
-                 f"{r.successes / r.trials:.1%} ({r.success_low:.1%}-{r.success_high:.1%})",
-                 f"{r.strict / r.trials:.1%} ({r.strict_low:.1%}-{r.strict_high:.1%})",
-                 fmt_number(r.cycles_mean)] + [str(r.causes[c]) for c in causes]
-        out.append("| " + " | ".join(cells) + " |")
-    return "\n".join(out) + "\n"
+    return md_table(head, [[r.name, r.defender, str(r.trials),
+                            f"{r.successes / r.trials:.1%} ({r.success_low:.1%}-{r.success_high:.1%})",
+                            f"{r.strict / r.trials:.1%} ({r.strict_low:.1%}-{r.strict_high:.1%})",
+                            fmt_number(r.cycles_mean)] + [str(r.causes[c]) for c in causes]
+                           for r in rows])
+
+
+def csv_text(head: list[str], rows: list[list]) -> str:
+    """CSV text: the header ``head``, then one line per row."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(head)
+    w.writerows(rows)
+    return buf.getvalue()
 
 
 def duel_csv(rows: list[DuelRow]) -> str:
     """The duel results as CSV text."""
-    buf = io.StringIO()
     causes = list(rows[0].causes) if rows else []
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["controller", "defender", "trials", "successes", "success_low", "success_high",
-                "strict", "strict_low", "strict_high", "cycles_mean"] + causes)
-    for r in rows:
-        w.writerow([r.name, r.defender, r.trials, r.successes, f"{r.success_low:.4f}",
-                    f"{r.success_high:.4f}", r.strict, f"{r.strict_low:.4f}", f"{r.strict_high:.4f}",
-                    f"{r.cycles_mean:.2f}"] + [r.causes[c] for c in causes])
-    return buf.getvalue()
+    return csv_text(["controller", "defender", "trials", "successes", "success_low",
+                     "success_high", "strict", "strict_low", "strict_high", "cycles_mean"] + causes,
+                    [[r.name, r.defender, r.trials, r.successes, f"{r.success_low:.4f}",
+                      f"{r.success_high:.4f}", r.strict, f"{r.strict_low:.4f}",
+                      f"{r.strict_high:.4f}", f"{r.cycles_mean:.2f}"] + [r.causes[c] for c in causes]
+                     for r in rows])
 
 
 def distance_bins(distance: tuple[float, float], width: float = 2.0) -> list[tuple[float, float]]:
@@ -106,7 +115,7 @@ def distance_markdown(results: dict, start_distance: np.ndarray, bins) -> str:
     masks = [(d >= lo) & ((d < hi) | ((d == hi) & (k == len(bins) - 1)))
              for k, (lo, hi) in enumerate(bins)]
     head = ["controller"] + [f"{lo:g}-{hi:g} m ({int(m.sum())})" for (lo, hi), m in zip(bins, masks)]
-    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    body = []
     for name, res in results.items():
         ok = np.asarray(res.outcome) == SUCCESS
         cells = [name]
@@ -117,5 +126,5 @@ def distance_markdown(results: dict, start_distance: np.ndarray, bins) -> str:
                 continue
             lo, hi = wilson_interval(k, n)
             cells.append(f"{k / n:.1%} ({lo:.0%}-{hi:.0%})")
-        out.append("| " + " | ".join(cells) + " |")
-    return "\n".join(out) + "\n"
+        body.append(cells)
+    return md_table(head, body)

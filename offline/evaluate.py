@@ -40,8 +40,6 @@ without the flag.
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import sys
 import tempfile
 from dataclasses import dataclass, replace
@@ -55,7 +53,7 @@ from plans import PlanError
 from agent.skills.dribble import DribbleParams, DribbleSkill
 
 from .duel_tables import (DuelRow, distance_bins, distance_markdown, duel_csv, duel_markdown,
-                          fmt_number, summarise_duels)
+                          csv_text, fmt_number, md_table, summarise_duels)
 from .real.rules import HELD_OUT_DISTANCE, HELD_OUT_LATERAL
 from .real.sides import SERVER_ARGS
 from .simulate import (LOSS_CAUSES, LOST, SUCCESS, TIMEOUT, RolloutConfig, RolloutResult,
@@ -182,28 +180,22 @@ def markdown(rows: list[Row]) -> str:
     """The results as a Markdown table."""
     causes = list(rows[0].causes) if rows else []
     head = ["controller", "trials", "success rate (95% CI)", "mean cycles of successes (95% CI)"] + causes
-    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for r in rows:
-        cells = [r.name, str(r.trials),
-                 f"{r.success_rate:.1%} ({r.success_low:.1%}-{r.success_high:.1%})",
-                 f"{fmt_number(r.cycles_mean)} ({fmt_number(r.cycles_low)}-{fmt_number(r.cycles_high)})"]
-        cells += [str(r.causes[c]) for c in causes]
-        out.append("| " + " | ".join(cells) + " |")
-    return "\n".join(out) + "\n"
+    return md_table(head, [[r.name, str(r.trials),
+                            f"{r.success_rate:.1%} ({r.success_low:.1%}-{r.success_high:.1%})",
+                            f"{fmt_number(r.cycles_mean)} ({fmt_number(r.cycles_low)}-"
+                            f"{fmt_number(r.cycles_high)})"] + [str(r.causes[c]) for c in causes]
+                           for r in rows])
 
 
 def to_csv(rows: list[Row]) -> str:
     """The results as CSV text."""
-    buf = io.StringIO()
     causes = list(rows[0].causes) if rows else []
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["controller", "trials", "successes", "success_rate", "success_low", "success_high",
-                "cycles_mean", "cycles_low", "cycles_high"] + causes)
-    for r in rows:
-        w.writerow([r.name, r.trials, r.successes, f"{r.success_rate:.4f}", f"{r.success_low:.4f}",
-                    f"{r.success_high:.4f}", f"{r.cycles_mean:.2f}", f"{r.cycles_low:.2f}",
-                    f"{r.cycles_high:.2f}"] + [r.causes[c] for c in causes])
-    return buf.getvalue()
+    return csv_text(["controller", "trials", "successes", "success_rate", "success_low",
+                     "success_high", "cycles_mean", "cycles_low", "cycles_high"] + causes,
+                    [[r.name, r.trials, r.successes, f"{r.success_rate:.4f}",
+                      f"{r.success_low:.4f}", f"{r.success_high:.4f}", f"{r.cycles_mean:.2f}",
+                      f"{r.cycles_low:.2f}", f"{r.cycles_high:.2f}"] + [r.causes[c] for c in causes]
+                     for r in rows])
 
 
 

@@ -173,3 +173,58 @@ def test_the_touched_outcome_counts_counter_w_touched_of_the_missed_one():
     assert (miss_of_pick[0.0] >= miss_of_pick[0.5] - 1e-12).all()
     assert (picks[0.5] != picks[1.0]).sum() >= 3
     assert DuelParams().counter_w_touched == 0.5
+
+
+def _counter_args(pl, me, body, ball, de, de_body):
+    z = np.zeros(len(body))
+    rate = physics.kick_power_rate(PlayerState.create(me, body=body), BallState.create(ball),
+                                   SP, PT)
+    d = pl._defender(de[:, 0], de[:, 1], z, z, de_body)
+    return (me[:, 0], me[:, 1], z, z, body, ball[:, 0], ball[:, 1], z, z, rate, d), rate
+
+
+def test_a_counter_kick_whose_ball_would_roll_out_of_the_field_is_lost():
+    """By the touch line (the dribbler 2.5 m from it, facing along it, the defender tackling):
+    every candidate kick whose ball, untouched, leaves the field less counter_field_margin
+    within the horizon is worth nothing when the tackle misses, even where the dribbler's reach
+    would meet it in time; without the check (a margin far outside) some of them were kept."""
+    y0 = SP.pitch_half_width - 2.5
+    me, body = np.array([[0.0, y0]]), np.zeros(1)
+    ball = np.array([[0.5, y0 + 0.05]])
+    de = np.array([[1.9, y0 + 0.1]])
+    de_body = np.array([math.pi])
+    pl = DuelPlanner(DuelParams(), SP, PT)
+    args, rate = _counter_args(pl, me, body, ball, de, de_body)
+    assert pl.tackle_expected(ball[:, 0], ball[:, 1], args[-1])[0][0]
+    missed, _, _, power, direction = pl.counter_outcomes(*args)
+    acc = power * rate[0]
+    cap = np.minimum(1.0, SP.ball_accel_max / np.maximum(acc, 1e-9))
+    v = acc * cap
+    v = np.minimum(v, SP.ball_speed_max)
+    g = pl.counter_sum
+    qy = ball[0, 1] + (v * np.sin(direction))[:, None] * g[None, :]
+    qx = ball[0, 0] + (v * np.cos(direction))[:, None] * g[None, :]
+    m = DuelParams().counter_field_margin
+    rolls_out = ((np.abs(qy) > SP.pitch_half_width - m) |
+                 (np.abs(qx) > SP.pitch_half_length - m)).any(axis=1)
+    assert rolls_out.sum() >= 10 and (~rolls_out).sum() >= 10
+    assert (missed[0, 1:][rolls_out] == 0.0).all()
+    assert (missed[0, 1:][~rolls_out] > 0.0).any()
+    loose = DuelPlanner(DuelParams(counter_field_margin=-50.0), SP, PT)
+    missed_loose = loose.counter_outcomes(*_counter_args(loose, me, body, ball, de, de_body)[0])[0]
+    assert (missed_loose[0, 1:][rolls_out] > 0.0).any()
+
+
+def test_a_counter_ball_reached_only_at_the_horizons_end_is_lost():
+    """counter_late: the dribbler must control the ball that many cycles before the horizon
+    ends; with it 0 more candidates count (a superset), in some states strictly more."""
+    rng = np.random.default_rng(11)
+    me, body, ball, de, de_body = _tackle_states(rng, 60)
+    kept = {}
+    for late in (0, 3):
+        pl = DuelPlanner(DuelParams(counter_late=late), SP, PT)
+        missed, touched, *_ = pl.counter_outcomes(*_counter_args(pl, me, body, ball, de, de_body)[0])
+        kept[late] = np.concatenate([missed, touched], axis=1) > 0.0
+    assert (kept[0] | ~kept[3]).all()              # late 3 keeps nothing late 0 drops
+    assert (kept[0] & ~kept[3]).sum() >= 5
+    assert DuelParams().counter_late == 3

@@ -591,3 +591,25 @@ def test_a_player_felt_behind_us_faces_along_its_run(seen_body, step, expect):
         assert p.body == pytest.approx(run)
     else:
         assert p.body == pytest.approx(wrap(face + math.radians(seen_body)))
+
+
+def test_the_close_circle_says_nothing_of_a_players_tackle():
+    """A player seen tackling in the view cone and then only felt in the close circle
+    (``(P)``: no markers) stays known frozen; ``marked_time`` is the cycle of its last
+    sighting in the cone (what `agent.world.tackle_rates` needs to tell a tackle from none)."""
+    w = WorldModel("TeamA")
+    w.update(P.Init("l", 1, "play_on"))
+    tc = w.server_params.tackle_cycles
+
+    def cycle(t, players):
+        sb = P.parse(_SENSE_BODY_1)
+        w.update(P.SenseBody(**{**{f: getattr(sb, f) for f in sb.__slots__}, "time": t}))
+        w.update(P.parse(f"(see {t} {_FLAGS}{players})"))
+        return w.players
+
+    p, = cycle(1, ' ((p "TeamB" 5) 2.0 170 0 0 10 0 t)')
+    assert p.marked_time == 1 and p.frozen(1, tc) == tc - 1
+    p, = cycle(2, " ((P) 2.0 170)")
+    assert p.marked_time == 1 and p.tackling and p.frozen(2, tc) == tc - 2
+    p, = cycle(3, ' ((p "TeamB" 5) 2.0 170 0 0 10 0)')
+    assert p.marked_time == 3 and not p.tackling and p.frozen(3, tc) == 0

@@ -17,7 +17,7 @@ stamina capacity passed as stamina):
 * ``body_dir``, ``neck_angle`` (state only) and ``stamina`` that are not finite numbers; any
   finite angle is fine (the skill normalises it); ``obstacle_body``, where the skill has it,
   may also be None or NaN (unseen), not infinite; ``obstacle_frozen`` (cycles) outside
-  [0, tackle_cycles];
+  [0, tackle_cycles]; ``obstacle_tackle_rate`` outside [0, 1];
 * ``stamina < 0`` or ``stamina > STAMINA_FACTOR * stamina_max`` (2 x 8000: the server's stamina
   never exceeds stamina_max; the stamina capacity, 130600, is refused);
 * a speed above ``SPEED_FACTOR`` times the server's cap (rcssserver caps every step): the
@@ -253,6 +253,10 @@ def check_state(state: "DribbleState", server: ServerParams = DEFAULT_SERVER_PAR
         raise ValueError("DribbleState.obstacle_frozen must be a number of cycles in "
                          f"[0, tackle_cycles = {server.tackle_cycles}], got "
                          f"{_show(getattr(state, 'obstacle_frozen', 0))}")
+    rate = _real(getattr(state, "obstacle_tackle_rate", 1.0))
+    if rate is None or not (0.0 <= rate <= 1.0):
+        raise ValueError("DribbleState.obstacle_tackle_rate must be a chance in [0, 1], got "
+                         f"{_show(getattr(state, 'obstacle_tackle_rate', 1.0))}")
 
 
 # ---------------------------------------------------------------------------------- a batch
@@ -264,7 +268,8 @@ _BATCH_FIELDS = ("self_pos", "self_vel", "body_dir", "stamina", "ball_pos", "bal
 
 def _array(batch: "DribbleBatch", name: str, n: int | None) -> np.ndarray:
     raw = getattr(batch, name)
-    vec = name not in ("body_dir", "stamina", "obstacle_body", "obstacle_frozen")
+    vec = name not in ("body_dir", "stamina", "obstacle_body", "obstacle_frozen",
+                       "obstacle_tackle_rate")
     try:
         a = np.asarray(raw)
     except (TypeError, ValueError):     # e.g. ragged nested lists
@@ -310,6 +315,14 @@ def check_batch(batch: "DribbleBatch", server: ServerParams = DEFAULT_SERVER_PAR
             raise ValueError(f"DribbleBatch.obstacle_frozen[{i}] is {float(frozen[i])!r}: "
                              "obstacle_frozen must be a number of cycles in [0, tackle_cycles "
                              f"= {server.tackle_cycles}]")
+    rate = getattr(batch, "obstacle_tackle_rate", None)  # optional; None: 1
+    if rate is not None:
+        rate = _array(batch, "obstacle_tackle_rate", n)
+        bad = ~((rate >= 0.0) & (rate <= 1.0))
+        if bad.any():
+            i = int(bad.argmax())
+            raise ValueError(f"DribbleBatch.obstacle_tackle_rate[{i}] is {float(rate[i])!r}: "
+                             "obstacle_tackle_rate must be a chance in [0, 1]")
     if ob_body is not None and np.isinf(ob_body).any():
         i = int(np.isinf(ob_body).argmax())
         raise ValueError(f"DribbleBatch.obstacle_body[{i}] is {float(ob_body[i])!r}: "

@@ -70,7 +70,9 @@ class ObjectState(_Kinematic):
     "their" or None), ``unum``/``goalie`` when known, ``body`` rad (None unless seen),
     ``tackling``, ``kicked``; ``tackle_since``: the cycle of the tackle a player is seen
     frozen by (one before its first sighting with the tackle marker), None when not tackling;
-    ``seen_at``: (x, y) of the last sighting (None: never seen, or not kept)."""
+    ``seen_at``: (x, y) of the last sighting (None: never seen, or not kept);
+    ``marked_time``: the cycle of the last sighting in the view cone, which carries the
+    tackle and kick markers (None: never; the close circle carries none)."""
 
     x: float
     y: float
@@ -88,6 +90,7 @@ class ObjectState(_Kinematic):
     kicked: bool = False
     tackle_since: int | None = None
     seen_at: tuple[float, float] | None = None
+    marked_time: int | None = None
 
     def age(self, now: int) -> int:
         """Cycles since the last sighting."""

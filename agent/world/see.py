@@ -197,13 +197,14 @@ class SeeMixin:
             side = None if p.team is None else ("our" if p.team == self.team else "their")
             body = None if p.body_dir is None else wrap(face + p.body_dir)
             seen.append((side, p.unum, p.goalie, x, y, vx, vy, body, p.tackling, p.kicked,
-                         p.dist))
+                         p.dist, True))
         for c in see.close:
             if c.kind == "P" and c.dist is not None:
                 x, y, _, _ = self._observe(c.dist, c.direction, face, None, None)
-                seen.append((None, None, False, x, y, None, None, None, False, False, c.dist))
+                seen.append((None, None, False, x, y, None, None, None, False, False, c.dist,
+                             False))
         used: set[int] = set()
-        for (side, unum, goalie, x, y, vx, vy, body, tackling, kicked, dist) in seen:
+        for (side, unum, goalie, x, y, vx, vy, body, tackling, kicked, dist, marked) in seen:
             est = self._match(side, unum, x, y, t, used)
             if est is None:
                 est = ObjectState(x, y, 0.0 if vx is None else vx, 0.0 if vy is None else vy,
@@ -224,8 +225,10 @@ class SeeMixin:
                     est.unum, est.goalie = unum, goalie
             if body is not None:
                 est.body = body
-            est.observe_tackle(tackling, t, self.server_params.tackle_cycles)
-            est.kicked = kicked
+            if marked:          # in the view cone: its markers (tackle, kick) are known;
+                est.marked_time = t     # the close circle's (P) says nothing of them
+                est.observe_tackle(tackling, t, self.server_params.tackle_cycles)
+                est.kicked = kicked
             est.seen_at = (x, y)
             used.add(id(est))
         for p in self.players:

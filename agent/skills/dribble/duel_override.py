@@ -38,12 +38,14 @@ class _DuelOverride:
         ob_body = np.full(len(kind), math.nan) if ob_body is None else np.asarray(ob_body, float)
         frozen = batch.obstacle_frozen
         frozen = np.zeros(len(kind)) if frozen is None else np.asarray(frozen, float)
+        tackles = batch.obstacle_tackle_rate
+        tackles = None if tackles is None else np.asarray(tackles, float)
         take = lambda a: a[idx]                                   # noqa: E731
         duel = self._duel(pt, *map(take, (
             me[:, 0], me[:, 1], plan.me_vel[:, 0], plan.me_vel[:, 1], plan.body, plan.effort,
             ball[:, 0], ball[:, 1], plan.ball_vel[:, 0], plan.ball_vel[:, 1], ob[:, 0], ob[:, 1],
             plan.ob_vel[:, 0], plan.ob_vel[:, 1], ob_body, rate, plan.body_goal,
-            plan.ball_goal, plan.accel_frac)), frozen)
+            plan.ball_goal, plan.accel_frac)), frozen, tackles)
         if duel is None:
             return
         active, k, a1, a2 = duel
@@ -51,13 +53,15 @@ class _DuelOverride:
         kind[sel], arg1[sel], arg2[sel] = k[active], a1[active], a2[active]
 
     def _duel(self, pt: PlayerType, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx,
-              ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac, ob_frozen=None):
+              ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac, ob_frozen=None,
+              ob_tackles=None):
         """The duel executor on (n,) arrays of states (``kick_rate`` 0 where the ball is not
         kickable): (active (n,): threatened and, with the ball in reach, a course found; and
         the body command's kind, arg1, arg2 (n,) where active: the course's first command,
         or with the ball away the interception the player makes, `agent.skills.intercept`),
         or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing
-        the ball; ``ob_frozen`` (n,): the cycles the obstacle cannot act yet (None: 0)."""
+        the ball; ``ob_frozen`` (n,): the cycles the obstacle cannot act yet (None: 0);
+        ``ob_tackles`` (n,): the chance it tackles where it would succeed (None: 1)."""
         planner = self._duel_planner(pt)
         ob_body = np.where(np.isnan(ob_body), np.arctan2(by - oy, bx - ox), ob_body)
         defender = planner._defender(ox, oy, ovx, ovy, ob_body, ob_frozen)
@@ -71,11 +75,13 @@ class _DuelOverride:
         i = np.flatnonzero(active & (kick_rate > 0.0))
         if i.size and planner.params.counter:
             d_i = defender if i.size == n else defender.take(i)
-            expected, _ = planner.tackle_expected(bx[i], by[i], d_i)
+            q_i = None if ob_tackles is None else ob_tackles[i]
+            expected, _ = planner.tackle_expected(bx[i], by[i], d_i, tackle_rate=q_i)
             c = i[expected]
             if c.size:
                 power, direction, kick, _, _ = planner.counter(*(a[c] for a in (
-                    x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), d_i.take(expected))
+                    x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), d_i.take(expected),
+                    None if q_i is None else q_i[expected])
                 c = c[kick]
                 k_out[c], a1_out[c], a2_out[c] = physics.KIND_KICK, power[kick], direction[kick]
                 i = np.setdiff1d(i, c, assume_unique=True)
@@ -95,7 +101,7 @@ class _DuelOverride:
         return active, k_out, a1_out, a2_out
 
     def _duel_one(self, pt: PlayerType, s: "_Situation", ob_body: float | None,
-                  ob_frozen: int = 0) -> tuple | None:
+                  ob_frozen: int = 0, ob_tackles: float = 1.0) -> tuple | None:
         """`_duel` for one state (``s`` its `_Situation` of floats): the body command
         (kind, arg1, arg2) when the duel executor decides, else None. The defender, the
         threat and the tackle test run on floats, the courses and the counter on arrays of
@@ -111,12 +117,13 @@ class _DuelOverride:
             k, a1, a2 = self._intercept_ball(pt, *one(s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by,
                                                       s.bvx, s.bvy))
             return int(k[0]), float(a1[0]), float(a2[0])
-        if planner.params.counter and planner.tackle_expected(s.bx, s.by, defender, FLOATS)[0]:
+        if planner.params.counter and planner.tackle_expected(s.bx, s.by, defender, FLOATS,
+                                                              tackle_rate=ob_tackles)[0]:
             # the defender tackles now: the counter's kick, when it beats no kick, overrides
             # the course (so the courses are not needed then)
             power, direction, kick, _, _ = planner.counter(*one(
                 s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by, s.bvx, s.bvy, s.kick_rate),
-                defender.rows())
+                defender.rows(), np.array([ob_tackles], float))
             if kick[0]:
                 return physics.KIND_KICK, float(power[0]), float(direction[0])
         k, a1, a2, usable, _, _, _ = planner.choose(*one(

@@ -24,7 +24,10 @@ class DribbleState:
     (blended, eq. (1)); the plan is still placed at ``obstacle_pos`` (its frame). The paper
     retrieves the plan "by encountering any obstacle": pass the obstacle's position at the
     encounter (`agent.skills.dribble.Encounter` tracks it); None: ``obstacle_pos`` (the plan
-    re-blended every cycle)."""
+    re-blended every cycle). ``obstacle_tackle_rate``: the chance (0-1) that the obstacle
+    tackles in a cycle where its tackle would succeed with p >= 0.5 (1: always, as the
+    perfect-information chaser; `agent.world.TackleRates` learns it per opponent): the duel
+    executor's tackle counter bets on that tackle only as far as it comes."""
 
     self_pos: _Vec
     self_vel: _Vec
@@ -39,6 +42,7 @@ class DribbleState:
     obstacle_body: float | None = None    # the obstacle's body direction; None: unseen
     obstacle_frozen: int = 0              # cycles the obstacle cannot act yet (its tackle)
     plan_obstacle: _Vec | None = None     # where the plan is retrieved; None: obstacle_pos
+    obstacle_tackle_rate: float = 1.0     # the chance it tackles where it would succeed
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,7 @@ class DribbleBatch:
     obstacle_frozen: np.ndarray | None = None  # (B,) cycles it cannot act yet; None: 0
     plan_obstacle: np.ndarray | None = None    # (B, 2) where each plan is retrieved; None:
                                                # obstacle_pos (see `DribbleState`)
+    obstacle_tackle_rate: np.ndarray | None = None  # (B,) see `DribbleState`; None: 1
 
     @classmethod
     def of(cls, states: Sequence[DribbleState]) -> "DribbleBatch":
@@ -74,7 +79,7 @@ class DribbleBatch:
                                 for s in states], dtype=float).reshape(len(states), 2)
         return cls(vec("self_pos"), vec("self_vel"), scal("body_dir"), scal("stamina"),
                    vec("ball_pos"), vec("ball_vel"), vec("obstacle_pos"), vec("obstacle_vel"),
-                   body, scal("obstacle_frozen"), plan_ob)
+                   body, scal("obstacle_frozen"), plan_ob, scal("obstacle_tackle_rate"))
 
     def __len__(self) -> int:
         return len(self.body_dir)
@@ -120,4 +125,5 @@ def _batch_of_one(state: DribbleState) -> DribbleBatch:
                                   else float(state.obstacle_body)]),
                         np.array([float(state.obstacle_frozen)]),
                         None if state.plan_obstacle is None
-                        else vec(state.plan_obstacle))
+                        else vec(state.plan_obstacle),
+                        np.array([float(state.obstacle_tackle_rate)]))

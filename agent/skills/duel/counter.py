@@ -18,7 +18,12 @@ outcome the ball runs free; the defender drifts frozen (`_DefenderReach` with ``
 tackle_cycles - 1), then reaches as usual; the dribbler, after its kick cycle, turns and dashes
 to meet the ball (the same reach rules, its own kickable area less ``control_margin``). An
 outcome is lost when the ball comes within the defender's kickable area (+ ``counter_gap``)
-or leaves the field before the dribbler controls it, or the defender can reach it first; else
+before the dribbler controls it, or the defender can reach it first, or its free path leaves
+the field (``counter_field_margin`` in from the lines) within the horizon at all, or the
+dribbler controls it only in the horizon's last ``counter_late`` cycles (a dribbler late for
+a fast ball does not stop it: against HELIOS base, 2-4 m in front of it, 30 of the 40 balls
+our dribbler kicked out of the field were counter kicks at 70-100% of maxpower, chased for 20
+cycles at 0.9 m/cycle where the reach table runs 1.0); else
 it is worth ``1 - counter_w_time * t + counter_w_progress * progress``, t the cycles until the
 dribbler controls the ball and progress the metres the ball then is along the duel axis (from
 the defender towards the opponent goal) from where it is now. The kick of the best expected
@@ -49,18 +54,21 @@ if TYPE_CHECKING:
 class _TackleCounter:
     """`DuelPlanner`'s counter methods (mixed in; they use its tables and `_DefenderReach`)."""
 
-    def tackle_expected(self, bx, by, defender: "_Defender", xp=ARRAYS) -> tuple:
+    def tackle_expected(self, bx, by, defender: "_Defender", xp=ARRAYS,
+                        tackle_rate=None) -> tuple:
         """(expected (B,), p (B,)): whether the defender tackles this cycle by the rule of
-        the module docstring (p >= counter_p, not frozen, the ball outside its kickable area)
-        and the tackle's success probability on the ball (bx, by) (B,) (or one state's
-        floats, ``xp`` FLOATS)."""
+        the module docstring (rate x p >= counter_p, not frozen, the ball outside its kickable
+        area) and the tackle's success probability p on the ball (bx, by) (B,) (or one state's
+        floats, ``xp`` FLOATS). ``tackle_rate`` (B,) or a float: the chance the defender
+        tackles where it would succeed (None: 1, it always does)."""
         if xp is ARRAYS:
             bx, by = np.asarray(bx, float), np.asarray(by, float)
         dx, dy = bx - defender.x, by - defender.y
         p = physics.tackle_probability_at(dx * defender.ux + dy * defender.uy,
                                           -dx * defender.uy + dy * defender.ux, self.sp, xp=xp)
         outside = dx * dx + dy * dy > self.kick_area ** 2      # not kickable for it
-        expected = (p >= self.params.counter_p) & (defender.frozen <= 0) & outside
+        q = 1.0 if tackle_rate is None else tackle_rate
+        expected = (q * p >= self.params.counter_p) & (defender.frozen <= 0) & outside
         return expected, p
 
     def _tackle_push(self, bx, by, defender: "_Defender") -> tuple:
@@ -77,14 +85,18 @@ class _TackleCounter:
         return push[:, 0], push[:, 1]
 
     def counter(self, x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate,
-                defender: "_Defender") -> tuple:
+                defender: "_Defender", tackle_rate=None) -> tuple:
         """For B states (each argument (B,), ``defender`` the same states'; the ball kickable,
         a tackle expected): the counter kick's power and direction (relative to the body),
         whether a kick beats no kick, and the expected values of the best kick and of no
-        kick (B,) each: (1 - p) * missed + counter_w_touched * p * touched."""
+        kick (B,) each: (1 - p) * missed + counter_w_touched * p * touched, p the chance the
+        tackle touches: its success probability times ``tackle_rate`` (B,), the chance it
+        comes at all (None: 1)."""
         prm = self.params
         missed, touched, p, power, direction = self.counter_outcomes(
             x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate, defender)
+        if tackle_rate is not None:
+            p = p * np.asarray(tackle_rate, float)
         ev = (1.0 - p)[:, None] * missed + (prm.counter_w_touched * p)[:, None] * touched
         best = ev[:, 1:].argmax(axis=1) + 1
         rows = np.arange(len(best))
@@ -152,9 +164,14 @@ class _TackleCounter:
         got = mine <= t                                                        # (B, K, H)
         t_me = np.where(got.any(axis=-1), got.argmax(axis=-1), H - 1)          # index
         upto = t[None, None, :] <= (t_me[..., None] + 1)
-        hx, hy = sp.pitch_half_length, sp.pitch_half_width
-        out = (np.abs(qx) > hx) | (np.abs(qy) > hy)
-        lost = ~got.any(axis=-1) | ((near | out | (dcyc <= t)) & upto).any(axis=-1)
+        # a ball the dribbler is late for rolls on: its free path must stay inside the field,
+        # counter_field_margin in from the lines, over the whole horizon, and the dribbler
+        # control it counter_late cycles before the horizon ends
+        hx = sp.pitch_half_length - prm.counter_field_margin
+        hy = sp.pitch_half_width - prm.counter_field_margin
+        out = ((np.abs(qx) > hx) | (np.abs(qy) > hy)).any(axis=-1)
+        late = max(H - prm.counter_late, 1)       # it may be late: control that much earlier
+        lost = ~got[..., :late].any(axis=-1) | out | ((near | (dcyc <= t)) & upto).any(axis=-1)
         slack = np.where(upto, dcyc - t, 99).min(axis=-1)
         # progress along the duel axis (from the defender towards the opponent goal)
         gx, gy = sp.pitch_half_length - frozen.x, -frozen.y

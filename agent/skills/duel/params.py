@@ -38,6 +38,8 @@ class DuelParams:
     counter_powers: tuple[float, ...] = (0.4, 0.7, 1.0)   # its powers, fractions of maxpower
     counter_horizon: int = 20      # cycles of the ball's path it follows
     counter_gap: float = 0.1       # m beyond the defender's kickable area the ball must stay
+    counter_field_margin: float = 1.0   # m inside the lines the ball's free path must stay
+    counter_late: int = 3          # cycles before the horizon's end the dribbler must control it
     counter_w_time: float = 0.02   # value lost per cycle until the dribbler controls the ball
     counter_w_progress: float = 0.03   # value per metre of the ball along the duel axis
     counter_w_slack: float = 0.05  # value lost per cycle of slack short of margin_goal

@@ -1,0 +1,113 @@
+"""How often each opponent tackles where it could: `TackleRates`, learned from what we see.
+
+The duel executor's tackle counter (`agent.skills.duel.counter`) kicks in the cycle the
+defender tackles, for both outcomes at once; it bets on that tackle. The reference chaser
+tackles wherever its tackle succeeds with p >= 0.5; HELIOS base's player mostly does not (on
+real recordings, with the ball at our dribbler's feet and its tackle at p >= 0.5: the chaser
+in 193 of 193 such cycles, HELIOS base in 15 of 214, 2-4 m starts), and our own player only
+at p >= 0.9. A counter kick that waits for a tackle which does not come sends the ball away
+for nothing (against HELIOS base, 2-4 m in front of it, 30 of the 40 balls our dribbler
+kicked out of the field were counter kicks).
+
+`TackleRates.observe(world)`, once a cycle, counts an *opportunity* of the opponent nearest
+the ball (`WorldModel.obstacle`) in a cycle where we have the ball within our kickable area,
+the opponent is seen this cycle in the view cone (its body known), not frozen by a tackle,
+without the ball in its own kickable area, and its tackle would succeed with p >= 0.5 (from
+our estimates); the next cycle's sighting in the view cone says whether it tackled (its
+tackle marker, `ObjectState.tackle_since`); without one the opportunity is dropped.
+`rate(unum, p)` is the chance it tackles at success probability p: per uniform number and
+per bin of p (0.5-0.6, ..., 0.9-1.0), (tackles + PRIOR) / (opportunities + PRIOR), so an
+opponent not yet watched is taken to tackle (the chaser's rule, what the counter assumed
+before). The rates persist for the player's life (a game, or a session of trials).
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from agent import physics
+from agent.xp import FLOATS
+
+if TYPE_CHECKING:
+    from agent.world.model import WorldModel
+    from agent.world.objects import ObjectState
+
+#: lower edges of the p bins (the last bin runs to 1)
+P_BINS = (0.5, 0.6, 0.7, 0.8, 0.9)
+#: pseudo-opportunities per bin, all tackled: the rate before any observation is 1
+PRIOR = 2.0
+
+
+def _bin(p: float) -> int | None:
+    """The bin of success probability p (None below the first edge)."""
+    if not p >= P_BINS[0]:
+        return None
+    k = 0
+    while k + 1 < len(P_BINS) and p >= P_BINS[k + 1]:
+        k += 1
+    return k
+
+
+class TackleRates:
+    """Per opponent (uniform number) and p bin: tackle opportunities and tackles seen."""
+
+    def __init__(self) -> None:
+        self._seen: dict[tuple[int, int], list[int]] = {}    # (unum, bin) -> [chances, tackles]
+        self._pending: tuple[int, int, int] | None = None    # (unum, bin, cycle)
+
+    def rate(self, unum: int | None, p: float) -> float:
+        """The chance (0-1) that opponent ``unum`` tackles where its tackle succeeds with
+        probability ``p``; 1 below p = 0.5's bin is not asked (the counter needs p >= 0.5) and
+        an unknown unum gets the prior, 1."""
+        k = _bin(p)
+        if unum is None or k is None:
+            return 1.0
+        n, t = self._seen.get((unum, k), (0, 0))
+        return (t + PRIOR) / (n + PRIOR)
+
+    def counts(self, unum: int) -> list[tuple[int, int]]:
+        """(opportunities, tackles) of ``unum`` per bin of `P_BINS`."""
+        return [tuple(self._seen.get((unum, k), (0, 0))) for k in range(len(P_BINS))]
+
+    @staticmethod
+    def tackle_p(world: "WorldModel", ob: "ObjectState") -> float:
+        """The success probability of ``ob``'s tackle on the ball as we estimate it (an
+        unseen body taken as facing the ball, as the duel executor takes it)."""
+        dx, dy = world.ball.x - ob.x, world.ball.y - ob.y
+        body = math.atan2(dy, dx) if ob.body is None else ob.body
+        c, s = math.cos(body), math.sin(body)
+        return float(physics.tackle_probability_at(dx * c + dy * s, -dx * s + dy * c,
+                                                   world.server_params, xp=FLOATS))
+
+    def observe(self, world: "WorldModel") -> None:
+        """This cycle's part: the last cycle's opportunity resolved by this cycle's sighting,
+        and this cycle's opportunity, if any, kept for the next."""
+        now = world.time
+        if self._pending is not None:
+            unum, k, cycle = self._pending
+            self._pending = None
+            ob = _opponent(world, unum)
+            if cycle == now - 1 and ob is not None and ob.marked_time == now:
+                counts = self._seen.setdefault((unum, k), [0, 0])
+                counts[0] += 1
+                counts[1] += int(ob.tackle_since == now - 1)
+        ob = world.obstacle(min_conf=0.1)
+        ball = world.ball
+        if ob is None or ob.unum is None or ball is None or ob.marked_time != now:
+            return
+        sp, pt = world.server_params, world.player_type
+        area = pt.kickable_area(sp)
+        if math.hypot(ball.x - world.me.x, ball.y - world.me.y) > area:
+            return
+        if ob.frozen(now, sp.tackle_cycles) > 0 or math.hypot(ball.x - ob.x, ball.y - ob.y) <= area:
+            return
+        k = _bin(self.tackle_p(world, ob)) if ob.body is not None else None
+        if k is not None:
+            self._pending = (ob.unum, k, now)
+
+
+def _opponent(world: "WorldModel", unum: int) -> "ObjectState | None":
+    for p in world.opponents(0.0):
+        if p.unum == unum:
+            return p
+    return None
