@@ -116,8 +116,12 @@ def test_team_of_11_plays_300_cycles_in_synch_mode(mock_server, tmp_path):
         mock_server.step(5, timeout=60)
         mock_server.place_ball(0.0, 0.0)
         mock_server.set_play_mode("play_on")
+        # the time stands still in before_kick_off (a cycle under way at the mode change may
+        # not advance it) and the server thread may be a cycle on when a snapshot is read:
+        # count from the first cycle in play_on, give or take that one
+        t0 = mock_server.step(1, timeout=60).time
         snap = mock_server.step(300, timeout=300)
-        assert snap.time >= 300
+        assert 299 <= snap.time - t0 <= 301 and snap.time >= 300
         assert mock_server.missed_cycles == 0
     finally:
         proc.wait(60) if proc.poll() is None else None
