@@ -30,7 +30,7 @@ from typing import Iterator
 import numpy as np
 
 from agent.commands import Command, Raw, Turn, parse_commands
-from agent.defenders.chaser_rule import tackle_probability
+from agent.physics import tackle_probability_from
 from agent.localize import wrap
 from agent.protocol import ProtocolError, parse
 from agent.protocol.fullstate import FullState
@@ -102,9 +102,7 @@ class Errors:
 def _tackle_ok(bx: float, by: float, px: float, py: float, body: float) -> float:
     """1.0 when a player at (px, py) facing ``body`` (rad) tackles the ball at (bx, by) with
     p >= 0.5 (the server's tackle model), else 0.0."""
-    ux, uy = bx - px, by - py
-    c, s_ = math.cos(body), math.sin(body)
-    return float(tackle_probability(ux * c + uy * s_, -ux * s_ + uy * c) >= 0.5)
+    return float(tackle_probability_from(px, py, body, bx, by) >= 0.5)
 
 
 def _defender_errors(w: WorldModel, d, s: float, me: tuple, ball: tuple) -> tuple:

@@ -572,3 +572,16 @@ def test_motion_matches_the_real_server_within_its_noise():
         n_ball += 1
         n_kick += kick
     assert n_player > 30 and n_ball > 40 and n_turn > 5 and n_kick >= 2
+
+
+def test_tackle_probability_from_is_tackle_probability_on_floats():
+    import numpy as np
+    from agent import physics
+    rng = np.random.default_rng(4)
+    pos, ball = rng.uniform(-2, 2, (50, 2)), rng.uniform(-2, 2, (50, 2))
+    body = rng.uniform(-3.2, 3.2, 50)
+    want = physics.tackle_probability(physics.PlayerState.create(pos, body=body),
+                                      physics.BallState.create(ball))
+    got = [physics.tackle_probability_from(p[0], p[1], b, q[0], q[1])
+           for p, b, q in zip(pos, body, ball)]
+    assert np.allclose(got, want) and (np.asarray(want) > 0).sum() >= 5

@@ -47,7 +47,8 @@ from agent.physics.movement import ball_trajectory
 from agent.physics.stamina import update_stamina
 from agent.physics.state import BallState, PlayerState, normalize_angle
 from agent.physics.cycle import step, step_players
-from agent.physics.tackle import tackle_accel, tackle_probability, tackle_probability_at
+from agent.physics.tackle import (tackle_accel, tackle_probability, tackle_probability_at,
+                                  tackle_probability_from)
 from agent.physics.turn import body_after, turn_angle
 
 # Re-exported for code that reaches them as ``physics.<name>``: the private cores
@@ -73,7 +74,7 @@ __all__ = [
     "PlayerState", "BallState", "DashEffect",
     "normalize_angle", "dash_dir_rate", "normalize_dash", "dash_accel", "turn_angle", "body_after",
     "kickable", "kick_power_rate", "kick_accel",
-    "tackle_probability", "tackle_probability_at", "tackle_accel",
+    "tackle_probability", "tackle_probability_at", "tackle_probability_from", "tackle_accel",
     "update_stamina", "step", "step_players", "apply_commands", "command_effects",
     "ball_trajectory",
     "in_field", "goal_crossed",

@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from agent.params import DEFAULT_PLAYER_TYPE, DEFAULT_SERVER_PARAMS, PlayerType, ServerParams
-from agent.xp import ARRAYS
+from agent.xp import ARRAYS, FLOATS
 from agent.physics.state import BallState, PlayerState, _Array, _ArrayLike, _th, _uniform, _xy
 
 
@@ -38,6 +38,15 @@ def tackle_probability(player: PlayerState, ball: BallState,
     ``(tackle dir on)`` while an opponent has the ball kickable)."""
     rx, ry = _tackle_rel(player, ball)
     return tackle_probability_at(rx, ry, sp, foul)
+
+
+def tackle_probability_from(px: float, py: float, body: float, bx: float, by: float,
+                            sp: ServerParams = DEFAULT_SERVER_PARAMS) -> float:
+    """`tackle_probability` of one (non-foul) tackler on plain floats: the tackler at (px, py)
+    facing ``body`` (rad), the ball at (bx, by) (m, one frame)."""
+    dx, dy = bx - px, by - py
+    c, s = math.cos(body), math.sin(body)
+    return float(tackle_probability_at(dx * c + dy * s, -dx * s + dy * c, sp, xp=FLOATS))
 
 
 def tackle_probability_at(rx: _ArrayLike, ry: _ArrayLike, sp: ServerParams = DEFAULT_SERVER_PARAMS,

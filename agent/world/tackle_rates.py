@@ -22,11 +22,11 @@ before). The rates persist for the player's life (a game, or a session of trials
 """
 from __future__ import annotations
 
+import bisect
 import math
 from typing import TYPE_CHECKING
 
 from agent import physics
-from agent.xp import FLOATS
 
 if TYPE_CHECKING:
     from agent.world.model import WorldModel
@@ -40,12 +40,8 @@ PRIOR = 2.0
 
 def _bin(p: float) -> int | None:
     """The bin of success probability p (None below the first edge)."""
-    if not p >= P_BINS[0]:
-        return None
-    k = 0
-    while k + 1 < len(P_BINS) and p >= P_BINS[k + 1]:
-        k += 1
-    return k
+    k = bisect.bisect_right(P_BINS, p) - 1
+    return k if k >= 0 else None
 
 
 class TackleRates:
@@ -73,11 +69,9 @@ class TackleRates:
     def tackle_p(world: "WorldModel", ob: "ObjectState") -> float:
         """The success probability of ``ob``'s tackle on the ball as we estimate it (an
         unseen body taken as facing the ball, as the duel executor takes it)."""
-        dx, dy = world.ball.x - ob.x, world.ball.y - ob.y
-        body = math.atan2(dy, dx) if ob.body is None else ob.body
-        c, s = math.cos(body), math.sin(body)
-        return float(physics.tackle_probability_at(dx * c + dy * s, -dx * s + dy * c,
-                                                   world.server_params, xp=FLOATS))
+        bx, by = world.ball.x, world.ball.y
+        body = math.atan2(by - ob.y, bx - ob.x) if ob.body is None else ob.body
+        return physics.tackle_probability_from(ob.x, ob.y, body, bx, by, world.server_params)
 
     def observe(self, world: "WorldModel") -> None:
         """This cycle's part: the last cycle's opportunity resolved by this cycle's sighting,
@@ -107,7 +101,4 @@ class TackleRates:
 
 
 def _opponent(world: "WorldModel", unum: int) -> "ObjectState | None":
-    for p in world.opponents(0.0):
-        if p.unum == unum:
-            return p
-    return None
+    return next((p for p in world.opponents(0.0) if p.unum == unum), None)

@@ -39,7 +39,7 @@ class _DuelOverride:
         frozen = batch.obstacle_frozen
         frozen = np.zeros(len(kind)) if frozen is None else np.asarray(frozen, float)
         tackles = batch.obstacle_tackle_rate
-        tackles = None if tackles is None else np.asarray(tackles, float)
+        tackles = np.ones(len(kind)) if tackles is None else np.asarray(tackles, float)
         take = lambda a: a[idx]                                   # noqa: E731
         duel = self._duel(pt, *map(take, (
             me[:, 0], me[:, 1], plan.me_vel[:, 0], plan.me_vel[:, 1], plan.body, plan.effort,
@@ -75,13 +75,13 @@ class _DuelOverride:
         i = np.flatnonzero(active & (kick_rate > 0.0))
         if i.size and planner.params.counter:
             d_i = defender if i.size == n else defender.take(i)
-            q_i = None if ob_tackles is None else ob_tackles[i]
+            q_i = np.ones(i.size) if ob_tackles is None else ob_tackles[i]
             expected, _ = planner.tackle_expected(bx[i], by[i], d_i, tackle_rate=q_i)
             c = i[expected]
             if c.size:
                 power, direction, kick, _, _ = planner.counter(*(a[c] for a in (
                     x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), d_i.take(expected),
-                    None if q_i is None else q_i[expected])
+                    q_i[expected])
                 c = c[kick]
                 k_out[c], a1_out[c], a2_out[c] = physics.KIND_KICK, power[kick], direction[kick]
                 i = np.setdiff1d(i, c, assume_unique=True)
