@@ -44,6 +44,7 @@ from agent.skills.dribble import DribbleSkill, DribbleState, Encounter
 from agent.skills.intercept import go_to, intercept
 from agent.world import ObjectState, WorldModel
 from agent.world.tackle_rates import TackleRates
+from agent.world.objects import FORGET_CONFIDENCE
 from agent.world.see import HALF_VIEW
 
 #: 4-4-2 kick-off positions (own half, our frame), by uniform number; 1 is the goalie.
@@ -134,7 +135,7 @@ class Brain:
                 return Move(*home)
             return self._face_ball(world)
         ball = world.ball
-        if ball is None or ball.conf < 0.05:
+        if _lost(ball):
             self.last_action = "search"
             return Turn(math.radians(60))
         owner = ball_owner_is_us(world)
@@ -324,7 +325,7 @@ class Brain:
         leaves it: the neck is relative to the body, and a turn moves the view cone with it."""
         me, ball = world.me, world.ball
         sp = world.server_params
-        if ball is None:
+        if _lost(ball):     # not where it was thought: the estimate is no direction to look
             target = 0.0 if me.neck < 0 else -1.0   # sweep
             return TurnNeck(_clip(target * sp.maxneckang, sp) - me.neck)
         if self.last_action == "dribble" or self._chasing_in_duel:
@@ -332,6 +333,12 @@ class Brain:
         turned = physics.body_after(me.body, me.vx, me.vy, body, sp, world.player_type)
         ang = _wrap(math.atan2(ball.y - me.y, ball.x - me.x) - turned)
         return TurnNeck(_clip(ang, sp) - me.neck)
+
+
+def _lost(ball: ObjectState | None) -> bool:
+    """No ball, or one whose estimate says nothing any more (its confidence below
+    FORGET_CONFIDENCE: unseen long, or missing from a see that should have shown it)."""
+    return ball is None or ball.conf < FORGET_CONFIDENCE
 
 
 def _clip(a: float, sp) -> float:

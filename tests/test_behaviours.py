@@ -134,3 +134,28 @@ def test_the_neck_is_aimed_from_the_body_the_cycles_turn_leaves():
     turned = float(physics.turn_angle(turn.moment, 0.0, w.server_params, w.player_type))
     face = w.me.body + turned + w.me.neck + neck.angle
     assert face == pytest.approx(math.atan2(4.0, 2.0), abs=math.radians(1))
+
+
+@pytest.mark.parametrize("neck", [0.5, -0.5])
+def test_a_ball_whose_estimate_says_nothing_is_searched_for_with_body_and_neck(neck):
+    """A ball estimate of no confidence (missing from a see that should have shown it) is
+    no direction: the body turns to search and the neck sweeps as with no ball at all,
+    instead of looking at where the ball was thought to be."""
+    from agent.commands import Turn, TurnNeck
+
+    def commands(ball_conf):
+        w = world(me=(0.0, 0.0), body=0.0, ball=(0.5, 0.3))
+        w.me.neck = neck
+        if ball_conf is None:
+            w.ball = None
+        else:
+            w.ball.conf = ball_conf
+        b = Brain(DribbleSkill())
+        cmds = b.decide(w)
+        turn_neck, = [c for c in cmds if isinstance(c, TurnNeck)]
+        return b.last_action, cmds[0], turn_neck.angle
+
+    action, body, lost_neck = commands(0.0)
+    assert action == "search" and isinstance(body, Turn)
+    assert commands(None) == (action, body, lost_neck)
+    assert commands(1.0)[0] != "search"

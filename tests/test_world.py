@@ -613,3 +613,51 @@ def test_the_close_circle_says_nothing_of_a_players_tackle():
     assert p.marked_time == 1 and p.tackling and p.frozen(2, tc) == tc - 2
     p, = cycle(3, ' ((p "TeamB" 5) 2.0 170 0 0 10 0)')
     assert p.marked_time == 3 and not p.tackling and p.frozen(3, tc) == 0
+
+
+def _sense_body(t: int, kick: int = 0, turn_neck: int = 0) -> P.SenseBody:
+    """_SENSE_BODY_1 at time ``t`` with the kick and turn_neck counters given."""
+    text = _SENSE_BODY_1.replace("(sense_body 1 ", f"(sense_body {t} ")
+    text = text.replace("(kick 0)", f"(kick {kick})").replace("(turn_neck 0)",
+                                                              f"(turn_neck {turn_neck})")
+    return P.parse(text)
+
+
+def _ball_at_feet(dist: float = 0.7) -> WorldModel:
+    w = WorldModel("TeamA")
+    w.update(P.Init("l", 1, "play_on"))
+    w.update(_sense_body(1))
+    w.update(P.parse(f"(see 1 {_FLAGS} ((b) {dist} 0 0 0))"))
+    assert w.ball.conf == 1.0 and math.hypot(*(w.ball.pos - w.me.pos)) == pytest.approx(dist, abs=0.1)
+    return w
+
+
+def test_a_ball_missing_from_a_see_within_visible_distance_is_not_there():
+    """Every see reports the ball within visible_distance (3 m), in or out of the view cone:
+    an estimate well inside it that a see does not report is dropped (a tackle sent the ball
+    away unseen); one at the edge, where the estimate's error could put it outside, is kept."""
+    w = _ball_at_feet(1.0)
+    w.update(_sense_body(2))
+    assert w.ball.conf == pytest.approx(CONF_DECAY)
+    w.update(P.parse(f"(see 2 {_FLAGS})"))
+    assert w.ball.conf == 0.0
+    edge = _ball_at_feet(2.9)
+    edge.update(_sense_body(2))
+    edge.update(P.parse(f"(see 2 {_FLAGS})"))
+    assert edge.ball.conf == pytest.approx(CONF_DECAY)
+
+
+@pytest.mark.parametrize("kick, turn_neck, dropped", [(0, 1, True), (1, 1, False), (0, 0, False)])
+def test_a_kick_the_server_did_not_execute_says_the_ball_was_out_of_reach(kick, turn_neck, dropped):
+    """A kick the server had (the turn_neck of its datagram counted) but did not count was
+    a KICK_FAULT: the ball was not kickable, so the estimate at our feet is dropped; an
+    executed kick moves it; with no counter risen (the datagram lost) nothing is judged."""
+    w = _ball_at_feet(0.7)
+    x0 = w.ball.x
+    w.note_commands([Kick(60.0, 0.0), TurnNeck(0.1)])
+    w.update(_sense_body(2, kick=kick, turn_neck=turn_neck))
+    if dropped:
+        assert w.ball.conf == 0.0
+    else:
+        assert w.ball.conf == pytest.approx(CONF_DECAY)
+    assert (w.ball.x - x0 > 0.5) == bool(kick)

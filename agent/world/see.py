@@ -22,6 +22,11 @@ MATCH_GATE = 3.0
 BALL_OFF_PATH = 0.3
 #: (m/cycle)^2 per axis added to a step's velocity variance (two sightings' own localization)
 STEP_VEL_VAR = 0.05 ** 2
+#: A ball estimate this many standard deviations of its position (per axis) plus FEEL_MARGIN
+#: (m: our own localization and the see's rounding) inside visible_distance and missing from a
+#: see is not there (`SeeMixin._should_feel`)
+FEEL_SIGMAS = 3.0
+FEEL_MARGIN = 0.3
 #: A fix whose chi^2 per landmark is larger is not trusted (prediction kept instead).
 MAX_FIX_CHI2 = 400.0
 
@@ -174,8 +179,22 @@ class SeeMixin:
 
     def _ball_not_seen(self, face: float) -> None:
         self._ball_seen_at = None
-        if self.ball is not None and self._should_see(self.ball, face):
+        if self.ball is not None and (self._should_see(self.ball, face)
+                                      or self._should_feel(self.ball)):
             self.ball.conf = 0.0
+
+    def _should_feel(self, obj: ObjectState) -> bool:
+        """True if the ball estimate ``obj`` lies well inside visible_distance, where every
+        see reports the ball in or out of the view cone (rcssserver's
+        ``VisualSenderPlayer``: the close circle's ``(B)``), so a see without it says it is
+        not there: its distance from us plus ``FEEL_MARGIN`` and ``FEEL_SIGMAS`` standard
+        deviations of its position estimate short of visible_distance. A ball a tackle sent
+        away while we kicked it, out of the view cone, is otherwise kept at our feet by its
+        prediction (our kick applied), and kicked at where it is not for as long as its
+        confidence lasts."""
+        d = math.hypot(obj.x - self.me.x, obj.y - self.me.y)
+        sigma = math.sqrt(max(self.ball_cov.pp, 0.0))
+        return d + FEEL_MARGIN + FEEL_SIGMAS * sigma < self.server_params.visible_distance
 
     def _should_see(self, obj: ObjectState, face: float) -> bool:
         """True if the estimate lies well inside the view cone and range of this see (so its

@@ -74,6 +74,8 @@ class TimeUpdateMixin:
             ball.y += vy * g
             ball.vx, ball.vy = vx * dn, vy * dn
             ball.conf *= CONF_DECAY ** dt
+            if self._kick_fault(sent, executed, sb, dt):
+                ball.conf = 0.0     # it was not within our kickable area: not where we think
         pdec = float(sp.player_decay)
         g, dn = _decay_sum(pdec, dt)
         keep = []
@@ -112,6 +114,17 @@ class TimeUpdateMixin:
             me.y += me.vy * dt
         me.pos_err = math.hypot(me.pos_err, 0.02 * dt) if me.pos_err < math.inf else math.inf
         self.time = t
+
+    def _kick_fault(self, sent: Sequence[Command], executed: dict[str, Command],
+                    sb: m.SenseBody | None, dt: int) -> bool:
+        """True when last cycle's kick, sent in play_on, did not execute (its sense_body
+        counter did not rise: rcssserver's ``Player::kick`` counts only a kick of a ball within
+        the kickable area, a KICK_FAULT otherwise), while another command of the same
+        datagram did: the server had it, so the ball was out of our reach where the estimate
+        had it kickable (a tackle's push unseen, an estimate off)."""
+        if dt != 1 or sb is None or self.play_mode != "play_on" or "kick" in executed:
+            return False
+        return any(isinstance(c, Kick) for c in sent) and bool(executed)
 
     def _ball_collided(self, sp: ServerParams, pt: PlayerType) -> None:
         """sense_body says we collided with the ball this cycle (``Stadium::collisions``):
