@@ -28,7 +28,9 @@ coordinates are the server's own-side ones, which are the same thing.
 - the opponent's tackles: how often each opponent tackles where its tackle would succeed is
   learned from what the player sees (`agent.world.tackle_rates.TackleRates`) and handed to
   the dribble skill (``DribbleState.obstacle_tackle_rate``), whose tackle counter bets on a
-  tackle only as far as that opponent makes them.
+  tackle only as far as that opponent makes them; so is where its tackles send the ball
+  (``DribbleState.obstacle_push_model``: the chaser's rule or HELIOS base's, by the pushes
+  seen), which the counter kick answers.
 """
 from __future__ import annotations
 
@@ -298,12 +300,13 @@ class Brain:
     def _dribble_state(self, world: WorldModel) -> DribbleState:
         me, ball = world.me, world.ball
         ob = world.obstacle(min_conf=0.1)
-        frozen, tackles = 0, 1.0
+        frozen, tackles, pushes = 0, 1.0, 0
         plan_ob = None
         if ob is not None and np.hypot(*(ob.pos - ball.pos)) <= self.params.dribble_reach:
             ob_pos, ob_vel, ob_body = ob.pos, ob.vel, ob.body
             frozen = ob.frozen(world.time, world.server_params.tackle_cycles)
             tackles = self.tackle_rates.rate(ob.unum, TackleRates.tackle_p(world, ob))
+            pushes = self.tackle_rates.push_model(ob.unum)
             if self.params.plan_at_encounter:
                 plan_ob = self.encounter.plan_obstacle(world.time, ob.pos, me.pos, ob.unum,
                                                        ob.seen_time)
@@ -316,7 +319,7 @@ class Brain:
             ob_body = None
         return DribbleState(me.pos, me.vel, me.body, me.stamina, ball.pos, ball.vel, ob_pos,
                             ob_vel, world.player_type, me.neck, ob_body, frozen, plan_ob,
-                            tackles)
+                            tackles, pushes)
 
     # ------------------------------------------------------------------ neck
 

@@ -386,6 +386,22 @@ def test_fuzz_batch_one_corrupted_row(data):
         skill().decide_batch(with_row(b, field, i, bad))
 
 
+@pytest.mark.parametrize("bad", [-1, 2, 0.5, NAN, True, "helios", None])
+def test_an_unknown_obstacle_push_model_is_refused(bad):
+    with pytest.raises(ValueError, match=r"^DribbleState\.obstacle_push_model must be one of "
+                                         r"\(0, 1\)"):
+        skill().decide(good_state(obstacle_push_model=bad))
+    if isinstance(bad, (str, bool)) or bad is None:
+        return
+    b = good_batch()
+    model = np.zeros(len(b))
+    model[5] = bad
+    with pytest.raises(ValueError, match=r"^DribbleBatch\.obstacle_push_model\[5\] is "):
+        skill().decide_batch(dataclasses.replace(b, obstacle_push_model=model))
+    assert is_command(skill().decide(good_state(obstacle_push_model=1)))
+    skill().decide_batch(dataclasses.replace(b, obstacle_push_model=np.ones(len(b), int)))
+
+
 @pytest.mark.parametrize("bad", [-1, 11, NAN, INF, "9"])
 def test_obstacle_frozen_outside_its_cycles_is_refused(bad):
     with pytest.raises(ValueError, match=r"^DribbleState\.obstacle_frozen must be a number of "

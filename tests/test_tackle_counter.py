@@ -14,6 +14,8 @@ from agent.params import DEFAULT_PLAYER_TYPE as PT, DEFAULT_SERVER_PARAMS as SP
 from agent.physics import KIND_KICK, KIND_NONE, BallState, PlayerState
 from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill, DribbleState
 from agent.skills.duel import DuelParams, DuelPlanner
+from agent.skills.duel.tackle_push import (PUSH_MODELS, PUSH_OUT_OF_REACH, PUSH_TOWARDS_GOAL,
+                                          chaser_push, helios_push)
 
 
 def a(*v):
@@ -57,7 +59,7 @@ def test_the_expected_push_is_the_servers_tackle_towards_minus_x(planner):
     ball = BallState.create(np.array([BALL]), np.zeros((1, 2)))
     direction = np.clip(physics.normalize_angle(math.pi - 2.6), -math.pi / 2, math.pi / 2)
     want = physics.tackle_accel(de, ball, direction, SP, PT)[0]
-    got = planner._tackle_push(a(BALL[0]), a(BALL[1]), defender(planner, body=2.6))
+    got = chaser_push(a(DEF[0]), a(DEF[1]), a(2.6), a(BALL[0]), a(BALL[1]), SP, PT)
     assert np.allclose([got[0][0], got[1][0]], want)
 
 
@@ -228,3 +230,88 @@ def test_a_counter_ball_reached_only_at_the_horizons_end_is_lost():
     assert (kept[0] | ~kept[3]).all()              # late 3 keeps nothing late 0 drops
     assert (kept[0] & ~kept[3]).sum() >= 5
     assert DuelParams().counter_late == 3
+
+
+def _pushes(rows, model):
+    """The push model's direction error (deg) on recorded pushes (tests/data/tackle_pushes.json)."""
+    from agent.skills.duel.tackle_push import tackle_push
+    col = lambda k, i: np.array([r[k][i] for r in rows], float)       # noqa: E731
+    px, py = tackle_push(np.full(len(rows), model), col("defender", 0), col("defender", 1),
+                         col("defender", 2), col("ball", 0), col("ball", 1), col("ball", 2),
+                         col("ball", 3), col("dribbler", 0), col("dribbler", 1),
+                         col("dribbler", 2), col("dribbler", 3), SP, PT, PT)
+    seen = np.arctan2(col("push", 1), col("push", 0))
+    return np.degrees(np.abs(physics.normalize_angle(np.arctan2(py, px) - seen)))
+
+
+def test_each_push_model_gives_the_direction_its_defender_pushes_the_ball_on_the_server():
+    """On pushes of the ball by real tackles (rcssserver 19; HELIOS base's, 62, mostly fouls,
+    and the chaser's, 60), each rule gives its own defender's push direction within 20 deg in
+    most cases and the other's in few: the counter can tell them apart and answer each."""
+    import json
+    from pathlib import Path
+    data = json.loads((Path(__file__).parent / "data" / "tackle_pushes.json").read_text())
+    helios, chaser = data["helios"], data["chaser"]
+    assert len(helios) >= 60 and len(chaser) >= 60
+    assert (_pushes(helios, PUSH_OUT_OF_REACH) < 20).mean() >= 0.75      # measured 0.81
+    assert (_pushes(helios, PUSH_TOWARDS_GOAL) < 20).mean() <= 0.25      # 0.11
+    assert (_pushes(chaser, PUSH_TOWARDS_GOAL) < 20).mean() >= 0.9       # 0.98
+    assert (_pushes(chaser, PUSH_OUT_OF_REACH) < 20).mean() <= 0.25      # 0.10
+
+
+def test_helios_rule_sends_the_ball_back_towards_the_nearer_touchline():
+    """HELIOS base's tackle, facing us 1.9 m ahead: the ball back past us and off to the
+    nearer touchline (out of our reach), where the chaser's goes straight back (-x)."""
+    for y0, side in ((20.0, 1.0), (-20.0, -1.0)):
+        one = [a(v) for v in (DEF[0], y0 + DEF[1], math.pi, BALL[0], y0 + BALL[1], 0.0, 0.0,
+                              0.0, y0, 0.0, 0.0)]
+        hx, hy = helios_push(*one, SP, PT)
+        cx, cy = chaser_push(*one[:5], SP, PT)
+        assert hx[0] < -1.0 and side * hy[0] > 0.5
+        assert cx[0] < -2.0 and abs(cy[0]) < 1e-9
+
+
+def test_the_counter_plays_the_touched_outcome_by_the_opponents_push_rule():
+    """The touched outcome: our kick plus the defender's push by its rule (the tackler frozen
+    for tackle_cycles - 1 cycles after it either way); the missed outcome is the same for
+    both. 4 m from the touchline, with HELIOS base's push coming: the kick chosen for the
+    chaser's rule sends the ball, with that push, out over the touchline; the kick chosen for
+    HELIOS base's rule keeps it in the field."""
+    y0 = SP.pitch_half_width - 4.0
+    me, body = np.array([[0.0, y0]]), np.zeros(1)
+    ball = np.array([[BALL[0], y0 + BALL[1]]])
+    de = np.array([[DEF[0], y0 + DEF[1]]])
+    pl = DuelPlanner(DuelParams(), SP, PT)
+    args, rate = _counter_args(pl, me, body, ball, de, np.array([math.pi]))
+    d = args[-1]
+    t = np.arange(1, len(pl.counter_sum) + 1)
+    col = lambda v: np.asarray(v, float)[:, None]                     # noqa: E731
+    phi = np.repeat(pl.counter_dirs, len(pl.params.counter_powers))
+    acc = np.tile(np.asarray(pl.params.counter_powers), len(pl.counter_dirs)) * SP.maxpower * rate[0]
+    kx = np.concatenate([[0.0], acc * np.cos(phi)])[None, :]
+    ky = np.concatenate([[0.0], acc * np.sin(phi)])[None, :]
+    me_at = pl._at(pl._defender(me[:, 0], me[:, 1], np.zeros(1), np.zeros(1), body), t, 3)
+    frozen = d._replace(frozen=np.full(1, SP.tackle_cycles - 1, np.int64))
+    one = [a(v) for v in (de[0, 0], de[0, 1], math.pi, ball[0, 0], ball[0, 1], 0.0, 0.0,
+                          me[0, 0], me[0, 1], 0.0, 0.0)]
+    pushes = {PUSH_TOWARDS_GOAL: chaser_push(*one[:5], SP, PT),
+              PUSH_OUT_OF_REACH: helios_push(*one, SP, PT)}
+    missed = {}
+    for model, (px, py) in pushes.items():
+        want = pl._counter_value(col(ball[:, 0]), col(ball[:, 1]), col([0.0]), col([0.0]),
+                                 kx + px[0], ky + py[0], frozen, pl._at(frozen, t, 3), me_at)
+        missed[model], touched, *_ = pl.counter_outcomes(*args, np.array([model]))
+        assert np.allclose(touched, want)
+    assert np.allclose(missed[PUSH_TOWARDS_GOAL], missed[PUSH_OUT_OF_REACH])
+    hx, hy = pushes[PUSH_OUT_OF_REACH]
+    end_y = {}
+    for model in PUSH_MODELS:
+        power, direction, kick, _, _ = pl.counter(*args, None, np.array([model]))
+        assert kick[0]
+        k = physics.kick_accel(PlayerState.create(me, body=body), BallState.create(ball),
+                               power, direction, SP, PT)[0]
+        v = np.array([k[0] + hx[0], k[1] + hy[0]])
+        v *= min(1.0, SP.ball_accel_max / np.hypot(*v))
+        end_y[model] = ball[0, 1] + v[1] / (1.0 - SP.ball_decay)     # where it stops rolling
+    assert end_y[PUSH_TOWARDS_GOAL] > SP.pitch_half_width
+    assert end_y[PUSH_OUT_OF_REACH] < SP.pitch_half_width - 5.0

@@ -13,6 +13,7 @@ from agent.params import DEFAULT_PLAYER_TYPE as PT, DEFAULT_SERVER_PARAMS as SP
 from agent.skills.dribble import DribbleBatch, DribbleParams, DribbleSkill, DribbleState
 from agent.skills.duel import DuelParams, DuelPlanner
 from agent.world import ObjectState, WorldModel
+from agent.skills.duel.tackle_push import PUSH_OUT_OF_REACH, PUSH_TOWARDS_GOAL
 from agent.world.tackle_rates import PRIOR, TackleRates
 
 # the dribbler at the origin facing +x, the ball at its feet; the defender 1.9 m ahead facing
@@ -20,8 +21,11 @@ from agent.world.tackle_rates import PRIOR, TackleRates
 ME, BALL, DEF = (0.0, 0.0), (0.5, 0.05), (1.9, 0.1)
 
 
-def world(t: int, tackling: bool = False, marked: bool = True, ball=BALL) -> WorldModel:
+def world(t: int, tackling: bool = False, marked: bool = True, ball=BALL,
+          push: tuple[float, float] | None = None) -> WorldModel:
     w = WorldModel("Us")
+    if push is not None:                 # the ball seen off its prediction by this step
+        w.ball_push = (t, push[0], push[1])
     w.side, w.unum, w.play_mode, w.time = "l", 7, "play_on", t
     w.me.x, w.me.y, w.me.body, w.me.pos_time = ME[0], ME[1], 0.0, t
     w.ball = ObjectState(ball[0], ball[1], seen_time=t)
@@ -125,3 +129,55 @@ def test_a_bad_tackle_rate_is_refused_naming_the_field(bad):
                                 "obstacle_tackle_rate": np.array([1.0, bad])})
         with pytest.raises(ValueError, match=r"obstacle_tackle_rate\[1\]"):
             DribbleSkill().decide_batch(batch)
+
+
+def _model_push(model: int) -> tuple[float, float]:
+    """The push (m, one cycle's step) push model ``model`` gives at the test's geometry."""
+    from agent.skills.duel.tackle_push import tackle_push
+    one = [np.array([v], float) for v in (DEF[0], DEF[1], math.pi, BALL[0], BALL[1], 0.0, 0.0,
+                                           ME[0], ME[1], 0.0, 0.0)]
+    px, py = tackle_push(np.array([model]), *one, SP, PT, PT)
+    return float(px[0]), float(py[0])
+
+
+def test_a_push_of_the_ball_counts_as_a_tackle_even_without_a_marker():
+    """A foul that touches leaves no tackle marker (the fouler is free at once): the ball's
+    push the next cycle resolves the opportunity as a tackle, seen or not; a small step is
+    no push."""
+    s = Session()
+    s.cycle()                                        # an opportunity (each one below too)
+    s.cycle(marked=False, push=(-2.0, 1.0))
+    assert s.rates.counts(4)[3] == (1, 1)
+    s.cycle()
+    s.cycle(marked=False, push=(-0.1, 0.1))          # not a push, not seen: dropped
+    assert s.rates.counts(4)[3] == (1, 1)
+    s.cycle()
+    s.cycle(marked=False, push=(math.nan, math.nan))  # gone where every see would show it
+    assert s.rates.counts(4)[3] == (2, 2)
+
+
+@pytest.mark.parametrize("model", [PUSH_TOWARDS_GOAL, PUSH_OUT_OF_REACH])
+def test_the_pushes_seen_tell_which_rule_the_opponents_tackles_follow(model):
+    """Pushes along what one push model gives are fitted to it, and push_model then answers
+    it; before any push (and on a tie) the chaser's rule."""
+    s = Session()
+    assert s.rates.push_model(4) == PUSH_TOWARDS_GOAL
+    step = _model_push(model)
+    other = _model_push(1 - model)
+    assert abs(math.remainder(math.atan2(step[1], step[0]) - math.atan2(other[1], other[0]),
+                              math.tau)) > math.radians(20)     # the rules differ here
+    s.cycle()
+    for _ in range(3):
+        s.cycle(push=step)
+    assert s.rates.push_model(4) == model and s.rates.fits(4)[model] == 3
+    assert s.rates.push_model(5) == PUSH_TOWARDS_GOAL           # another opponent
+
+
+def test_the_brain_hands_the_skill_the_opponents_push_model():
+    b = Brain(DribbleSkill())
+    step = _model_push(PUSH_OUT_OF_REACH)
+    for t in range(11, 15):
+        w = world(t, push=step if t > 11 else None)
+        b.decide(w)
+    assert b.tackle_rates.push_model(4) == PUSH_OUT_OF_REACH
+    assert b._dribble_state(world(15)).obstacle_push_model == PUSH_OUT_OF_REACH

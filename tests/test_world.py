@@ -661,3 +661,22 @@ def test_a_kick_the_server_did_not_execute_says_the_ball_was_out_of_reach(kick, 
     else:
         assert w.ball.conf == pytest.approx(CONF_DECAY)
     assert (w.ball.x - x0 > 0.5) == bool(kick)
+
+
+def test_a_ball_off_its_prediction_one_cycle_after_a_sighting_is_noted_as_pushed():
+    """The next see shows the ball 2.4 m from where it was predicted (a tackle's push): the
+    step is noted (`WorldModel.ball_push`), and so is a ball gone from where every see would
+    show it (no step known: NaN); a ball where it was predicted is no push."""
+    w = _ball_at_feet(0.7)
+    w.update(_sense_body(2))
+    w.update(P.parse(f"(see 2 {_FLAGS} ((b) 0.7 0 0 0))"))
+    assert w.ball_push is None
+    w.update(_sense_body(3))
+    w.update(P.parse(f"(see 3 {_FLAGS} ((b) 2.5 60 0 0))"))
+    t, dx, dy = w.ball_push
+    seen = (2.5 * math.cos(math.radians(60)) - 0.7, 2.5 * math.sin(math.radians(60)))
+    assert t == 3 and (dx, dy) == pytest.approx(seen, abs=0.15)
+    gone = _ball_at_feet(0.7)
+    gone.update(_sense_body(2))
+    gone.update(P.parse(f"(see 2 {_FLAGS})"))
+    assert gone.ball_push[0] == 2 and math.isnan(gone.ball_push[1])

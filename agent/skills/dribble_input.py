@@ -17,7 +17,8 @@ stamina capacity passed as stamina):
 * ``body_dir``, ``neck_angle`` (state only) and ``stamina`` that are not finite numbers; any
   finite angle is fine (the skill normalises it); ``obstacle_body``, where the skill has it,
   may also be None or NaN (unseen), not infinite; ``obstacle_frozen`` (cycles) outside
-  [0, tackle_cycles]; ``obstacle_tackle_rate`` outside [0, 1];
+  [0, tackle_cycles]; ``obstacle_tackle_rate`` outside [0, 1]; ``obstacle_push_model`` not
+  one of `agent.skills.duel.tackle_push.PUSH_MODELS`;
 * ``stamina < 0`` or ``stamina > STAMINA_FACTOR * stamina_max`` (2 x 8000: the server's stamina
   never exceeds stamina_max; the stamina capacity, 130600, is refused);
 * a speed above ``SPEED_FACTOR`` times the server's cap (rcssserver caps every step): the
@@ -47,6 +48,7 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from agent.params import DEFAULT_SERVER_PARAMS, ServerParams
+from agent.skills.duel.tackle_push import PUSH_MODELS
 
 if TYPE_CHECKING:  # the package agent.skills.dribble imports this module
     from agent.skills.dribble import DribbleBatch, DribbleState
@@ -257,6 +259,10 @@ def check_state(state: "DribbleState", server: ServerParams = DEFAULT_SERVER_PAR
     if rate is None or not (0.0 <= rate <= 1.0):
         raise ValueError("DribbleState.obstacle_tackle_rate must be a chance in [0, 1], got "
                          f"{_show(getattr(state, 'obstacle_tackle_rate', 1.0))}")
+    model = getattr(state, "obstacle_push_model", 0)
+    if isinstance(model, bool) or model not in PUSH_MODELS:
+        raise ValueError(f"DribbleState.obstacle_push_model must be one of {PUSH_MODELS} "
+                         f"(agent.skills.duel.tackle_push), got {_show(model)}")
 
 
 # ---------------------------------------------------------------------------------- a batch
@@ -269,7 +275,7 @@ _BATCH_FIELDS = ("self_pos", "self_vel", "body_dir", "stamina", "ball_pos", "bal
 def _array(batch: "DribbleBatch", name: str, n: int | None) -> np.ndarray:
     raw = getattr(batch, name)
     vec = name not in ("body_dir", "stamina", "obstacle_body", "obstacle_frozen",
-                       "obstacle_tackle_rate")
+                       "obstacle_tackle_rate", "obstacle_push_model")
     try:
         a = np.asarray(raw)
     except (TypeError, ValueError):     # e.g. ragged nested lists
@@ -323,6 +329,14 @@ def check_batch(batch: "DribbleBatch", server: ServerParams = DEFAULT_SERVER_PAR
             i = int(bad.argmax())
             raise ValueError(f"DribbleBatch.obstacle_tackle_rate[{i}] is {float(rate[i])!r}: "
                              "obstacle_tackle_rate must be a chance in [0, 1]")
+    model = getattr(batch, "obstacle_push_model", None)  # optional; None: 0
+    if model is not None:
+        model = _array(batch, "obstacle_push_model", n)
+        bad = ~np.isin(model, PUSH_MODELS)
+        if bad.any():
+            i = int(bad.argmax())
+            raise ValueError(f"DribbleBatch.obstacle_push_model[{i}] is {model[i]!r}: "
+                             f"obstacle_push_model must be one of {PUSH_MODELS}")
     if ob_body is not None and np.isinf(ob_body).any():
         i = int(np.isinf(ob_body).argmax())
         raise ValueError(f"DribbleBatch.obstacle_body[{i}] is {float(ob_body[i])!r}: "

@@ -47,6 +47,9 @@ class WorldModel(MessagesMixin, TimeUpdateMixin, SeeMixin, FullstateMixin, Queri
         self.ball: ObjectState | None = None
         self.ball_cov = BallCovariance.seen(1.0)    # the ball estimate's (agent.world.ball_filter)
         self._ball_seen_at: tuple[int, float, float] | None = None   # (time, x, y) last seen
+        # (time, dx, dy): the ball seen off its prediction by (dx, dy) m one cycle after a
+        # sighting, or missing from where every see would show it (dx, dy NaN): pushed
+        self.ball_push: tuple[int, float, float] | None = None
         self.players: list[ObjectState] = []
         self.last_fix: Fix | None = None
         self.think_count = 0

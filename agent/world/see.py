@@ -119,6 +119,11 @@ class SeeMixin:
         last, self._ball_seen_at = self._ball_seen_at, (t, x, y)
         if self.ball is None or pred_rel is None or \
                 not self._filter_ball(x, y, pos_var, vel, pred_rel, last, t):
+            if self.ball is not None and pred_rel is not None and last is not None \
+                    and last[0] == t - 1:
+                # off the prediction one cycle after a sighting: pushed (a tackle, a
+                # collision, another player's kick) by about this step
+                self.ball_push = (t, x - self.me.x - pred_rel[0], y - self.me.y - pred_rel[1])
             self._restart_ball(x, y, pos_var, vel, last, t)
         self.ball.seen_time, self.ball.conf, self.ball.dist = t, 1.0, dist
 
@@ -179,8 +184,13 @@ class SeeMixin:
 
     def _ball_not_seen(self, face: float) -> None:
         self._ball_seen_at = None
-        if self.ball is not None and (self._should_see(self.ball, face)
-                                      or self._should_feel(self.ball)):
+        if self.ball is None:
+            return
+        if self._should_feel(self.ball):
+            if self.ball.conf > 0.0 and self.ball.seen_time == self.time - 1:
+                self.ball_push = (self.time, math.nan, math.nan)   # gone, unseen: pushed away
+            self.ball.conf = 0.0
+        elif self._should_see(self.ball, face):
             self.ball.conf = 0.0
 
     def _should_feel(self, obj: ObjectState) -> bool:

@@ -19,6 +19,18 @@ tackle marker, `ObjectState.tackle_since`); without one the opportunity is dropp
 per bin of p (0.5-0.6, ..., 0.9-1.0), (tackles + PRIOR) / (opportunities + PRIOR), so an
 opponent not yet watched is taken to tackle (the chaser's rule, what the counter assumed
 before). The rates persist for the player's life (a game, or a session of trials).
+
+A tackle also shows as its push: the ball seen the next cycle off its prediction (our own
+kick applied) by at least `PUSH_MIN`, or missing from where every see would show it
+(`WorldModel.ball_push`). A foul that touches shows no other way: it leaves the fouler free
+(no tackle marker: ``Player::tackle`` sets tackle_cycles 0 after a successful foul), and
+HELIOS base fouls (on a recording of 200 duels 2-4 m from it, 100 of its 110 pushes of the
+ball had no tackle marker). So an opportunity is resolved by the opponent's sighting in the
+view cone or by a push, and a push counts as a tackle. Each push seen with its step also
+says where the opponent's tackles send the ball: the step's direction against the two push
+models of `agent.skills.duel.tackle_push` on the opportunity's estimates, the nearer one
+scoring if within `PUSH_FIT` of it; `push_model(unum)` is the model of more such fits (the
+chaser's on a tie, and before any push).
 """
 from __future__ import annotations
 
@@ -26,7 +38,11 @@ import bisect
 import math
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from agent import physics
+from agent.skills.duel.tackle_push import (PUSH_MODELS, PUSH_OUT_OF_REACH, PUSH_TOWARDS_GOAL,
+                                           tackle_push)
 
 if TYPE_CHECKING:
     from agent.world.model import WorldModel
@@ -36,6 +52,10 @@ if TYPE_CHECKING:
 P_BINS = (0.5, 0.6, 0.7, 0.8, 0.9)
 #: pseudo-opportunities per bin, all tackled: the rate before any observation is 1
 PRIOR = 2.0
+#: m: the ball this far off its prediction one cycle after the opportunity was pushed
+PUSH_MIN = 0.5
+#: rad: the push model nearer a push's direction fits it if within this
+PUSH_FIT = math.radians(30.0)
 
 
 def _bin(p: float) -> int | None:
@@ -49,7 +69,20 @@ class TackleRates:
 
     def __init__(self) -> None:
         self._seen: dict[tuple[int, int], list[int]] = {}    # (unum, bin) -> [chances, tackles]
-        self._pending: tuple[int, int, int] | None = None    # (unum, bin, cycle)
+        self._pending: tuple | None = None    # (unum, bin, cycle, the estimates then)
+        self._fits: dict[int, list[int]] = {}     # unum -> fits per push model
+
+    def push_model(self, unum: int | None) -> int:
+        """Where opponent ``unum``'s tackles send the ball (`PUSH_MODELS`): the model that
+        fitted more of its pushes, `PUSH_TOWARDS_GOAL` on a tie."""
+        fits = self._fits.get(unum) if unum is not None else None
+        if fits is None or fits[PUSH_OUT_OF_REACH] <= fits[PUSH_TOWARDS_GOAL]:
+            return PUSH_TOWARDS_GOAL
+        return PUSH_OUT_OF_REACH
+
+    def fits(self, unum: int) -> list[int]:
+        """How many of ``unum``'s pushes each model of `PUSH_MODELS` fitted."""
+        return list(self._fits.get(unum, [0] * len(PUSH_MODELS)))
 
     def rate(self, unum: int | None, p: float) -> float:
         """The chance (0-1) that opponent ``unum`` tackles where its tackle succeeds with
@@ -78,13 +111,19 @@ class TackleRates:
         and this cycle's opportunity, if any, kept for the next."""
         now = world.time
         if self._pending is not None:
-            unum, k, cycle = self._pending
+            unum, k, cycle, then = self._pending
             self._pending = None
             ob = _opponent(world, unum)
-            if cycle == now - 1 and ob is not None and ob.marked_time == now:
+            push = world.ball_push if world.ball_push is not None and \
+                world.ball_push[0] == now else None
+            pushed = push is not None and not (math.hypot(push[1], push[2]) < PUSH_MIN)
+            marked = ob is not None and ob.marked_time == now
+            if cycle == now - 1 and (marked or pushed):
                 counts = self._seen.setdefault((unum, k), [0, 0])
                 counts[0] += 1
-                counts[1] += int(ob.tackle_since == now - 1)
+                counts[1] += int(pushed or (marked and ob.tackle_since == now - 1))
+                if pushed and math.isfinite(push[1]):
+                    self._fit(unum, then, push[1], push[2], world)
         ob = world.obstacle(min_conf=0.1)
         ball = world.ball
         if ob is None or ob.unum is None or ball is None or ob.marked_time != now:
@@ -97,7 +136,21 @@ class TackleRates:
             return
         k = _bin(self.tackle_p(world, ob)) if ob.body is not None else None
         if k is not None:
-            self._pending = (ob.unum, k, now)
+            me = world.me
+            self._pending = (ob.unum, k, now, (ob.x, ob.y, ob.body, ball.x, ball.y, ball.vx,
+                                               ball.vy, me.x, me.y, me.vx, me.vy))
+
+    def _fit(self, unum: int, then: tuple, dx: float, dy: float, world: "WorldModel") -> None:
+        """Score the push models on a push of step (dx, dy) m after the estimates ``then``."""
+        one = [np.array([v], float) for v in then]
+        px, py = (np.concatenate(v) for v in zip(*(
+            tackle_push(np.array([m]), *one, world.server_params, world.player_type,
+                        world.player_type) for m in PUSH_MODELS)))
+        seen = math.atan2(dy, dx)
+        off = [abs(math.remainder(math.atan2(py[m], px[m]) - seen, math.tau)) for m in PUSH_MODELS]
+        best = min(PUSH_MODELS, key=lambda m: off[m])
+        if off[best] <= PUSH_FIT:
+            self._fits.setdefault(unum, [0] * len(PUSH_MODELS))[best] += 1
 
 
 def _opponent(world: "WorldModel", unum: int) -> "ObjectState | None":

@@ -40,12 +40,14 @@ class _DuelOverride:
         frozen = np.zeros(len(kind)) if frozen is None else np.asarray(frozen, float)
         tackles = batch.obstacle_tackle_rate
         tackles = np.ones(len(kind)) if tackles is None else np.asarray(tackles, float)
+        pushes = batch.obstacle_push_model
+        pushes = np.zeros(len(kind), np.int64) if pushes is None else np.asarray(pushes)
         take = lambda a: a[idx]                                   # noqa: E731
         duel = self._duel(pt, *map(take, (
             me[:, 0], me[:, 1], plan.me_vel[:, 0], plan.me_vel[:, 1], plan.body, plan.effort,
             ball[:, 0], ball[:, 1], plan.ball_vel[:, 0], plan.ball_vel[:, 1], ob[:, 0], ob[:, 1],
             plan.ob_vel[:, 0], plan.ob_vel[:, 1], ob_body, rate, plan.body_goal,
-            plan.ball_goal, plan.accel_frac)), frozen, tackles)
+            plan.ball_goal, plan.accel_frac)), frozen, tackles, pushes)
         if duel is None:
             return
         active, k, a1, a2 = duel
@@ -54,14 +56,15 @@ class _DuelOverride:
 
     def _duel(self, pt: PlayerType, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx,
               ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac, ob_frozen=None,
-              ob_tackles=None):
+              ob_tackles=None, ob_pushes=None):
         """The duel executor on (n,) arrays of states (``kick_rate`` 0 where the ball is not
         kickable): (active (n,): threatened and, with the ball in reach, a course found; and
         the body command's kind, arg1, arg2 (n,) where active: the course's first command,
         or with the ball away the interception the player makes, `agent.skills.intercept`),
         or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing
         the ball; ``ob_frozen`` (n,): the cycles the obstacle cannot act yet (None: 0);
-        ``ob_tackles`` (n,): the chance it tackles where it would succeed (None: 1)."""
+        ``ob_tackles`` (n,): the chance it tackles where it would succeed (None: 1);
+        ``ob_pushes`` (n,): where its tackle sends the ball (`PUSH_MODELS`; None: 0)."""
         planner = self._duel_planner(pt)
         ob_body = np.where(np.isnan(ob_body), np.arctan2(by - oy, bx - ox), ob_body)
         defender = planner._defender(ox, oy, ovx, ovy, ob_body, ob_frozen)
@@ -76,12 +79,13 @@ class _DuelOverride:
         if i.size and planner.params.counter:
             d_i = defender if i.size == n else defender.take(i)
             q_i = np.ones(i.size) if ob_tackles is None else ob_tackles[i]
+            m_i = np.zeros(i.size, np.int64) if ob_pushes is None else ob_pushes[i]
             expected, _ = planner.tackle_expected(bx[i], by[i], d_i, tackle_rate=q_i)
             c = i[expected]
             if c.size:
                 power, direction, kick, _, _ = planner.counter(*(a[c] for a in (
                     x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate)), d_i.take(expected),
-                    q_i[expected])
+                    q_i[expected], m_i[expected])
                 c = c[kick]
                 k_out[c], a1_out[c], a2_out[c] = physics.KIND_KICK, power[kick], direction[kick]
                 i = np.setdiff1d(i, c, assume_unique=True)
@@ -101,7 +105,8 @@ class _DuelOverride:
         return active, k_out, a1_out, a2_out
 
     def _duel_one(self, pt: PlayerType, s: "_Situation", ob_body: float | None,
-                  ob_frozen: int = 0, ob_tackles: float = 1.0) -> tuple | None:
+                  ob_frozen: int = 0, ob_tackles: float = 1.0,
+                  ob_push: int = 0) -> tuple | None:
         """`_duel` for one state (``s`` its `_Situation` of floats): the body command
         (kind, arg1, arg2) when the duel executor decides, else None. The defender, the
         threat and the tackle test run on floats, the courses and the counter on arrays of
@@ -123,7 +128,7 @@ class _DuelOverride:
             # the course (so the courses are not needed then)
             power, direction, kick, _, _ = planner.counter(*one(
                 s.x, s.y, s.vx, s.vy, s.body, s.bx, s.by, s.bvx, s.bvy, s.kick_rate),
-                defender.rows(), np.array([ob_tackles], float))
+                defender.rows(), np.array([ob_tackles], float), np.array([ob_push]))
             if kick[0]:
                 return physics.KIND_KICK, float(power[0]), float(direction[0])
         k, a1, a2, usable, _, _, _ = planner.choose(*one(

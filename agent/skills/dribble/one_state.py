@@ -44,7 +44,8 @@ class _OneStatePath:
             return self.decide_batch(_batch_of_one(state), player_type=pt).command(0)
         if self.params.duel.enabled:
             duel = self._duel_one(pt, s, state.obstacle_body, state.obstacle_frozen,
-                                  float(state.obstacle_tackle_rate))
+                                  float(state.obstacle_tackle_rate),
+                                  int(state.obstacle_push_model))
             if duel is not None:
                 return _command(*duel)
         a1, a2 = _candidates(FLOATS, s, tc, self.params, self.server, pt)

@@ -27,7 +27,12 @@ class DribbleState:
     re-blended every cycle). ``obstacle_tackle_rate``: the chance (0-1) that the obstacle
     tackles in a cycle where its tackle would succeed with p >= 0.5 (1: always, as the
     perfect-information chaser; `agent.world.TackleRates` learns it per opponent): the duel
-    executor's tackle counter bets on that tackle only as far as it comes."""
+    executor's tackle counter bets on that tackle only as far as it comes.
+    ``obstacle_push_model``: where its tackle sends the ball, one of
+    `agent.skills.duel.tackle_push.PUSH_MODELS` (0: towards its attacking direction, the
+    chaser's rule, the tackler frozen after; 1: out of our reach to a touchline, HELIOS
+    base's, a foul that leaves it free; `agent.world.TackleRates.push_model` tells them
+    apart by the pushes it has seen)."""
 
     self_pos: _Vec
     self_vel: _Vec
@@ -43,6 +48,7 @@ class DribbleState:
     obstacle_frozen: int = 0              # cycles the obstacle cannot act yet (its tackle)
     plan_obstacle: _Vec | None = None     # where the plan is retrieved; None: obstacle_pos
     obstacle_tackle_rate: float = 1.0     # the chance it tackles where it would succeed
+    obstacle_push_model: int = 0          # where its tackle sends the ball (PUSH_MODELS)
 
 
 @dataclass(frozen=True)
@@ -62,6 +68,7 @@ class DribbleBatch:
     plan_obstacle: np.ndarray | None = None    # (B, 2) where each plan is retrieved; None:
                                                # obstacle_pos (see `DribbleState`)
     obstacle_tackle_rate: np.ndarray | None = None  # (B,) see `DribbleState`; None: 1
+    obstacle_push_model: np.ndarray | None = None   # (B,) see `DribbleState`; None: 0
 
     @classmethod
     def of(cls, states: Sequence[DribbleState]) -> "DribbleBatch":
@@ -79,7 +86,8 @@ class DribbleBatch:
                                 for s in states], dtype=float).reshape(len(states), 2)
         return cls(vec("self_pos"), vec("self_vel"), scal("body_dir"), scal("stamina"),
                    vec("ball_pos"), vec("ball_vel"), vec("obstacle_pos"), vec("obstacle_vel"),
-                   body, scal("obstacle_frozen"), plan_ob, scal("obstacle_tackle_rate"))
+                   body, scal("obstacle_frozen"), plan_ob, scal("obstacle_tackle_rate"),
+                   np.array([s.obstacle_push_model for s in states]).reshape(len(states)))
 
     def __len__(self) -> int:
         return len(self.body_dir)
@@ -126,4 +134,5 @@ def _batch_of_one(state: DribbleState) -> DribbleBatch:
                         np.array([float(state.obstacle_frozen)]),
                         None if state.plan_obstacle is None
                         else vec(state.plan_obstacle),
-                        np.array([float(state.obstacle_tackle_rate)]))
+                        np.array([float(state.obstacle_tackle_rate)]),
+                        np.array([state.obstacle_push_model]))

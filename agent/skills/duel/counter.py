@@ -37,7 +37,6 @@ duel sets: strict +1.1 and +0.8, success +1.0 and +2.3). Field frame, metres, m/
 """
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -45,6 +44,7 @@ import numpy as np
 from agent import physics
 from agent.skills.duel.courses import _evenly, _wrap
 from agent.skills.duel.reach import turn_count
+from agent.skills.duel.tackle_push import PUSH_TOWARDS_GOAL, tackle_push
 from agent.xp import ARRAYS
 
 if TYPE_CHECKING:
@@ -71,30 +71,18 @@ class _TackleCounter:
         expected = (q * p >= self.params.counter_p) & (defender.frozen <= 0) & outside
         return expected, p
 
-    def _tackle_push(self, bx, by, defender: "_Defender") -> tuple:
-        """The ball acceleration (x, y) (B,) of the defender's successful tackle (noiseless,
-        `agent.physics.tackle_accel`): towards -x, clipped to 90 deg of its body."""
-        body = np.arctan2(defender.uy, defender.ux)
-        de = physics.PlayerState.create(np.stack([defender.x, defender.y], axis=1),
-                                        np.stack([defender.vx, defender.vy], axis=1), body,
-                                        sp=self.sp, ptype=self.dt)
-        ball = physics.BallState.create(np.stack([np.asarray(bx, float), np.asarray(by, float)],
-                                                 axis=1), np.zeros((len(body), 2)))
-        direction = np.clip(_wrap(math.pi - body), -0.5 * math.pi, 0.5 * math.pi)
-        push = physics.tackle_accel(de, ball, direction, self.sp, self.dt)
-        return push[:, 0], push[:, 1]
-
     def counter(self, x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate,
-                defender: "_Defender", tackle_rate=None) -> tuple:
+                defender: "_Defender", tackle_rate=None, push_model=None) -> tuple:
         """For B states (each argument (B,), ``defender`` the same states'; the ball kickable,
         a tackle expected): the counter kick's power and direction (relative to the body),
         whether a kick beats no kick, and the expected values of the best kick and of no
         kick (B,) each: (1 - p) * missed + counter_w_touched * p * touched, p the chance the
         tackle touches: its success probability times ``tackle_rate`` (B,), the chance it
-        comes at all (None: 1)."""
+        comes at all (None: 1). ``push_model`` (B,): each defender's tackle push
+        (`agent.skills.duel.tackle_push`; None: `PUSH_TOWARDS_GOAL`)."""
         prm = self.params
         missed, touched, p, power, direction = self.counter_outcomes(
-            x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate, defender)
+            x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate, defender, push_model)
         if tackle_rate is not None:
             p = p * np.asarray(tackle_rate, float)
         ev = (1.0 - p)[:, None] * missed + (prm.counter_w_touched * p)[:, None] * touched
@@ -104,10 +92,14 @@ class _TackleCounter:
                 ev[rows, best] > ev[:, 0], ev[rows, best], ev[:, 0])
 
     def counter_outcomes(self, x, y, vx, vy, body, bx, by, bvx, bvy, kick_rate,
-                         defender: "_Defender") -> tuple:
+                         defender: "_Defender", push_model=None) -> tuple:
         """The counter's candidates for B states (arguments as `counter`): the values (B, K)
         of each candidate (no kick first) when the tackle misses and when it touches, the
-        tackle's p (B,), and the kicks' power and field direction (K - 1,)."""
+        tackle's p (B,), and the kicks' power and field direction (K - 1,). The push is the
+        defender's by its ``push_model``; the tackler is taken as frozen for tackle_cycles
+        after either outcome, HELIOS base's fouler too (a successful foul leaves it free on
+        the server, but a counter that played it free gave the touched outcome up: against
+        HELIOS base 2-4 m away 47.0% against 57.5% with the freeze, 400 real duels)."""
         prm, sp = self.params, self.sp
         col = lambda v: np.asarray(v, float)[:, None]              # noqa: E731
         x, y, vx, vy, body, bx, by, bvx, bvy, rate = map(col, (
@@ -120,7 +112,11 @@ class _TackleCounter:
         acc = frac * sp.maxpower * rate
         kx = np.concatenate([np.zeros((B, 1)), acc * np.cos(phi)], axis=1)
         ky = np.concatenate([np.zeros((B, 1)), acc * np.sin(phi)], axis=1)
-        px, py = (v[:, None] for v in self._tackle_push(bx[:, 0], by[:, 0], defender))
+        model = np.full(B, PUSH_TOWARDS_GOAL) if push_model is None else np.asarray(push_model)
+        px, py = (v[:, None] for v in tackle_push(
+            model, defender.x, defender.y, np.arctan2(defender.uy, defender.ux), bx[:, 0],
+            by[:, 0], bvx[:, 0], bvy[:, 0], x[:, 0], y[:, 0], vx[:, 0], vy[:, 0], sp, self.dt,
+            self.pt))
         frozen = defender._replace(frozen=np.full(B, sp.tackle_cycles - 1, np.int64))
         t = np.arange(1, len(self.counter_sum) + 1)
         # the same for both outcomes: the frozen defender's and our terms over the horizon
