@@ -386,33 +386,30 @@ def test_fuzz_batch_one_corrupted_row(data):
         skill().decide_batch(with_row(b, field, i, bad))
 
 
-@pytest.mark.parametrize("bad", [-1, 2, 0.5, NAN, True, "helios", None])
-def test_an_unknown_obstacle_push_model_is_refused(bad):
-    with pytest.raises(ValueError, match=r"^DribbleState\.obstacle_push_model must be one of "
-                                         r"\(0, 1\)"):
-        skill().decide(good_state(obstacle_push_model=bad))
-    if isinstance(bad, (str, bool)) or bad is None:
+def _refused_in_state_and_batch(field: str, bad, message: str, good, in_batch: bool) -> None:
+    """``field`` = ``bad`` is refused with ``message`` in a state and (``in_batch``) at row 5
+    of a batch, naming the field and index; ``good`` is taken in both."""
+    with pytest.raises(ValueError, match=rf"^DribbleState\.{field} {message}"):
+        skill().decide(good_state(**{field: bad}))
+    if not in_batch:
         return
     b = good_batch()
-    model = np.zeros(len(b))
-    model[5] = bad
-    with pytest.raises(ValueError, match=r"^DribbleBatch\.obstacle_push_model\[5\] is "):
-        skill().decide_batch(dataclasses.replace(b, obstacle_push_model=model))
-    assert is_command(skill().decide(good_state(obstacle_push_model=1)))
-    skill().decide_batch(dataclasses.replace(b, obstacle_push_model=np.ones(len(b), int)))
+    column = np.zeros(len(b))
+    column[5] = bad
+    with pytest.raises(ValueError, match=rf"^DribbleBatch\.{field}\[5\] is "):
+        skill().decide_batch(dataclasses.replace(b, **{field: column}))
+    assert is_command(skill().decide(good_state(**{field: good})))
+    skill().decide_batch(dataclasses.replace(b, **{field: np.full(len(b), good)}))
+
+
+@pytest.mark.parametrize("bad", [-1, 2, 0.5, NAN, True, "helios", None])
+def test_an_unknown_obstacle_push_model_is_refused(bad):
+    _refused_in_state_and_batch("obstacle_push_model", bad, r"must be one of \(0, 1\)", 1,
+                                in_batch=not (isinstance(bad, (str, bool)) or bad is None))
 
 
 @pytest.mark.parametrize("bad", [-1, 11, NAN, INF, "9"])
 def test_obstacle_frozen_outside_its_cycles_is_refused(bad):
-    with pytest.raises(ValueError, match=r"^DribbleState\.obstacle_frozen must be a number of "
-                                         r"cycles in \[0, tackle_cycles = 10\]"):
-        skill().decide(good_state(obstacle_frozen=bad))
-    if isinstance(bad, str):
-        return
-    b = good_batch()
-    frozen = np.zeros(len(b))
-    frozen[5] = bad
-    with pytest.raises(ValueError, match=r"^DribbleBatch\.obstacle_frozen\[5\] is "):
-        skill().decide_batch(dataclasses.replace(b, obstacle_frozen=frozen))
-    assert is_command(skill().decide(good_state(obstacle_frozen=9)))
-    skill().decide_batch(dataclasses.replace(b, obstacle_frozen=np.full(len(b), 9.0)))
+    _refused_in_state_and_batch("obstacle_frozen", bad,
+                                r"must be a number of cycles in \[0, tackle_cycles = 10\]", 9,
+                                in_batch=not isinstance(bad, str))
