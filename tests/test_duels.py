@@ -237,3 +237,15 @@ def test_a_trial_waits_until_the_last_trials_tackle_freeze_is_over():
     assert _wait_tackles_over(_FrozenSides(0)) == 0
     assert _wait_tackles_over(_FrozenSides(50)) == 10 + 5 + 2    # tackle + foul cycles + 2 at most
     assert _wait_tackles_over(_FrozenSides(50), limit=3) == 3
+
+
+def test_a_foul_that_touched_is_a_touch_though_the_fouler_shows_no_tackle_marker():
+    """A successful foul leaves the fouler free (no tackle marker) and freezes the dribbler,
+    whose foul-charged marker turns on: touched (strict success lost); the marker already on,
+    or never on, is no new touch."""
+    before = _f((-1.5, 0.0), (-2.5, 0.0), (0, 0), ball_vel=(0.0, 0.0))
+    fouled = _f((-3.5, 1.0), (-2.5, 0.0), (0, 0), ball_vel=(-2.0, 1.0))._replace(
+        dribbler_fouled=True)
+    assert tackle_touched(before, fouled)
+    assert not tackle_touched(before._replace(dribbler_fouled=True), fouled)
+    assert not tackle_touched(before, fouled._replace(dribbler_fouled=False))

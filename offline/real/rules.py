@@ -31,7 +31,8 @@ from ..simulate import (LOST, LOST_KICK, LOST_OUT, LOST_TACKLE, SUCCESS, Rollout
 
 class Frame(NamedTuple):
     """One observed cycle of a trial: ball, dribbler and defender positions (2,) in metres,
-    field frame, and whether the defender shows the tackle marker."""
+    field frame, and whether the defender shows the tackle marker (and the dribbler the
+    foul-charged one, ``f``: frozen by a foul that touched the ball)."""
 
     ball: np.ndarray
     dribbler: np.ndarray
@@ -42,6 +43,7 @@ class Frame(NamedTuple):
     dribbler_kicked: bool = False           # the dribbler's kick marker
     dribbler_body: float | None = None      # rad
     time: int | None = None                 # the server's cycle
+    dribbler_fouled: bool = False           # the dribbler's foul-charged marker
 
     @classmethod
     def of(cls, ball, dribbler, defender, time: int | None = None) -> "Frame":
@@ -49,7 +51,7 @@ class Frame(NamedTuple):
         return cls(np.array([ball.x, ball.y]), np.array([dribbler.x, dribbler.y]),
                    np.array([defender.x, defender.y]), "t" in defender.markers,
                    np.array([ball.vx, ball.vy]), defender.body, "k" in dribbler.markers,
-                   dribbler.body, time)
+                   dribbler.body, time, "f" in dribbler.markers)
 
 
 def _ball_lost(now: Frame, sp, area: float | None) -> tuple[int, int] | None:
@@ -166,7 +168,14 @@ def tackle_touched(before: Frame, now: Frame, sp=DEFAULT_SERVER_PARAMS,
     as it sent it in that cycle) is taken off first, with ``KICK_NOISE`` more allowed for the
     kick's noise; without it the push cannot be told apart, and the tackle counts as touching
     when it was at least 50% likely. (A push along the kick that the ball's acceleration cap
-    swallows is missed.)"""
+    swallows is missed.)
+
+    A foul that touches shows no tackle marker (``Player::tackle`` leaves the fouler free:
+    HELIOS base fouls), but it freezes the dribbler, whose see_global entry then carries the
+    foul-charged marker ``f`` for foul_cycles (``Referee::checkFoul``: only a successful foul,
+    the ball kickable for the dribbler): that marker turning on is a touch too."""
+    if now.dribbler_fouled and not before.dribbler_fouled:
+        return True
     if not now.tackling or before.tackling or before.defender_body is None:
         return False
     d = before.ball - before.defender
