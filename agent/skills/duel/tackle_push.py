@@ -35,6 +35,7 @@ import numpy as np
 
 from agent import physics
 from agent.params import PlayerType, ServerParams
+from agent.skills.intercept import reach_table
 
 PUSH_TOWARDS_GOAL = 0
 PUSH_OUT_OF_REACH = 1
@@ -96,7 +97,6 @@ def _helios_score(bx, by, vx, vy, speed, mx, my, mvx, mvy, sp: ServerParams,
     dist = np.hypot(px - (mx[..., None] + mvx[..., None] * h),
                     py - (my[..., None] + mvy[..., None] * h))
     area = pt.kickable_area(sp)
-    from agent.skills.intercept import reach_table
     reach = reach_table(pt, _REACH_CYCLES, sp=sp)[1:]
     got = (dist - area <= 0.001) | (reach >= np.where(t > 1, dist - area - 0.5, dist))
     first_out = np.where(out.any(-1), out.argmax(-1), _REACH_CYCLES)
