@@ -142,10 +142,9 @@ class TackleRates:
 
     def _fit(self, unum: int, then: tuple, dx: float, dy: float, world: "WorldModel") -> None:
         """Score the push models on a push of step (dx, dy) m after the estimates ``then``."""
-        one = [np.array([v], float) for v in then]
-        px, py = (np.concatenate(v) for v in zip(*(
-            tackle_push(np.array([m]), *one, world.server_params, world.player_type,
-                        world.player_type) for m in PUSH_MODELS)))
+        rows = [np.full(len(PUSH_MODELS), v, float) for v in then]   # one row per model
+        px, py = tackle_push(np.array(PUSH_MODELS), *rows, world.server_params,
+                             world.player_type, world.player_type)
         seen = math.atan2(dy, dx)
         off = [abs(math.remainder(math.atan2(py[m], px[m]) - seen, math.tau)) for m in PUSH_MODELS]
         best = min(PUSH_MODELS, key=lambda m: off[m])

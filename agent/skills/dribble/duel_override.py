@@ -55,16 +55,16 @@ class _DuelOverride:
         kind[sel], arg1[sel], arg2[sel] = k[active], a1[active], a2[active]
 
     def _duel(self, pt: PlayerType, x, y, vx, vy, body, effort, bx, by, bvx, bvy, ox, oy, ovx,
-              ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac, ob_frozen=None,
-              ob_tackles=None, ob_pushes=None):
+              ovy, ob_body, kick_rate, body_goal, ball_goal, accel_frac, ob_frozen,
+              ob_tackles, ob_pushes):
         """The duel executor on (n,) arrays of states (``kick_rate`` 0 where the ball is not
         kickable): (active (n,): threatened and, with the ball in reach, a course found; and
         the body command's kind, arg1, arg2 (n,) where active: the course's first command,
         or with the ball away the interception the player makes, `agent.skills.intercept`),
         or None when no state is threatened. An unseen obstacle body (NaN) is taken as facing
-        the ball; ``ob_frozen`` (n,): the cycles the obstacle cannot act yet (None: 0);
-        ``ob_tackles`` (n,): the chance it tackles where it would succeed (None: 1);
-        ``ob_pushes`` (n,): where its tackle sends the ball (`PUSH_MODELS`; None: 0)."""
+        the ball; ``ob_frozen`` (n,): the cycles the obstacle cannot act yet;
+        ``ob_tackles`` (n,): the chance it tackles where it would succeed; ``ob_pushes`` (n,):
+        where its tackle sends the ball (`PUSH_MODELS`)."""
         planner = self._duel_planner(pt)
         ob_body = np.where(np.isnan(ob_body), np.arctan2(by - oy, bx - ox), ob_body)
         defender = planner._defender(ox, oy, ovx, ovy, ob_body, ob_frozen)
@@ -78,8 +78,7 @@ class _DuelOverride:
         i = np.flatnonzero(active & (kick_rate > 0.0))
         if i.size and planner.params.counter:
             d_i = defender if i.size == n else defender.take(i)
-            q_i = np.ones(i.size) if ob_tackles is None else ob_tackles[i]
-            m_i = np.zeros(i.size, np.int64) if ob_pushes is None else ob_pushes[i]
+            q_i, m_i = ob_tackles[i], ob_pushes[i]
             expected, _ = planner.tackle_expected(bx[i], by[i], d_i, tackle_rate=q_i)
             c = i[expected]
             if c.size:

@@ -35,6 +35,7 @@ import numpy as np
 
 from agent import physics
 from agent.params import PlayerType, ServerParams
+from agent.skills.duel.courses import _wrap
 from agent.skills.intercept import reach_table
 
 PUSH_TOWARDS_GOAL = 0
@@ -141,7 +142,3 @@ def tackle_push(model, dx, dy, dbody, bx, by, bvx, bvy, mx, my, mvx, mvy, sp: Se
         px, py = px.copy(), py.copy()
         px[rows], py[rows] = hx, hy
     return px, py
-
-
-def _wrap(a):
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
